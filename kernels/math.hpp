@@ -1,0 +1,24 @@
+// Device-clean math: the C library names resolve to builtins under nvcc and to
+// libm on the host, so kernels never touch std:: containers or <cmath> overloads.
+#pragma once
+#include <math.h>
+
+#include "config.hpp"
+
+namespace bpm {
+
+// A finite stand-in for 'infinitely large' that fits both float and double builds.
+constexpr Real kHugeReal = static_cast<Real>(sizeof(Real) == 4 ? 1e38 : 1e300);
+
+BPM_HD inline double k_sqrt(double v) { return ::sqrt(v); }
+BPM_HD inline float k_sqrt(float v) { return ::sqrtf(v); }
+BPM_HD inline double k_abs(double v) { return ::fabs(v); }
+BPM_HD inline float k_abs(float v) { return ::fabsf(v); }
+BPM_HD inline Real k_min(Real a, Real b) { return a < b ? a : b; }
+BPM_HD inline Real k_max(Real a, Real b) { return a > b ? a : b; }
+BPM_HD inline Real k_clamp(Real v, Real lo, Real hi) { return v < lo ? lo : (v > hi ? hi : v); }
+// sign(0) = 0: local damping must not push a disc that is at rest.
+BPM_HD inline Real k_sign(Real v) { return v > Real(0) ? Real(1) : (v < Real(0) ? Real(-1) : Real(0)); }
+BPM_HD inline Real k_sq(Real v) { return v * v; }
+
+}  // namespace bpm

@@ -1,0 +1,153 @@
+#include "vessel_packing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "../engine/error.hpp"
+#include "../kernels/rng.hpp"
+
+namespace bpm {
+
+Real mean_square_radius(Real rmin, Real rmax) {
+  if (rmax <= rmin) return rmin * rmin;
+  return (rmax * rmax * rmax - rmin * rmin * rmin) / (3 * (rmax - rmin));
+}
+
+Index disc_count_for(Real area, Real porosity, Real rmin, Real rmax) {
+  return static_cast<Index>(std::lround(area * (1 - porosity) /
+                                        (std::numbers::pi_v<Real> * mean_square_radius(rmin, rmax))));
+}
+
+Vessel add_vessel(Simulation& sim, Real x0, Real y0, Real w, Real h) {
+  Vessel v;
+  const Real x1 = x0 + w, y1 = y0 + h;
+  v.bottom = sim.add_wall({.name = "bottom", .x0 = x0, .y0 = y0, .x1 = x1, .y1 = y0});
+  v.right = sim.add_wall({.name = "right", .x0 = x1, .y0 = y0, .x1 = x1, .y1 = y1});
+  v.top = sim.add_wall({.name = "top", .x0 = x1, .y0 = y1, .x1 = x0, .y1 = y1});
+  v.left = sim.add_wall({.name = "left", .x0 = x0, .y0 = y1, .x1 = x0, .y1 = y0});
+  return v;
+}
+
+namespace {
+
+void validate(const VesselSpec& s) {
+  if (!(s.width > 0)) fail_value("vessel width", s.width, "must be positive", "give metres");
+  if (!(s.height > 0)) fail_value("vessel height", s.height, "must be positive", "give metres");
+  if (!(s.rmin > 0)) fail_value("rmin", s.rmin, "must be positive", "give metres, e.g. 0.27e-3");
+  if (!(s.size_ratio >= 1))
+    fail_value("size_ratio", s.size_ratio, "must be at least 1", "use e.g. 1.56");
+  if (!(s.porosity > 0 && s.porosity < 1))
+    fail_value("porosity", s.porosity, "must be in (0, 1)", "use e.g. 0.05");
+  if (!(s.placement_scale > 0 && s.placement_scale <= 1))
+    fail_value("placement_scale", s.placement_scale, "must be in (0, 1]", "use 0.6");
+  const Real rmax = s.rmin * s.size_ratio;
+  if (2 * rmax > std::min(s.width, s.height))
+    fail_value("rmin", s.rmin, "gives discs wider than the vessel",
+               "use a smaller rmin or a larger specimen");
+}
+
+}  // namespace
+
+Vessel pack_vessel(Simulation& sim, const VesselSpec& s) {
+  validate(s);
+  const Real rmax = s.rmin * s.size_ratio;
+  const Index n = std::max<Index>(1, disc_count_for(s.width * s.height, s.porosity, s.rmin, rmax));
+  // Radii from the counter-based generator: the same specimen for a seed, anywhere.
+  std::vector<Real> radius(n);
+  for (Index k = 0; k < n; ++k)
+    radius[k] = s.rmin + (rmax - s.rmin) * uniform01(hash_key(s.seed, k, 0, 11));
+  std::sort(radius.begin(), radius.end(), std::greater<>());  // big first: placement converges
+  // Random sequential placement at the reduced radius, rejected on overlap, using a
+  // hash grid of cell >= the largest placed diameter.
+  const Real scale = s.placement_scale;
+  const Real cell = 2 * rmax * scale;
+  const Index gx = std::max<Index>(1, static_cast<Index>(s.width / cell));
+  const Index gy = std::max<Index>(1, static_cast<Index>(s.height / cell));
+  std::vector<std::vector<Index>> grid(static_cast<std::size_t>(gx) * gy);
+  std::vector<Real> px(n), py(n);
+  std::uint64_t draw = 0;
+  for (Index k = 0; k < n; ++k) {
+    const Real r = radius[k] * scale;
+    bool placed = false;
+    for (int attempt = 0; attempt < 20000 && !placed; ++attempt, ++draw) {
+      const Real x = s.x0 + r + (s.width - 2 * r) * uniform01(hash_key(s.seed, draw, 1, 12));
+      const Real y = s.y0 + r + (s.height - 2 * r) * uniform01(hash_key(s.seed, draw, 2, 12));
+      const Index cx = std::clamp<Index>(static_cast<Index>((x - s.x0) / cell), 0, gx - 1);
+      const Index cy = std::clamp<Index>(static_cast<Index>((y - s.y0) / cell), 0, gy - 1);
+      bool free = true;
+      for (Index yy = std::max<Index>(cy - 1, 0); yy <= std::min<Index>(cy + 1, gy - 1) && free; ++yy)
+        for (Index xx = std::max<Index>(cx - 1, 0); xx <= std::min<Index>(cx + 1, gx - 1) && free; ++xx)
+          for (Index o : grid[yy * gx + xx]) {
+            const Real rr = r + radius[o] * scale;
+            if ((px[o] - x) * (px[o] - x) + (py[o] - y) * (py[o] - y) < rr * rr) {
+              free = false;
+              break;
+            }
+          }
+      if (!free) continue;
+      px[k] = x;
+      py[k] = y;
+      grid[cy * gx + cx].push_back(k);
+      placed = true;
+    }
+    if (!placed)
+      fail_value("placement_scale", scale, "leaves no room to place the discs",
+                 "lower placement_scale or raise porosity");
+  }
+  sim.set_friction(s.material, 0);
+  for (Index k = 0; k < n; ++k)
+    sim.add_particle({.x = px[k], .y = py[k], .radius = radius[k] * scale, .material = s.material});
+  const Vessel v = add_vessel(sim, s.x0, s.y0, s.width, s.height);
+  // Expand to full size in stages, so overlaps grow gently and no disc is pushed
+  // through a wall.
+  const Real stage = std::pow(Real(1) / scale, Real(1) / std::max(1, s.expansion_stages));
+  for (int k = 0; k < s.expansion_stages; ++k) {
+    sim.scale_radii(stage);
+    sim.step(s.steps_per_stage);
+  }
+  sim.cycle_until([&](Simulation& m) { return m.unbalanced_force_ratio() < s.ufr_tolerance; },
+                  s.max_equilibrium_steps, 100);
+  return v;
+}
+
+Real mean_wall_stress(const Simulation& sim, const Vessel& v) {
+  const World& w = sim.world();
+  Real sum = 0;
+  for (Index k : {v.bottom, v.right, v.top, v.left}) {
+    Real nx, ny;
+    w.walls.inward_normal(k, nx, ny);
+    const Real fn = -(w.walls.force_x_[k] * nx + w.walls.force_y_[k] * ny);
+    sum += fn / (w.walls.length(k) * w.settings.thickness);
+  }
+  return sum / 4;
+}
+
+Real install_isotropic_stress(Simulation& sim, const Vessel& v, const IsotropicSpec& spec) {
+  if (!(spec.target > 0))
+    fail_value("isotropic stress target", spec.target, "must be positive", "give Pa, e.g. 0.1e6");
+  auto relax = [&] {
+    sim.cycle_until([&](Simulation& m) { return m.unbalanced_force_ratio() < spec.ufr_tolerance; },
+                    spec.max_steps_per_iteration, 100);
+    return mean_wall_stress(sim, v);
+  };
+  // Wall stress is close to linear in the radius strain while contacts persist, so a
+  // secant search converges in a few tries; the first slope guess is the contact
+  // modulus, and each step is capped at 2% strain.
+  Real sigma = relax();
+  Real slope = sim.materials().at(0).contact_modulus;
+  for (int it = 0; it < spec.max_iterations; ++it) {
+    if (std::abs(sigma - spec.target) <= spec.tolerance * spec.target) break;
+    Real strain = (spec.target - sigma) / slope;
+    strain = std::clamp(strain, Real(-0.02), Real(0.02));
+    sim.scale_radii(1 + strain);
+    const Real next = relax();
+    const Real secant = (next - sigma) / strain;
+    if (secant > 0 && std::isfinite(secant)) slope = secant;
+    sigma = next;
+  }
+  return sigma;
+}
+
+}  // namespace bpm

@@ -1,0 +1,64 @@
+// Undamped, frictionless dense packing: kinetic + stored energy is conserved.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "helpers.hpp"
+#include "specimens/vessel_packing.hpp"
+
+using namespace bpm;
+
+TEST_CASE("undamped frictionless packing conserves energy over 1e5 steps at f = 0.5", "[energy]") {
+  Settings s;
+  s.timestep_factor = 0.5;
+  Simulation sim(s);
+  const Index mat = sim.add_material(bpm::test::plain_material(1e9, 0, 1.7, 2500));
+  VesselSpec spec;
+  spec.width = 0.008;
+  spec.height = 0.008;
+  spec.rmin = 0.27e-3;
+  spec.porosity = 0.12;
+  spec.material = mat;
+  const Vessel v = pack_vessel(sim, spec);
+  install_isotropic_stress(sim, v, IsotropicSpec{.target = 1e6});
+  REQUIRE(sim.mean_coordination() > 3);
+  // Stir: random velocities, so kinetic energy flows in and out of the contacts.
+  World& w = sim.world();
+  std::mt19937_64 gen(7);
+  std::normal_distribution<double> g(0, 1);
+  for (Index q = 0; q < w.particles.size(); ++q) {
+    w.particles.vx_[q] = 0.1 * g(gen);
+    w.particles.vy_[q] = 0.1 * g(gen);
+  }
+  sim.set_damping(0);
+  sim.set_track_energy(true);
+  // Leapfrog's energy, read at whole steps, fluctuates at O(dt^2) around a constant;
+  // drift is the change of its mean, so compare means over the first and the last
+  // 2,000 steps of the 1e5.
+  auto total = [&] {
+    const EnergyTally e = sim.energy();
+    return e.kinetic + e.strain_contacts;
+  };
+  auto window_mean = [&] {
+    double sum = 0;
+    for (int k = 0; k < 20; ++k) {
+      sim.step(100);
+      sum += total();
+    }
+    return sum / 20;
+  };
+  const double first = window_mean();
+  const EnergyTally e0 = sim.energy();
+  CHECK(e0.kinetic > 0.01 * first);  // the test exercises motion, not a static pile
+  double lo = first, hi = first;
+  for (int k = 0; k < 96; ++k) {
+    sim.step(1000);
+    lo = std::min(lo, total());
+    hi = std::max(hi, total());
+  }
+  const double last = window_mean();
+  CHECK(std::abs(last - first) / first < 1e-3);
+  CHECK((hi - lo) / first < 1e-2);
+  CHECK(sim.step_count() - 0 > 100000);
+  CHECK(sim.energy().boundary_work == 0);  // the walls are at rest
+}

@@ -1,0 +1,4 @@
+add_executable(bpm2d
+  bpm2d/main.cpp
+  bpm2d/demo_command.cpp)
+target_link_libraries(bpm2d PRIVATE bpm::specimens CLI11::CLI11 bpm_options)

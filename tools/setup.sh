@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Sets up a fresh Debian 12 machine for bpm2d: installs exactly the Debian packages
+# the build needs (idempotent), configures and builds into build/.
+# Usage: bash tools/setup.sh [extra cmake -D options]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  g++ cmake ninja-build                    # toolchain
+  libeigen3-dev                            # host-side geometry
+  libhdf5-dev                              # run.h5 output (C and C++ API)
+  libopenvdb-dev libboost-iostreams-dev    # .vdb export (OpenVDB 10 needs boost-iostreams)
+  catch2                                   # tests (v2)
+  libtomlplusplus-dev libcli11-dev         # scene files, command line
+  python3-matplotlib python3-h5py python3-numpy  # pictures and HDF5 checks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  SUDO=""
+  [[ $(id -u) -ne 0 ]] && SUDO="sudo"
+  echo "setup: installing ${missing[*]}"
+  $SUDO apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 "$@"
+cmake --build build -j "$(nproc)"
