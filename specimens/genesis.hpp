@@ -1,0 +1,63 @@
+// PFC2D standard genesis (physics.md "Specimen genesis", paper section 3): vessel
+// packing, isotropic stress installation, floater elimination, bond installation,
+// wall removal and relaxation, then carving to the target shape (after bonding,
+// so the cut faces are free surfaces of an already-bonded material, as when PFC
+// users delete balls from a bonded assembly).
+#pragma once
+#include <cstdint>
+
+#include "../engine/simulation.hpp"
+#include "shape.hpp"
+#include "vessel_packing.hpp"
+
+namespace bpm {
+
+// How the study's "particle size" is read (paper: 0.27 ... 2.27 mm).
+enum class ParticleSizeMeaning {
+  kMinimumRadius,  // Rmin (default: Table 1's 0.27 mm matches the 5,615-disc Brazilian disc)
+  kMeanDiameter,   // mean diameter = Rmin (1 + ratio)
+};
+
+// Rmin for a stated particle size under either reading.
+double rmin_for_particle_size(double size, ParticleSizeMeaning meaning, double size_ratio);
+
+struct GenesisSpec {
+  Shape shape = Shape::rectangle(0.025, 0.05);
+  Real rmin = 0.27e-3;
+  Real size_ratio = 1.56;
+  Real porosity = 0.05;
+  Real isotropic_stress = 0.1e6;
+  Real stress_tolerance = 0.05;
+  int min_contacts = 3;           // floater threshold n_f
+  Real floater_growth = 0.02;     // relative radius growth per floater pass
+  int max_floater_passes = 20;
+  Real bond_gap = 0;              // bond pairs with gap <= this, m
+  Real ufr_tolerance = 1e-2;
+  std::int64_t max_relax_steps = 30000;
+  std::uint64_t seed = 1;
+  bool install_bonds = true;
+};
+
+struct GenesisReport {
+  Index expected_count = 0;     // N = A_vessel (1-n) / (pi <R^2>)
+  Index packed_count = 0;       // discs in the vessel
+  Index particles = 0;          // after carving
+  double porosity = 0;          // 1 - solid fraction of the shape's area
+  double coordination = 0;      // mean contacts per disc at the end
+  Index floaters_left = 0;
+  Index bonds = 0;              // intact bonds at the end
+  double isotropic_stress = 0;  // mean wall stress reached in step 2, Pa
+  double locked_in_stress = 0;  // mean stress of the free specimen, Pa
+  double seconds = 0;
+  std::int64_t steps = 0;
+};
+
+// Genesis step 3: discs with fewer than spec.min_contacts contacts grow by
+// spec.floater_growth per pass, with cycling, until none is left or the passes run
+// out; returns how many remain.
+Index eliminate_floaters(Simulation& sim, const GenesisSpec& spec);
+
+// Builds the specimen into `sim` (which holds the material at index `material`).
+GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index material = 0);
+
+}  // namespace bpm

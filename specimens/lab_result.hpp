@@ -1,0 +1,40 @@
+// What every lab test returns: a history of named columns sampled during the test,
+// and an ordered summary (the fields of summary.json).
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace bpm {
+
+class Simulation;
+
+class History {
+ public:
+  explicit History(std::vector<std::string> names = {});
+  void add(const std::vector<double>& row);
+  std::size_t rows() const { return columns_.empty() ? 0 : columns_[0].size(); }
+  const std::vector<std::string>& names() const { return names_; }
+  const std::vector<double>& column(const std::string& name) const;
+  const std::vector<std::vector<double>>& columns() const { return columns_; }
+
+ private:
+  std::vector<std::string> names_;
+  std::vector<std::vector<double>> columns_;
+};
+
+struct LabResult {
+  std::string test;  // "ucs", "brazilian", "direct_shear"
+  History history;
+  std::vector<std::pair<std::string, double>> summary;
+  bool completed = false;    // stopped by its own criterion (post-peak drop or limit)
+  std::string stop_reason;
+  double value(const std::string& key) const;  // throws when missing
+};
+
+// Called after every history sample; return false to stop the test (Ctrl-C, say).
+using SampleObserver = std::function<bool(const Simulation&, const History&)>;
+
+}  // namespace bpm

@@ -1,0 +1,52 @@
+// The study's three lab tests (physics.md "Lab tests and what they measure"), run
+// on a specimen already built in the simulation (see genesis.hpp).
+#pragma once
+#include <cstdint>
+
+#include "../engine/simulation.hpp"
+#include "lab_result.hpp"
+
+namespace bpm {
+
+struct PlatenTestSpec {
+  Real platen_velocity = 0.016;      // m/s, each platen (paper)
+  Real stop_fraction = 0.8;          // stop when stress < this * peak after the peak
+  Real strain_limit = 0.05;          // axial strain (UCS) or platen closure / D (Brazilian)
+  Real modulus_from = 0.25;          // secant modulus between these fractions of peak
+  Real modulus_to = 0.5;
+  std::int64_t history_interval = 100;  // steps between samples
+  std::int64_t max_steps = 100'000'000;
+};
+
+// UCS: frictionless platens wider than the specimen close at v each;
+// sigma_a = (|F_top| + |F_bottom|) / 2 / (W t); axial strain from the platen
+// separation; lateral strain from the discs along the two sides.
+LabResult run_ucs(Simulation& sim, const PlatenTestSpec& spec, const SampleObserver& observe = {});
+
+// Brazilian: the disc between platens; sigma_t = 2 F / (pi D t) at the peak.
+LabResult run_brazilian(Simulation& sim, const PlatenTestSpec& spec,
+                        const SampleObserver& observe = {});
+
+struct ShearTestSpec {
+  Real platen_velocity = 0.016;   // m/s, each platen, in opposite directions
+  Real normal_stress = 8e6;       // Pa, on the ligament
+  Real ligament_length = 0.06;    // m (100 - 2 * 20 mm)
+  Real servo_tolerance = 0.02;    // normal stress held within this fraction
+  Real servo_max_speed = 0.2;     // m/s
+  Real stop_fraction = 0.8;
+  Real displacement_limit = 0.004;  // m of relative platen displacement
+  std::int64_t history_interval = 100;
+  std::int64_t max_steps = 100'000'000;
+  std::int64_t max_consolidation_steps = 200'000;
+};
+
+// Direct shear of the notched box: a servo-controlled left wall holds the normal
+// stress on the ligament; the bottom platen (under the left half) moves up and the
+// top platen (over the right half) down; tau = F_shear / (L t).
+LabResult run_direct_shear(Simulation& sim, const ShearTestSpec& spec,
+                           const SampleObserver& observe = {});
+
+// Kinetic energy of the free discs (translation + rotation), from mid-step velocities.
+double kinetic_energy(const Simulation& sim);
+
+}  // namespace bpm

@@ -1,0 +1,27 @@
+// Measurements on an assembly that builders and lab tests share.
+#pragma once
+#include <Eigen/Core>
+#include <vector>
+
+#include "../engine/simulation.hpp"
+
+namespace bpm {
+
+// Touching contacts (or intact bonds) per disc index, walls included.
+std::vector<int> contacts_per_disc(const Simulation& sim);
+
+// Average stress tensor of the assembly over `area`:
+// sigma_ij = (1/(A t)) sum_c f_i l_j over disc-disc contacts (l: branch vector A->B),
+// compression positive.
+Eigen::Matrix2d average_stress(const Simulation& sim, double area);
+
+// Extent of the discs (centre +- radius).
+struct Extent {
+  double xmin, xmax, ymin, ymax;
+};
+Extent disc_extent(const Simulation& sim);
+
+// Solid area fraction: sum pi r^2 / area.
+double solid_fraction(const Simulation& sim, double area);
+
+}  // namespace bpm

@@ -1,0 +1,66 @@
+// Genesis (physics.md "Specimen genesis"): disc count, isotropic stress, floaters.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "specimens/genesis.hpp"
+#include "specimens/measure.hpp"
+
+using namespace bpm;
+
+TEST_CASE("<R^2> and N follow the spec's formulas; the 54 mm disc check", "[genesis]") {
+  // <R^2> = (Rmax^3 - Rmin^3) / (3 (Rmax - Rmin)): the mean of R^2 for R uniform.
+  const double rmin = 0.27e-3, rmax = 0.27e-3 * 1.56;
+  CHECK(mean_square_radius(rmin, rmax) ==
+        Approx((rmax * rmax * rmax - rmin * rmin * rmin) / (3 * (rmax - rmin))));
+  // physics.md: a 54 mm disc at Table 1 gives about 5,700 discs; the paper reports 5,615.
+  const Index n = disc_count_for(M_PI * 0.027 * 0.027, 0.05, rmin, rmax);
+  CHECK(n > 5615 * 0.97);
+  CHECK(n < 5615 * 1.05);
+}
+
+TEST_CASE("vessel packing, isotropic stress and floater elimination", "[genesis]") {
+  Settings s;
+  s.threads = 2;
+  Simulation sim(s);
+  const Index mat = sim.add_material(table1_concrete());
+  VesselSpec v;
+  v.width = 0.012;
+  v.height = 0.024;
+  v.material = mat;
+  const Vessel vessel = pack_vessel(sim, v);
+  const Index expected = disc_count_for(v.width * v.height, v.porosity, v.rmin, v.rmin * v.size_ratio);
+  CHECK(std::abs(sim.n_particles() - expected) <= 0.03 * expected);
+  const double sigma = install_isotropic_stress(sim, vessel, IsotropicSpec{});
+  CHECK(std::abs(sigma - 0.1e6) <= 0.05 * 0.1e6);
+  // Measured independently of the installer: the mean wall stress from the wall forces.
+  CHECK(std::abs(mean_wall_stress(sim, vessel) - 0.1e6) <= 0.05 * 0.1e6);
+  GenesisSpec g;
+  const Index reported = eliminate_floaters(sim, g);
+  const std::vector<int> count = contacts_per_disc(sim);
+  Index floaters = 0;
+  for (int c : count) floaters += c < 3;
+  CHECK(floaters == reported);
+  CHECK(reported <= sim.n_particles() / 100);  // floaters are rare after elimination
+}
+
+TEST_CASE("build_specimen carves a disc and reports consistent figures", "[genesis]") {
+  Settings s;
+  s.threads = 2;
+  Simulation sim(s);
+  const Index mat = sim.add_material(table1_concrete());
+  GenesisSpec g;
+  g.shape = Shape::disc(0.01, 0.005, 0.005);
+  const GenesisReport r = build_specimen(sim, g, mat);
+  CHECK(r.packed_count == Approx(r.expected_count).epsilon(0.03));
+  CHECK(r.particles < r.packed_count);
+  CHECK(r.particles == sim.n_particles());
+  for (Index k = 0; k < sim.n_particles(); ++k)
+    CHECK(g.shape.contains(sim.world().particles.x_[k], sim.world().particles.y_[k]));
+  CHECK(r.bonds == sim.intact_bonds());
+  CHECK(r.bonds > r.particles);  // a bonded disc has more than two bonds on average
+  CHECK(sim.world().walls.size() == 0);
+  CHECK(std::abs(r.isotropic_stress - 0.1e6) <= 0.05 * 0.1e6);
+  CHECK(r.porosity > 0);
+  CHECK(r.porosity < 0.3);
+  CHECK(std::isfinite(r.locked_in_stress));
+}

@@ -1,0 +1,111 @@
+// Lab tests on small specimens: signs, finiteness, crack bookkeeping, elastic reversibility.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "specimens/genesis.hpp"
+#include "specimens/lab_tests.hpp"
+#include "specimens/measure.hpp"
+
+using namespace bpm;
+
+namespace {
+
+Simulation specimen(const Shape& shape, std::uint64_t seed = 3) {
+  Settings s;
+  s.threads = 2;
+  s.seed = seed;
+  Simulation sim(s);
+  const Index mat = sim.add_material(table1_concrete());
+  GenesisSpec g;
+  g.shape = shape;
+  g.seed = seed;
+  build_specimen(sim, g, mat);
+  return sim;
+}
+
+void check_common(const LabResult& r, const Simulation& sim) {
+  CHECK(r.completed);
+  for (const auto& [k, v] : r.summary) {
+    INFO(k);
+    CHECK(std::isfinite(v));
+  }
+  CHECK(r.value("peak_stress_pa") > 0);
+  CHECK(r.value("n_bonds_broken") > 0);
+  // Every broken bond is one crack, of one of the two types.
+  CHECK(r.value("cracks_tensile") + r.value("cracks_shear") == r.value("n_bonds_broken"));
+  CHECK(static_cast<double>(sim.cracks().size()) == r.value("n_bonds_broken"));
+  CHECK(r.history.rows() > 10);
+}
+
+}  // namespace
+
+TEST_CASE("UCS on a 3 x 6 mm specimen: finite, signed results", "[lab]") {
+  Simulation sim = specimen(Shape::rectangle(0.003, 0.006));
+  const LabResult r = run_ucs(sim, PlatenTestSpec{});
+  check_common(r, sim);
+  CHECK(r.value("youngs_modulus_pa") > 0);
+  CHECK(r.value("strain_at_peak") > 0);
+  CHECK(r.value("poisson_ratio") > -1);
+  CHECK(r.value("poisson_ratio") < 1);
+}
+
+TEST_CASE("Brazilian test on a 10 mm disc: sigma_t = 2F/(pi D t)", "[lab]") {
+  Simulation sim = specimen(Shape::disc(0.01, 0.005, 0.005));
+  const LabResult r = run_brazilian(sim, PlatenTestSpec{});
+  check_common(r, sim);
+  CHECK(r.value("tensile_strength_pa") ==
+        Approx(2 * r.value("peak_force_n") / (M_PI * r.value("diameter_m") * 1.0)));
+}
+
+TEST_CASE("direct shear on a small notched box holds the normal stress", "[lab]") {
+  Simulation sim = specimen(Shape::notched_shear_box(0.015, 0.02, 0.0075, 0.004));
+  ShearTestSpec s;
+  s.ligament_length = 0.02 - 2 * 0.004;
+  s.displacement_limit = 0.001;
+  const LabResult r = run_direct_shear(sim, s);
+  check_common(r, sim);
+  CHECK(r.value("normal_stress_pa") == Approx(8e6).epsilon(0.02));
+  CHECK(r.value("normal_stress_max_deviation") < 0.05);
+}
+
+TEST_CASE("a bonded rectangle loaded to a small strain and unloaded retraces its line", "[lab]") {
+  Simulation sim = specimen(Shape::rectangle(0.006, 0.012));
+  const Extent e = disc_extent(sim);
+  const double h = e.ymax - e.ymin, w = e.xmax - e.xmin, v = 0.002;
+  const Index bottom = sim.add_wall({.name = "b", .x0 = e.xmin - w, .y0 = e.ymin, .x1 = e.xmax + w,
+                                     .y1 = e.ymin, .vy = v});
+  const Index top = sim.add_wall({.name = "t", .x0 = e.xmax + w, .y0 = e.ymax, .x1 = e.xmin - w,
+                                  .y1 = e.ymax, .vy = -v});
+  auto sample = [&] {
+    const World& wd = sim.world();
+    const double strain = (h - (wd.walls.y0_[top] - wd.walls.y0_[bottom])) / h;
+    const double stress = 0.5 * (std::abs(wd.walls.force_y_[top]) + std::abs(wd.walls.force_y_[bottom])) / w;
+    return std::pair{strain, stress};
+  };
+  std::vector<std::pair<double, double>> up, down;
+  const double target = 2e-4;
+  while (sample().first < target) {
+    sim.step(50);
+    up.push_back(sample());
+  }
+  sim.set_wall_velocity(bottom, 0, -v);
+  sim.set_wall_velocity(top, 0, v);
+  while (sample().first > target / 4) {
+    sim.step(50);
+    down.push_back(sample());
+  }
+  CHECK(sim.cracks().empty());
+  const double peak = up.back().second;
+  REQUIRE(peak > 0);
+  // Compare the unloading stress with the loading stress at the same strain.
+  double worst = 0;
+  for (const auto& [strain, stress] : down) {
+    for (std::size_t k = 1; k < up.size(); ++k)
+      if (up[k - 1].first <= strain && strain <= up[k].first) {
+        const double f = (strain - up[k - 1].first) / (up[k].first - up[k - 1].first);
+        const double loading = up[k - 1].second + f * (up[k].second - up[k - 1].second);
+        worst = std::max(worst, std::abs(stress - loading) / peak);
+      }
+  }
+  CHECK(worst < 0.1);
+}

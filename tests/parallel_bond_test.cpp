@@ -1,0 +1,140 @@
+// Parallel bond against hand-computed forces and strengths (physics.md "Parallel bond").
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "helpers.hpp"
+#include "kernels/parallel_bond.hpp"
+
+using namespace bpm;
+
+namespace {
+
+struct BondPair {
+  Simulation sim;
+  Real r = 1e-3, lambda = 1.4, ebar = 2e9, ratio = 2.5;
+  BondGeometry g;
+  explicit BondPair(Real sigma_c, Real tau_c) : sim(settings()) {
+    Material m = bpm::test::plain_material(1e9, 0.5, 1.7, 2500);
+    m.pb_radius_multiplier = lambda;
+    m.pb_modulus = ebar;
+    m.pb_kn_over_ks = ratio;
+    m.pb_tensile_mean = sigma_c;
+    m.pb_tensile_std = 0;
+    m.pb_shear_mean = tau_c;
+    m.pb_shear_std = 0;
+    sim.add_material(m);
+    // Both discs have prescribed velocities (fixed): the bond sees exactly the motion we impose.
+    sim.add_particle({.x = 0, .y = 0, .radius = r, .fixed = true});
+    sim.add_particle({.x = 2 * r, .y = 0, .radius = r, .fixed = true});
+    REQUIRE(sim.install_bonds() == 1);
+    g = bond_geometry(r, r, lambda, ebar, ratio, 1.0);
+  }
+  static Settings settings() {
+    Settings s;
+    s.damping = 0;
+    s.fixed_timestep = 1e-7;
+    return s;
+  }
+  Index b() { return sim.world().particles.index_of(1); }
+  Index a() { return sim.world().particles.index_of(0); }
+  ContactStore& c() { return sim.world().contacts; }
+  Index bond() {
+    for (Index k = 0; k < c().size(); ++k)
+      if (c().bond_state_[k] != kBondNone) return k;
+    FAIL("no bond");
+    return -1;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("bond geometry and stiffness follow the spec's formulas", "[bond]") {
+  const BondGeometry g = bond_geometry(1e-3, 2e-3, 1.4, 2e9, 2.5, 0.5);
+  const double rbar = 1.4e-3, area = 2 * rbar * 0.5, inertia = 2.0 / 3 * rbar * rbar * rbar * 0.5;
+  const double kn = 2e9 / 3e-3;
+  CHECK(g.rbar == Approx(rbar).epsilon(1e-14));
+  CHECK(g.area == Approx(area).epsilon(1e-14));
+  CHECK(g.inertia == Approx(inertia).epsilon(1e-14));
+  CHECK(g.kn_area == Approx(kn * area).epsilon(1e-14));
+  CHECK(g.ks_area == Approx(kn / 2.5 * area).epsilon(1e-14));
+  CHECK(g.kn_inertia == Approx(kn * inertia).epsilon(1e-14));
+}
+
+TEST_CASE("bonded pair: force-displacement slopes are kbar_n A and kbar_s A", "[bond]") {
+  BondPair p(1e12, 1e12);
+  const Real v = 1e-3, dt = 1e-7;
+  SECTION("normal") {
+    p.sim.world().particles.vx_[p.b()] = v;  // pulled apart
+    p.sim.step(100);
+    const Index k = p.bond();
+    // 100 increments of v dt opening: Fbar_n = -kbar_n A * 100 v dt (tension negative).
+    CHECK(p.c().bfn_[k] == Approx(-p.g.kn_area * 100 * v * dt).epsilon(1e-9));
+  }
+  SECTION("shear") {
+    p.sim.world().particles.vy_[p.b()] = v;  // slides along s = (0, 1)
+    p.sim.step(100);
+    const Index k = p.bond();
+    // dUs = v dt per step along s; s turns with the pair, so compare the force magnitude
+    // against the arc length moved (the normal part stays second order).
+    CHECK(std::abs(p.c().bfs_[k]) == Approx(p.g.ks_area * 100 * v * dt).epsilon(1e-9));
+    CHECK(p.c().bfs_[k] < 0);
+  }
+}
+
+TEST_CASE("a bond pulled apart breaks in tension at Fbar_n/A = sigma_c", "[bond]") {
+  const Real sigma_c = 20e6;
+  BondPair p(sigma_c, 1e12);
+  const Real v = 1e-2;
+  p.sim.world().particles.vx_[p.b()] = v;
+  const Index k = p.bond();
+  double last = 0;
+  while (p.sim.cracks().empty() && p.sim.step_count() < 1000000) {
+    last = -p.c().bfn_[k] / p.g.area;
+    p.sim.step(1);
+  }
+  REQUIRE(p.sim.cracks().size() == 1);
+  const Crack& cr = p.sim.cracks()[0];
+  CHECK(cr.type == 0);
+  // The bond broke in the step after the tension `last`, one increment below sigma_c.
+  const double step_stress = p.g.kn_area * v * 1e-7 / p.g.area;
+  CHECK(last < sigma_c);
+  CHECK(last + step_stress >= sigma_c * (1 - 1e-12));
+  CHECK(std::abs(last - sigma_c) / sigma_c < 5e-3);
+  CHECK(cr.length == Approx(2 * p.g.rbar));
+  CHECK(cr.energy == Approx(sigma_c * sigma_c * p.g.area * p.g.area / (2 * p.g.kn_area)).epsilon(1e-2));
+  CHECK(p.sim.intact_bonds() == 0);
+}
+
+TEST_CASE("a bond bent breaks in tension at |Mbar| = sigma_c I / Rbar", "[bond]") {
+  const Real sigma_c = 20e6;
+  BondPair p(sigma_c, 1e12);
+  // Opposite spins: dUs = -(wA dA + wB dB) dt = 0, dtheta = 2 w dt: pure bending.
+  p.sim.world().particles.omega_[p.a()] = -0.1;
+  p.sim.world().particles.omega_[p.b()] = 0.1;
+  const Index k = p.bond();
+  double moment = 0;
+  while (p.sim.cracks().empty() && p.sim.step_count() < 10000000) {
+    moment = std::abs(p.c().bm_[k]);
+    CHECK(std::abs(p.c().bfs_[k]) < 1e-9 * (1 + moment));
+    p.sim.step(1);
+  }
+  REQUIRE(p.sim.cracks().size() == 1);
+  CHECK(p.sim.cracks()[0].type == 0);
+  const double critical = sigma_c * p.g.inertia / p.g.rbar;
+  CHECK(std::abs(moment - critical) / critical < 5e-3);
+}
+
+TEST_CASE("a bond sheared breaks in shear at |Fbar_s|/A = tau_c", "[bond]") {
+  const Real tau_c = 10e6;
+  BondPair p(1e12, tau_c);
+  p.sim.world().particles.vy_[p.b()] = 1e-2;
+  const Index k = p.bond();
+  double shear = 0;
+  while (p.sim.cracks().empty() && p.sim.step_count() < 1000000) {
+    shear = std::abs(p.c().bfs_[k]) / p.g.area;
+    p.sim.step(1);
+  }
+  REQUIRE(p.sim.cracks().size() == 1);
+  CHECK(p.sim.cracks()[0].type == 1);
+  CHECK(std::abs(shear - tau_c) / tau_c < 5e-3);
+}
