@@ -17,6 +17,7 @@ option(BPM_CUDA_CHECK "Compile every kernel as CUDA device code when nvcc is fou
 option(BPM_BUILD_TESTS "Build the Catch2 tests" ON)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Python3 COMPONENTS Interpreter)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(tomlplusplus REQUIRED)
@@ -40,6 +41,7 @@ add_library(bpm::kernels ALIAS bpm_kernels)
 target_include_directories(bpm_kernels INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(engine)
+add_subdirectory(engine/io)
 add_subdirectory(specimens)
 add_subdirectory(tools)
 add_subdirectory(bench)

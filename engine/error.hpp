@@ -12,6 +12,13 @@ class Error : public std::runtime_error {
   explicit Error(const std::string& what) : std::runtime_error(what) {}
 };
 
+// A run that went unstable or otherwise failed while stepping (exit code 1, where
+// bad input is exit code 2).
+class RunFailure : public Error {
+ public:
+  explicit RunFailure(const std::string& what) : Error(what) {}
+};
+
 // Builds "FIELD = VALUE: PROBLEM; FIX" messages.
 template <class V>
 [[noreturn]] void fail_value(const std::string& field, const V& value, const std::string& problem,

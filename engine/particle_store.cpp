@@ -62,6 +62,11 @@ Index ParticleStore::index_of(std::int64_t id) const {
   return index_of_id_[id];
 }
 
+void ParticleStore::restore_ids(std::int64_t next_id) {
+  next_id_ = next_id;
+  rebuild_id_index();
+}
+
 void ParticleStore::rebuild_id_index() {
   index_of_id_.assign(next_id_, -1);
   for (Index k = 0; k < size(); ++k) index_of_id_[id_[k]] = k;

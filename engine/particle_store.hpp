@@ -33,6 +33,9 @@ class ParticleStore {
   std::vector<Index> compact(const std::vector<std::uint8_t>& keep);
   // Gathers every column by perm (new k takes old perm[k]).
   void permute(const std::vector<Index>& perm);
+  // After the columns were loaded from a checkpoint: ids up to next_id exist.
+  void restore_ids(std::int64_t next_id);
+  std::int64_t next_id() const { return next_id_; }
 
   // Columns, public for the stepper and builders (read through view() in kernels).
   Column<std::int64_t> id_;

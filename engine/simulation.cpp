@@ -237,6 +237,12 @@ void Simulation::set_damping(Real alpha) {
   invalidate();
 }
 
+void Simulation::set_gravity(Real gx, Real gy) {
+  if (!finite(gx) || !finite(gy)) fail_value("gravity", gx, "must be finite", "give m/s2, e.g. 0 -9.81");
+  world_.settings.gravity_x = gx;
+  world_.settings.gravity_y = gy;
+}
+
 Index Simulation::install_bonds(const BondInstallOptions& opt) {
   require_non_negative("bond max_gap", opt.max_gap, "give metres, or 0 for touching pairs");
   World& w = world_;

@@ -39,6 +39,7 @@ class Simulation {
   void set_friction(Index material, Real mu);
   void set_track_energy(bool on);
   void set_damping(Real alpha);
+  void set_gravity(Real gx, Real gy);
   // Parallel bonds at every disc-disc pair within max_gap, strengths drawn per
   // physics.md; returns the number of bonds made.
   Index install_bonds(const BondInstallOptions& opt = {});

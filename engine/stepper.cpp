@@ -193,7 +193,7 @@ void record_cracks(World& w) {
      << "lower the time-step safety factor (now " << w.settings.timestep_factor
      << ") or the fixed time step (now " << w.settings.fixed_timestep
      << " s), and check the input for large initial overlaps";
-  throw Error(os.str());
+  throw RunFailure(os.str());
 }
 
 template <bool kShear, bool kBonds, bool kDamping, bool kEnergy>
@@ -366,6 +366,15 @@ void Stepper::prepare(World& w) {
     }
     w.dt = w.settings.fixed_timestep;
   }
+  w.prepared = true;
+}
+
+void Stepper::restore(World& w) {
+  build_tables(w);
+  w.intact_bonds = w.contacts.count_intact_bonds();
+  derive_features(w);
+  w.contacts.build_index(w.particles.size());
+  w.wall_contacts.build_index(w.particles.size());
   w.prepared = true;
 }
 

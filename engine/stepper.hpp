@@ -19,6 +19,9 @@ class Stepper {
   // count_candidates, contacts within the skin count as if touching.
   static Real estimate_timestep(World& w, bool count_candidates);
   static void rebuild(World& w);
+  // After a checkpoint load: derive tables, features and indices without a rebuild,
+  // so the restarted run continues exactly where the saved one stood.
+  static void restore(World& w);
 };
 
 }  // namespace bpm

@@ -7,10 +7,26 @@ add_executable(bpm_tests
   energy_test.cpp
   errors_test.cpp
   genesis_test.cpp
+  io_test.cpp
   lab_tests_test.cpp
   parallel_bond_test.cpp
   strength_draw_test.cpp
   timestep_test.cpp)
-target_link_libraries(bpm_tests PRIVATE bpm::specimens Catch2::Catch2 bpm_options)
+target_link_libraries(bpm_tests PRIVATE bpm::specimens bpm::io hdf5::hdf5_cpp hdf5::hdf5 Catch2::Catch2 bpm_options)
 target_include_directories(bpm_tests PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 catch_discover_tests(bpm_tests)
+
+# The command line end to end: outputs readable by h5py, bad scenes exit 2 naming
+# key and line, Ctrl-C leaves a readable run.h5.
+foreach(script check_outputs bad_scenes interrupt)
+  add_test(NAME cli_${script}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.sh $<TARGET_FILE:bpm2d>
+                   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR})
+endforeach()
+
+# Every example scene validates.
+file(GLOB example_scenes ${PROJECT_SOURCE_DIR}/specimens/scenes/*.toml)
+foreach(scene ${example_scenes})
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME scene_check_${name} COMMAND bpm2d check ${scene})
+endforeach()

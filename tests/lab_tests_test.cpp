@@ -10,7 +10,7 @@ using namespace bpm;
 
 namespace {
 
-Simulation specimen(const Shape& shape, std::uint64_t seed = 3) {
+Simulation specimen(const Shape& shape, std::uint64_t seed = 3, Real rmin = 0.27e-3) {
   Settings s;
   s.threads = 2;
   s.seed = seed;
@@ -19,6 +19,7 @@ Simulation specimen(const Shape& shape, std::uint64_t seed = 3) {
   GenesisSpec g;
   g.shape = shape;
   g.seed = seed;
+  g.rmin = rmin;
   build_specimen(sim, g, mat);
   return sim;
 }
@@ -58,10 +59,12 @@ TEST_CASE("Brazilian test on a 10 mm disc: sigma_t = 2F/(pi D t)", "[lab]") {
 }
 
 TEST_CASE("direct shear on a small notched box holds the normal stress", "[lab]") {
-  Simulation sim = specimen(Shape::notched_shear_box(0.015, 0.02, 0.0075, 0.004));
+  // Coarse discs and a faster platen keep this under a few seconds.
+  Simulation sim = specimen(Shape::notched_shear_box(0.015, 0.02, 0.0075, 0.004), 3, 0.4e-3);
   ShearTestSpec s;
   s.ligament_length = 0.02 - 2 * 0.004;
-  s.displacement_limit = 0.001;
+  s.platen_velocity = 0.05;
+  s.displacement_limit = 0.0005;
   const LabResult r = run_direct_shear(sim, s);
   check_common(r, sim);
   CHECK(r.value("normal_stress_pa") == Approx(8e6).epsilon(0.02));

@@ -2,97 +2,107 @@
 
 #include <cstdio>
 #include <memory>
+#include <sstream>
 #include <string>
 
-#include "../../specimens/genesis.hpp"
-#include "../../specimens/lab_tests.hpp"
+#include "../scene/scene.hpp"
+#include "run_scene.hpp"
 
 namespace bpm::cli {
 namespace {
 
-struct LabOptions {
+struct ShortcutOptions {
   double width_mm = 25, height_mm = 50, diameter_mm = 54;
   double particle_size_mm = 0.27;
   std::string size_meaning = "rmin";
   double velocity = 0.016;
   double normal_stress_mpa = 8;
   int threads = 0;
-  unsigned long seed = 1;
-  bool quiet = false;
+  long seed = 1;
 };
 
-void print_genesis(const GenesisReport& g) {
-  std::printf("genesis: %d discs (expected %d in the vessel, packed %d), porosity %.3f, "
-              "coordination %.2f, floaters left %d, bonds %d, isotropic %.3f MPa, "
-              "locked-in %.3f MPa, %lld steps, %.1f s\n",
-              g.particles, g.expected_count, g.packed_count, g.porosity, g.coordination,
-              g.floaters_left, g.bonds, g.isotropic_stress / 1e6, g.locked_in_stress / 1e6,
-              static_cast<long long>(g.steps), g.seconds);
+void add_output_flags(CLI::App* cmd, RunOptions& o) {
+  cmd->add_option("--out", o.out_dir, "output folder (default out/<test>)");
+  cmd->add_flag("--quiet", o.quiet, "no progress display or summary line");
+  cmd->add_option("--threads", o.threads, "threads (0: all cores; default: the scene's)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--vtp", o.vtp, "also write a VTP/PVD series for ParaView");
+  cmd->add_flag("--vdb", o.vdb, "also write run.vdb (OpenVDB points and crack density)");
+  cmd->add_flag("--no-pictures", o.no_pictures, "skip the PNG pictures");
+  cmd->add_option("--checkpoint", o.checkpoint, "write a checkpoint of the final state to this file");
 }
 
-void print_result(const LabResult& r) {
-  std::printf("%s: %s\n", r.test.c_str(), r.stop_reason.c_str());
-  for (const auto& [k, v] : r.summary) std::printf("  %-28s %.6g\n", k.c_str(), v);
+// The shortcut's scene as TOML text, so it is stored in run.h5 like any scene file.
+std::string shortcut_scene(const ShortcutOptions& o, const std::string& test) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "# made by `bpm2d " << test << "` from its flags\n[specimen]\n";
+  if (test == "ucs") s << "shape = \"rectangle\"\nwidth = \"" << o.width_mm << " mm\"\nheight = \"" << o.height_mm << " mm\"\n";
+  if (test == "brazilian") s << "shape = \"disc\"\ndiameter = \"" << o.diameter_mm << " mm\"\n";
+  if (test == "direct_shear") s << "shape = \"notched_shear_box\"\n";
+  s << "particle_size = \"" << o.particle_size_mm << " mm\"\nsize_meaning = \""
+    << (o.size_meaning == "mean-diameter" ? "mean_diameter" : "rmin") << "\"\n";
+  s << "\n[test]\nkind = \"" << test << "\"\nplaten_velocity = \"" << o.velocity << " m/s\"\n";
+  if (test == "direct_shear") s << "normal_stress = \"" << o.normal_stress_mpa << " MPa\"\n";
+  s << "\n[run]\nthreads = " << o.threads << "\nseed = " << o.seed << "\n";
+  return s.str();
 }
 
-void run_lab(const LabOptions& o, const std::string& test) {
-  Settings settings;
-  settings.threads = o.threads;
-  settings.seed = o.seed;
-  Simulation sim(settings);
-  const Index mat = sim.add_material(table1_concrete());
-  GenesisSpec g;
-  g.seed = o.seed;
-  g.rmin = rmin_for_particle_size(o.particle_size_mm * 1e-3,
-                                  o.size_meaning == "mean-diameter" ? ParticleSizeMeaning::kMeanDiameter
-                                                                    : ParticleSizeMeaning::kMinimumRadius,
-                                  g.size_ratio);
-  if (test == "ucs") g.shape = Shape::rectangle(o.width_mm * 1e-3, o.height_mm * 1e-3);
-  if (test == "brazilian") {
-    const double d = o.diameter_mm * 1e-3;
-    g.shape = Shape::disc(d, d / 2, d / 2);
-  }
-  if (test == "shear") g.shape = Shape::notched_shear_box();
-  print_genesis(build_specimen(sim, g, mat));
-  if (test == "shear") {
-    ShearTestSpec s;
-    s.platen_velocity = o.velocity;
-    s.normal_stress = o.normal_stress_mpa * 1e6;
-    print_result(run_direct_shear(sim, s));
-  } else {
-    PlatenTestSpec s;
-    s.platen_velocity = o.velocity;
-    print_result(test == "ucs" ? run_ucs(sim, s) : run_brazilian(sim, s));
-  }
-}
-
-CLI::App* add_lab(CLI::App& app, const std::string& name, const std::string& help,
-                  std::shared_ptr<LabOptions> o) {
+CLI::App* add_shortcut(CLI::App& app, const std::string& name, const std::string& test,
+                       const std::string& help, std::shared_ptr<ShortcutOptions> o,
+                       std::shared_ptr<RunOptions> r, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(name, help);
   cmd->add_option("--particle-size", o->particle_size_mm, "particle size, mm (Rmin unless --size-meaning)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--size-meaning", o->size_meaning, "rmin or mean-diameter")
       ->check(CLI::IsMember({"rmin", "mean-diameter"}));
   cmd->add_option("--velocity", o->velocity, "platen speed, m/s")->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", o->threads, "threads (0: all cores)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", o->seed, "random seed");
-  cmd->callback([o, name] { run_lab(*o, name); });
+  cmd->add_option("--seed", o->seed, "random seed")->check(CLI::NonNegativeNumber);
+  add_output_flags(cmd, *r);
+  cmd->callback([o, r, test, &exit_code] {
+    if (r->threads >= 0) o->threads = r->threads;
+    const scene::Scene s = scene::parse_scene(shortcut_scene(*o, test), "<" + test + " flags>");
+    exit_code = run_scene(s, *r);
+  });
   return cmd;
 }
 
 }  // namespace
 
-void add_lab_commands(CLI::App& app) {
-  auto ucs = std::make_shared<LabOptions>();
-  CLI::App* u = add_lab(app, "ucs", "Uniaxial compression of a Table-1 rectangle", ucs);
+void add_scene_commands(CLI::App& app, int& exit_code) {
+  auto run_opt = std::make_shared<RunOptions>();
+  auto scene_path = std::make_shared<std::string>();
+  CLI::App* run = app.add_subcommand("run", "Run a scene file into an output folder");
+  run->add_option("scene", *scene_path, "scene file (TOML)")->required();
+  add_output_flags(run, *run_opt);
+  run->callback([run_opt, scene_path, &exit_code] {
+    exit_code = run_scene(scene::load_scene(*scene_path), *run_opt);
+  });
+
+  auto check_path = std::make_shared<std::string>();
+  CLI::App* check = app.add_subcommand("check", "Validate a scene file without running it");
+  check->add_option("scene", *check_path, "scene file (TOML)")->required();
+  check->callback([check_path, &exit_code] {
+    const scene::Scene s = scene::load_scene(*check_path);
+    std::printf("%s: valid: test %s, shape %s, particle size %.4g mm (rmin %.4g mm), bonds %s, seed %llu\n",
+                check_path->c_str(), s.test.c_str(), s.shape.c_str(), s.particle_size * 1e3,
+                s.genesis.rmin * 1e3, s.bonds.c_str(), static_cast<unsigned long long>(s.settings.seed));
+    exit_code = 0;
+  });
+
+  auto ucs = std::make_shared<ShortcutOptions>();
+  CLI::App* u = add_shortcut(app, "ucs", "ucs", "UCS test of a Table-1 rectangle", ucs,
+                             std::make_shared<RunOptions>(), exit_code);
   u->add_option("--width", ucs->width_mm, "specimen width, mm")->check(CLI::PositiveNumber);
   u->add_option("--height", ucs->height_mm, "specimen height, mm")->check(CLI::PositiveNumber);
-  auto bz = std::make_shared<LabOptions>();
-  CLI::App* b = add_lab(app, "brazilian", "Brazilian test of a Table-1 disc", bz);
+  auto bz = std::make_shared<ShortcutOptions>();
+  CLI::App* b = add_shortcut(app, "brazilian", "brazilian", "Brazilian test of a Table-1 disc", bz,
+                             std::make_shared<RunOptions>(), exit_code);
   b->add_option("--diameter", bz->diameter_mm, "disc diameter, mm")->check(CLI::PositiveNumber);
-  auto sh = std::make_shared<LabOptions>();
+  auto sh = std::make_shared<ShortcutOptions>();
   sh->particle_size_mm = 0.47;
-  CLI::App* s = add_lab(app, "shear", "Direct shear of the notched 75 x 100 mm box", sh);
+  CLI::App* s = add_shortcut(app, "shear", "direct_shear", "Direct shear of the notched 75 x 100 mm box",
+                             sh, std::make_shared<RunOptions>(), exit_code);
   s->add_option("--normal-stress", sh->normal_stress_mpa, "normal stress, MPa")->check(CLI::PositiveNumber);
 }
 

@@ -1,4 +1,5 @@
-// The bpm2d command. Exit codes: 0 success, 1 a run that failed, 2 bad input.
+// The bpm2d command. Exit codes: 0 success, 1 a run that failed (or was
+// interrupted), 2 bad input.
 #include <omp.h>
 
 #include <CLI/CLI.hpp>
@@ -9,24 +10,30 @@
 #include "../../kernels/config.hpp"
 #include "demo_command.hpp"
 #include "lab_commands.hpp"
+#include "run_scene.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"bpm2d: 2D bonded-particle simulation of rock and concrete lab tests"};
   app.require_subcommand(1);
+  int exit_code = 0;
   bpm::cli::add_demo_command(app);
-  bpm::cli::add_lab_commands(app);
+  bpm::cli::add_scene_commands(app, exit_code);
   app.add_subcommand("info", "Version, build options and threads")->callback([] {
     std::printf("bpm2d %s\nreal type: %s\nthreads available: %d\n", bpm::kVersion,
                 sizeof(bpm::Real) == 8 ? "double" : "float", omp_get_num_procs());
   });
+  bpm::cli::install_interrupt_handler();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
+  } catch (const bpm::RunFailure& e) {
+    std::fprintf(stderr, "bpm2d: run failed: %s\n", e.what());
+    return 1;
   } catch (const bpm::Error& e) {
     std::fprintf(stderr, "bpm2d: error: %s\n", e.what());
     return 2;
   }
-  return 0;
+  return exit_code;
 }

@@ -1,0 +1,16 @@
+// Checkpoint and restart: the full state of a simulation (positions, half-step
+// velocities, contact shear history, bonds with forces and strengths, walls and
+// servo state, step, time, time step, rebuild state, cracks, energy tally), so that
+// running 2N steps equals running N, restarting, and running N more, bit for bit.
+#pragma once
+#include <string>
+
+#include "../simulation.hpp"
+
+namespace bpm {
+
+void save_checkpoint(const Simulation& sim, const std::string& path);
+// threads: 0 keeps the thread count stored in the checkpoint.
+Simulation load_checkpoint(const std::string& path, int threads = 0);
+
+}  // namespace bpm

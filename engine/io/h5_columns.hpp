@@ -1,0 +1,99 @@
+// Small helpers over the HDF5 C++ API: whole columns as 1-D datasets, extendible
+// series, and UTF-8 string attributes. The rest of bpm2d never includes H5Cpp.h.
+#pragma once
+#include <H5Cpp.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace bpm::h5 {
+
+template <class T>
+H5::PredType type_of();
+template <> inline H5::PredType type_of<double>() { return H5::PredType::NATIVE_DOUBLE; }
+template <> inline H5::PredType type_of<float>() { return H5::PredType::NATIVE_FLOAT; }
+template <> inline H5::PredType type_of<std::int64_t>() { return H5::PredType::NATIVE_INT64; }
+template <> inline H5::PredType type_of<std::int32_t>() { return H5::PredType::NATIVE_INT32; }
+template <> inline H5::PredType type_of<std::uint8_t>() { return H5::PredType::NATIVE_UINT8; }
+template <> inline H5::PredType type_of<std::uint64_t>() { return H5::PredType::NATIVE_UINT64; }
+
+template <class T>
+void write_column(H5::Group& g, const std::string& name, const T* data, std::size_t n) {
+  const hsize_t dims[1] = {n};
+  H5::DataSpace space(1, dims);
+  H5::DataSet ds = g.createDataSet(name, type_of<T>(), space);
+  if (n > 0) ds.write(data, type_of<T>());
+}
+
+template <class Vec>
+void write_vector(H5::Group& g, const std::string& name, const Vec& v) {
+  write_column(g, name, v.data(), v.size());
+}
+
+template <class T>
+std::vector<T> read_vector(const H5::Group& g, const std::string& name) {
+  H5::DataSet ds = g.openDataSet(name);
+  hsize_t n = 0;
+  ds.getSpace().getSimpleExtentDims(&n);
+  std::vector<T> out(n);
+  if (n > 0) ds.read(out.data(), type_of<T>());
+  return out;
+}
+
+inline H5::StrType utf8_string() {
+  H5::StrType t(H5::PredType::C_S1, H5T_VARIABLE);
+  t.setCset(H5T_CSET_UTF8);
+  return t;
+}
+
+inline void write_string_attribute(H5::H5Object& obj, const std::string& name, const std::string& value) {
+  const H5::StrType t = utf8_string();
+  H5::Attribute a = obj.createAttribute(name, t, H5::DataSpace(H5S_SCALAR));
+  a.write(t, value);
+}
+
+template <class T>
+void write_attribute(H5::H5Object& obj, const std::string& name, T value) {
+  H5::Attribute a = obj.createAttribute(name, type_of<T>(), H5::DataSpace(H5S_SCALAR));
+  a.write(type_of<T>(), &value);
+}
+
+template <class T>
+T read_attribute(const H5::H5Object& obj, const std::string& name) {
+  T v{};
+  obj.openAttribute(name).read(type_of<T>(), &v);
+  return v;
+}
+
+inline std::string read_string_attribute(const H5::H5Object& obj, const std::string& name) {
+  std::string v;
+  H5::Attribute a = obj.openAttribute(name);
+  a.read(a.getStrType(), v);
+  return v;
+}
+
+// Appends values to an extendible 1-D dataset, creating it on first use.
+inline void append_series(H5::Group& g, const std::string& name, const double* data, std::size_t n) {
+  if (n == 0) return;
+  H5::DataSet ds;
+  hsize_t old = 0;
+  if (!g.nameExists(name)) {
+    const hsize_t dims[1] = {0}, maxdims[1] = {H5S_UNLIMITED}, chunk[1] = {1024};
+    H5::DSetCreatPropList prop;
+    prop.setChunk(1, chunk);
+    ds = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, dims, maxdims), prop);
+  } else {
+    ds = g.openDataSet(name);
+    ds.getSpace().getSimpleExtentDims(&old);
+  }
+  const hsize_t size[1] = {old + n};
+  ds.extend(size);
+  H5::DataSpace file = ds.getSpace();
+  const hsize_t start[1] = {old}, count[1] = {n};
+  file.selectHyperslab(H5S_SELECT_SET, count, start);
+  H5::DataSpace mem(1, count);
+  ds.write(data, H5::PredType::NATIVE_DOUBLE, mem, file);
+}
+
+}  // namespace bpm::h5

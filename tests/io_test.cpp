@@ -1,0 +1,144 @@
+// Output files read back: HDF5 run file, XDMF names, checkpoint restart, OpenVDB.
+#include <H5Cpp.h>
+
+#include <catch2/catch.hpp>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "engine/io/checkpoint.hpp"
+#include "engine/io/run_file.hpp"
+#include "engine/io/vdb_export.hpp"
+#include "specimens/genesis.hpp"
+#include "specimens/measure.hpp"
+
+using namespace bpm;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("bpm2d_test_" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+// A small bonded specimen squeezed fast between platens, so bonds break soon.
+Simulation loaded_specimen(int threads = 2) {
+  Settings s;
+  s.threads = threads;
+  s.seed = 5;
+  Simulation sim(s);
+  const Index mat = sim.add_material(table1_concrete());
+  GenesisSpec g;
+  g.shape = Shape::rectangle(0.004, 0.008);
+  build_specimen(sim, g, mat);
+  const Extent e = disc_extent(sim);
+  sim.add_wall({.name = "b", .x0 = e.xmin - 0.004, .y0 = e.ymin, .x1 = e.xmax + 0.004, .y1 = e.ymin, .vy = 0.5});
+  sim.add_wall({.name = "t", .x0 = e.xmax + 0.004, .y0 = e.ymax, .x1 = e.xmin - 0.004, .y1 = e.ymax, .vy = -0.5});
+  return sim;
+}
+
+template <class T>
+std::vector<T> read(H5::H5File& f, const std::string& name) {
+  H5::DataSet ds = f.openDataSet(name);
+  hsize_t n = 0;
+  ds.getSpace().getSimpleExtentDims(&n);
+  std::vector<T> v(n);
+  ds.read(v.data(), std::is_same_v<T, double> ? H5::PredType::NATIVE_DOUBLE : H5::PredType::NATIVE_INT64);
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("run.h5 written then read back equal; the XDMF names only existing datasets", "[io]") {
+  const fs::path dir = temp_dir("runfile");
+  Simulation sim = loaded_specimen();
+  sim.step(200);
+  std::vector<std::string> names{"step", "value"};
+  std::vector<std::vector<double>> cols{{1, 2, 3}, {0.5, 0.25, 0.125}};
+  {
+    RunFile f((dir / "run.h5").string(), {"0.1.0", "abc", 5, "ucs", "[specimen]\nshape = \"x\""});
+    f.append_history(names, cols);
+    cols[0].push_back(4);
+    cols[1].push_back(0.0625);
+    f.append_history(names, cols);  // appends only the new row
+    f.write_frame(sim);
+    f.write_bonds_and_cracks(sim);
+    CHECK(!fs::exists(dir / "run.h5"));  // only the temporary exists until close
+    f.close();
+    write_xdmf((dir / "run.xmf").string(), "run.h5", f.frames());
+  }
+  REQUIRE(fs::exists(dir / "run.h5"));
+  H5::H5File f((dir / "run.h5").string(), H5F_ACC_RDONLY);
+  CHECK(read<double>(f, "/history/step") == std::vector<double>{1, 2, 3, 4});
+  CHECK(read<double>(f, "/history/value") == std::vector<double>{0.5, 0.25, 0.125, 0.0625});
+  const Snapshot s = sim.snapshot();
+  CHECK(read<double>(f, "/frames/000000/x") == std::vector<double>(s.x.begin(), s.x.end()));
+  CHECK(read<double>(f, "/frames/000000/radius") == std::vector<double>(s.radius.begin(), s.radius.end()));
+  CHECK(read<std::int64_t>(f, "/frames/000000/id") == s.id);
+  H5::Attribute units = f.openGroup("/").openAttribute("units");
+  std::string u;
+  units.read(units.getStrType(), u);
+  CHECK(u == "SI");
+  CHECK(read<std::int64_t>(f, "/bonds/id_a").size() == static_cast<std::size_t>(sim.world().contacts.count_intact_bonds() + sim.cracks().size()) );
+  // Every dataset the XDMF names exists in run.h5.
+  std::ifstream x((dir / "run.xmf").string());
+  std::stringstream ss;
+  ss << x.rdbuf();
+  const std::string xmf = ss.str();
+  const std::regex ref("run\\.h5:([^<]+)<");
+  int refs = 0;
+  for (auto it = std::sregex_iterator(xmf.begin(), xmf.end(), ref); it != std::sregex_iterator(); ++it) {
+    INFO((*it)[1].str());
+    CHECK(f.nameExists((*it)[1].str()));
+    ++refs;
+  }
+  CHECK(refs == 9);
+}
+
+TEST_CASE("2N steps equal N steps, a checkpoint restart, and N more, bit for bit", "[io][restart]") {
+  const fs::path dir = temp_dir("restart");
+  Simulation straight = loaded_specimen();
+  Simulation first = straight;
+  const std::int64_t n = 1500;
+  first.step(n);
+  const std::size_t cracks_at_n = first.cracks().size();
+  save_checkpoint(first, (dir / "state.h5").string());
+  Simulation resumed = load_checkpoint((dir / "state.h5").string());
+  straight.step(2 * n);
+  resumed.step(n);
+  INFO("cracks at N " << cracks_at_n << ", at 2N " << straight.cracks().size());
+  CHECK(straight.cracks().size() > cracks_at_n);  // bonds broke between the two halves
+  const Snapshot a = straight.snapshot(), b = resumed.snapshot();
+  REQUIRE(a.x.size() == b.x.size());
+  CHECK(a.id == b.id);
+  CHECK(std::memcmp(a.x.data(), b.x.data(), a.x.size() * sizeof(Real)) == 0);
+  CHECK(std::memcmp(a.y.data(), b.y.data(), a.y.size() * sizeof(Real)) == 0);
+  CHECK(std::memcmp(a.vx.data(), b.vx.data(), a.vx.size() * sizeof(Real)) == 0);
+  CHECK(std::memcmp(a.omega.data(), b.omega.data(), a.omega.size() * sizeof(Real)) == 0);
+  CHECK(straight.cracks().size() == resumed.cracks().size());
+  CHECK(straight.step_count() == resumed.step_count());
+  CHECK(straight.time() == resumed.time());
+  Real fa, fb, ga, gb;
+  straight.wall_force(1, fa, ga);
+  resumed.wall_force(1, fb, gb);
+  CHECK(ga == gb);
+}
+
+TEST_CASE("the .vdb export reads back with OpenVDB: point count and crack grid", "[io][vdb]") {
+  const fs::path dir = temp_dir("vdb");
+  Simulation sim = loaded_specimen();
+  sim.step(3000);
+  REQUIRE(!sim.cracks().empty());
+  write_vdb(sim, (dir / "run.vdb").string(), 1e-3);
+  const VdbContents c = read_vdb((dir / "run.vdb").string());
+  CHECK(c.points == static_cast<std::size_t>(sim.n_particles()));
+  CHECK(c.crack_total == Approx(static_cast<double>(sim.cracks().size())));
+  CHECK(c.crack_voxels > 0);
+  CHECK(c.has_radius);
+  CHECK(c.has_velocity);
+}

@@ -1,0 +1,232 @@
+#include "scene.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "../../engine/error.hpp"
+#include "table_reader.hpp"
+
+namespace bpm::scene {
+namespace {
+
+void read_material(TableReader t, Material& m) {
+  m.name = t.text("name", m.name);
+  m.density = t.quantity("density", Kind::kDensity, m.density, 0, 1e6, true);
+  m.contact_modulus = t.quantity("contact_modulus", Kind::kStress, m.contact_modulus, 0, 1e15, true);
+  m.kn_over_ks = t.quantity("kn_over_ks", Kind::kNone, m.kn_over_ks, 0, 1e6, true);
+  m.friction = t.quantity("friction", Kind::kNone, m.friction, 0, 1e6);
+  m.pb_radius_multiplier = t.quantity("pb_radius_multiplier", Kind::kNone, m.pb_radius_multiplier, 0, 100, true);
+  m.pb_modulus = t.quantity("pb_modulus", Kind::kStress, m.pb_modulus, 0, 1e15, true);
+  m.pb_kn_over_ks = t.quantity("pb_kn_over_ks", Kind::kNone, m.pb_kn_over_ks, 0, 1e6, true);
+  m.pb_tensile_mean = t.quantity("pb_tensile_mean", Kind::kStress, m.pb_tensile_mean, 0, 1e15, true);
+  m.pb_tensile_std = t.quantity("pb_tensile_std", Kind::kStress, m.pb_tensile_std, 0, 1e15);
+  m.pb_shear_mean = t.quantity("pb_shear_mean", Kind::kStress, m.pb_shear_mean, 0, 1e15, true);
+  m.pb_shear_std = t.quantity("pb_shear_std", Kind::kStress, m.pb_shear_std, 0, 1e15);
+  t.finish();
+}
+
+void read_specimen(TableReader t, Scene& s) {
+  if (!t.present())
+    throw Error(s.file + ": [specimen] is missing; add a [specimen] table (shape = \"rectangle\", ...)");
+  s.shape = t.required_text("shape", {"rectangle", "disc", "notched_shear_box", "polygon", "file"});
+  GenesisSpec& g = s.genesis;
+  if (s.shape == "rectangle") {
+    s.width = t.required_quantity("width", Kind::kLength, 0, 100, true);
+    s.height = t.required_quantity("height", Kind::kLength, 0, 100, true);
+  } else if (s.shape == "disc") {
+    s.diameter = t.required_quantity("diameter", Kind::kLength, 0, 100, true);
+  } else if (s.shape == "notched_shear_box") {
+    s.width = t.quantity("width", Kind::kLength, 0.075, 0, 100, true);
+    s.height = t.quantity("height", Kind::kLength, 0.1, 0, 100, true);
+    s.notch_width = t.quantity("notch_width", Kind::kLength, s.width / 2, 0, s.width, true);
+    s.notch_depth = t.quantity("notch_depth", Kind::kLength, 0.2 * s.height, 0, s.height / 2, true);
+  } else if (s.shape == "polygon") {
+    const toml::array* a = t.array("outline");
+    if (!a) t.fail_missing("outline", "[[x0, y0], [x1, y1], [x2, y2], ...] (m, counter-clockwise)");
+    for (const auto& v : *a) {
+      const toml::array* p = v.as_array();
+      if (!p || p->size() != 2 || !(*p)[0].is_number() || !(*p)[1].is_number())
+        t.fail("outline", "[...]", "has an entry that is not [x, y]", "give pairs of numbers in m");
+      s.outline.emplace_back((*p)[0].value<double>().value(), (*p)[1].value<double>().value());
+    }
+  } else {
+    s.packing_file = t.required_text("packing_file");
+  }
+  if (s.shape != "file") {
+    s.particle_size = t.quantity("particle_size", Kind::kLength, s.particle_size, 0, 1, true);
+    const std::string meaning = t.text("size_meaning", "rmin", {"rmin", "mean_diameter"});
+    s.size_meaning = meaning == "rmin" ? ParticleSizeMeaning::kMinimumRadius : ParticleSizeMeaning::kMeanDiameter;
+    g.size_ratio = t.quantity("size_ratio", Kind::kNone, g.size_ratio, 1, 100);
+    g.porosity = t.quantity("porosity", Kind::kNone, g.porosity, 0, 1, true);
+    g.isotropic_stress = t.quantity("isotropic_stress", Kind::kStress, g.isotropic_stress, 0, 1e12, true);
+    g.stress_tolerance = t.quantity("stress_tolerance", Kind::kNone, g.stress_tolerance, 0, 1, true);
+    g.min_contacts = static_cast<int>(t.integer("min_contacts", g.min_contacts, 0, 10));
+    g.ufr_tolerance = t.quantity("ufr_tolerance", Kind::kNone, g.ufr_tolerance, 0, 1, true);
+    g.rmin = rmin_for_particle_size(s.particle_size, s.size_meaning, g.size_ratio);
+  }
+  t.finish();
+}
+
+void read_bonds(TableReader t, Scene& s) {
+  s.bonds = t.text("mode", s.bonds, {"none", "all"});
+  s.genesis.bond_gap = t.quantity("gap", Kind::kLength, 0, 0, 1);
+  s.genesis.install_bonds = s.bonds == "all";
+  t.finish();
+}
+
+void read_test(TableReader t, Scene& s) {
+  s.test = t.text("kind", s.test, {"ucs", "brazilian", "direct_shear", "none"});
+  if (s.test == "ucs" || s.test == "brazilian") {
+    PlatenTestSpec& p = s.platen;
+    p.platen_velocity = t.quantity("platen_velocity", Kind::kVelocity, p.platen_velocity, 0, 100, true);
+    p.stop_fraction = t.quantity("stop_fraction", Kind::kNone, p.stop_fraction, 0, 1, true);
+    p.strain_limit = t.quantity("strain_limit", Kind::kNone, p.strain_limit, 0, 1, true);
+    p.modulus_from = t.quantity("modulus_from", Kind::kNone, p.modulus_from, 0, 1, true);
+    p.modulus_to = t.quantity("modulus_to", Kind::kNone, p.modulus_to, p.modulus_from, 1, true);
+    p.history_interval = t.integer("history_every", p.history_interval, 1, 1000000000);
+    p.max_steps = t.integer("max_steps", p.max_steps, 1, INT64_MAX);
+  } else if (s.test == "direct_shear") {
+    ShearTestSpec& h = s.shear;
+    h.platen_velocity = t.quantity("platen_velocity", Kind::kVelocity, h.platen_velocity, 0, 100, true);
+    h.normal_stress = t.quantity("normal_stress", Kind::kStress, h.normal_stress, 0, 1e12, true);
+    h.ligament_length = t.quantity("ligament_length", Kind::kLength, s.height - 2 * s.notch_depth, 0, 100, true);
+    h.servo_max_speed = t.quantity("servo_max_speed", Kind::kVelocity, h.servo_max_speed, 0, 100, true);
+    h.stop_fraction = t.quantity("stop_fraction", Kind::kNone, h.stop_fraction, 0, 1, true);
+    h.displacement_limit = t.quantity("displacement_limit", Kind::kLength, h.displacement_limit, 0, 100, true);
+    h.history_interval = t.integer("history_every", h.history_interval, 1, 1000000000);
+    h.max_steps = t.integer("max_steps", h.max_steps, 1, INT64_MAX);
+  }
+  t.finish();
+}
+
+void read_walls(const toml::array* walls, Scene& s) {
+  if (!walls) return;
+  int k = 0;
+  for (const auto& node : *walls) {
+    const std::string name = "walls." + std::to_string(k++);
+    if (!node.is_table()) throw Error(s.file + ": [[walls]] entries must be tables");
+    TableReader t(node.as_table(), name, s.file);
+    SceneWall w;
+    w.init.name = t.text("name", name);
+    w.init.x0 = t.required_quantity("x0", Kind::kLength);
+    w.init.y0 = t.required_quantity("y0", Kind::kLength);
+    w.init.x1 = t.required_quantity("x1", Kind::kLength);
+    w.init.y1 = t.required_quantity("y1", Kind::kLength);
+    w.init.vx = t.quantity("vx", Kind::kVelocity, 0);
+    w.init.vy = t.quantity("vy", Kind::kVelocity, 0);
+    w.init.friction = t.quantity("friction", Kind::kNone, 0, 0, 1e6);
+    if (t.has("servo_stress")) {
+      w.servo.enabled = true;
+      w.servo.target_stress = t.quantity("servo_stress", Kind::kStress, 0, 0, 1e12, true);
+      w.servo.max_speed = t.quantity("servo_max_speed", Kind::kVelocity, 1.0, 0, 100, true);
+      w.servo.length = t.quantity("servo_length", Kind::kLength, 0, 0, 100);
+    }
+    t.finish();
+    s.walls.push_back(w);
+  }
+}
+
+void read_run(TableReader t, Scene& s) {
+  Settings& st = s.settings;
+  st.threads = static_cast<int>(t.integer("threads", st.threads, 0, 1024));
+  st.seed = static_cast<std::uint64_t>(t.integer("seed", 1, 0, INT64_MAX));
+  st.timestep_factor = t.quantity("timestep_factor", Kind::kNone, st.timestep_factor, 0, 1, true);
+  st.fixed_timestep = t.quantity("fixed_timestep", Kind::kTime, 0, 0, 1);
+  st.damping = t.quantity("damping", Kind::kNone, st.damping, 0, 0.999);
+  st.thickness = t.quantity("thickness", Kind::kLength, st.thickness, 0, 1e3, true);
+  st.gravity_y = t.quantity("gravity_y", Kind::kNone, 0);
+  st.track_energy = t.boolean("track_energy", st.track_energy);
+  s.steps = t.integer("steps", s.test == "none" ? -1 : 0, 0, INT64_MAX);
+  if (s.test == "none" && s.steps < 0) t.fail_missing("steps", "<number of steps>");
+  s.genesis.seed = st.seed;
+  t.finish();
+}
+
+void read_output(TableReader t, Scene& s) {
+  OutputSpec& o = s.output;
+  o.frames = t.integer("frames", o.frames, 0, 100000);
+  o.frames_every = t.integer("frames_every", o.frames_every, 0, INT64_MAX);
+  o.vtp = t.boolean("vtp", o.vtp);
+  o.vdb = t.boolean("vdb", o.vdb);
+  o.pictures = t.boolean("pictures", o.pictures);
+  t.finish();
+}
+
+}  // namespace
+
+Shape Scene::target_shape() const {
+  if (shape == "rectangle") return Shape::rectangle(width, height);
+  if (shape == "disc") return Shape::disc(diameter, diameter / 2, diameter / 2);
+  if (shape == "notched_shear_box") return Shape::notched_shear_box(width, height, notch_width, notch_depth);
+  if (shape == "polygon") return Shape::polygon(outline);
+  throw Error("specimen shape = \"file\" has no target shape; the packing file is the specimen");
+}
+
+Scene parse_scene(const std::string& text, const std::string& name) {
+  Scene s;
+  s.file = name;
+  s.text = text;
+  toml::table root;
+  try {
+    root = toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << name << ":" << e.source().begin.line << ": " << e.description()
+       << "; fix the TOML syntax at that line";
+    throw Error(os.str());
+  }
+  TableReader top(&root, "scene", name);
+  read_material(TableReader(top.subtable("material"), "material", name), s.material);
+  read_specimen(TableReader(top.subtable("specimen"), "specimen", name), s);
+  read_bonds(TableReader(top.subtable("bonds"), "bonds", name), s);
+  read_test(TableReader(top.subtable("test"), "test", name), s);
+  read_walls(top.array("walls"), s);
+  read_run(TableReader(top.subtable("run"), "run", name), s);
+  read_output(TableReader(top.subtable("output"), "output", name), s);
+  top.finish();
+  if (s.test == "direct_shear" && s.shape != "notched_shear_box")
+    throw Error(name + ": [test] kind = \"direct_shear\" needs [specimen] shape = \"notched_shear_box\"");
+  if (s.shape != "file") s.target_shape();  // validates the geometry now
+  validate_material(s.material);
+  validate_settings(s.settings);
+  return s;
+}
+
+Scene load_scene(const std::string& path) {
+  std::ifstream in(path);
+  if (!in)
+    throw Error("scene file = " + path + ": cannot be opened; check the path (run from the folder it is relative to)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scene(ss.str(), path);
+}
+
+std::vector<PackedDisc> read_packing_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("packing_file = " + path + ": cannot be opened; check the path");
+  std::vector<PackedDisc> out;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    for (char& c : line)
+      if (c == ',') c = ' ';
+    std::istringstream ls(line);
+    PackedDisc d{0, 0, 0, false};
+    int fixed = 0;
+    if (!(ls >> d.x >> d.y >> d.radius)) {
+      if (number == 1) continue;  // a header
+      throw Error(path + ":" + std::to_string(number) + ": expected x, y, radius[, fixed]; fix that line");
+    }
+    if (ls >> fixed) d.fixed = fixed != 0;
+    if (!(d.radius > 0))
+      throw Error(path + ":" + std::to_string(number) + ": radius = " + std::to_string(d.radius) +
+                  ": must be positive; give metres");
+    out.push_back(d);
+  }
+  if (out.empty()) throw Error("packing_file = " + path + ": holds no disc; give lines of x, y, radius");
+  return out;
+}
+
+}  // namespace bpm::scene

@@ -1,0 +1,63 @@
+// A scene file (TOML): material, specimen, bonds, walls, test protocol, run
+// control, outputs. docs/scene-format.md lists every key. SI units, or strings
+// with a unit suffix ("25 mm", "8 MPa").
+#pragma once
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "../../engine/simulation.hpp"
+#include "../../specimens/genesis.hpp"
+#include "../../specimens/lab_tests.hpp"
+
+namespace bpm::scene {
+
+struct SceneWall {
+  WallInit init;
+  ServoSettings servo;
+};
+
+struct OutputSpec {
+  std::int64_t frames = 40;        // frames written over the test (approximately)
+  std::int64_t frames_every = 0;   // steps between frames; 0 = from `frames`
+  bool vtp = false;                // VTP/PVD series for ParaView
+  bool vdb = false;                // OpenVDB points + crack-density grid
+  bool pictures = true;            // PNGs by tools/plot_run.py
+};
+
+struct Scene {
+  std::string file;   // where it came from ("<flags>" for CLI shortcuts)
+  std::string text;   // the scene as text, stored in run.h5 /parameters
+  Material material = table1_concrete();
+  std::string shape = "rectangle";  // rectangle | disc | notched_shear_box | polygon | file
+  double width = 0.025, height = 0.05, diameter = 0.054;
+  double notch_width = 0.0375, notch_depth = 0.02;
+  std::vector<Eigen::Vector2d> outline;
+  std::string packing_file;         // CSV: x, y, radius[, fixed]
+  GenesisSpec genesis;
+  double particle_size = 0.27e-3;
+  ParticleSizeMeaning size_meaning = ParticleSizeMeaning::kMinimumRadius;
+  std::string bonds = "all";        // none | all
+  std::string test = "ucs";         // ucs | brazilian | direct_shear | none
+  PlatenTestSpec platen;
+  ShearTestSpec shear;
+  std::vector<SceneWall> walls;     // extra walls (test = "none")
+  Settings settings;
+  std::int64_t steps = 0;           // test = "none": steps to run
+  OutputSpec output;
+
+  Shape target_shape() const;
+};
+
+Scene load_scene(const std::string& path);  // throws bpm::Error naming file, line and key
+Scene parse_scene(const std::string& text, const std::string& name);
+
+// Reads a packing CSV (header optional): x, y, radius[, fixed], SI units.
+struct PackedDisc {
+  double x, y, radius;
+  bool fixed;
+};
+std::vector<PackedDisc> read_packing_csv(const std::string& path);
+
+}  // namespace bpm::scene

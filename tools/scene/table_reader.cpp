@@ -1,0 +1,152 @@
+#include "table_reader.hpp"
+
+#include <sstream>
+
+#include "../../engine/error.hpp"
+
+namespace bpm::scene {
+
+TableReader::TableReader(const toml::table* table, std::string name, std::string file)
+    : table_(table), name_(std::move(name)), file_(std::move(file)) {}
+
+bool TableReader::has(const std::string& key) const { return table_ && table_->contains(key); }
+
+const toml::node* TableReader::node(const std::string& key) {
+  used_.insert(key);
+  return table_ ? table_->get(key) : nullptr;
+}
+
+std::string TableReader::where(const toml::node* n) const {
+  std::ostringstream os;
+  os << file_;
+  const auto line = n ? n->source().begin.line : (table_ ? table_->source().begin.line : 0);
+  if (line > 0) os << ":" << line;
+  return os.str();
+}
+
+void TableReader::fail(const std::string& key, const std::string& value, const std::string& problem,
+                       const std::string& fix) const {
+  const toml::node* n = table_ ? table_->get(key) : nullptr;
+  throw Error(where(n) + ": [" + name_ + "] " + key + " = " + value + ": " + problem + "; " + fix);
+}
+
+void TableReader::fail_missing(const std::string& key, const std::string& expected) const {
+  throw Error(where(nullptr) + ": [" + name_ + "] " + key + " is missing; add " + key + " = " +
+              expected);
+}
+
+namespace {
+std::string show(const toml::node& n) {
+  std::ostringstream os;
+  if (n.is_string()) os << '"' << n.as_string()->get() << '"';
+  else if (n.is_table()) os << "{...}";
+  else if (n.is_array()) os << "[...]";
+  else if (n.is_integer()) os << n.as_integer()->get();
+  else if (n.is_floating_point()) os << n.as_floating_point()->get();
+  else if (n.is_boolean()) os << (n.as_boolean()->get() ? "true" : "false");
+  else os << "<value>";
+  return os.str();
+}
+}  // namespace
+
+double TableReader::quantity(const std::string& key, Kind kind, double fallback, double lo,
+                             double hi, bool lo_open) {
+  const toml::node* n = node(key);
+  if (!n) return fallback;
+  double v = 0;
+  if (n->is_integer() || n->is_floating_point()) {
+    v = n->value<double>().value();
+  } else if (n->is_string() && kind != Kind::kNone) {
+    std::string why;
+    const auto q = parse_quantity(n->as_string()->get(), kind, why);
+    if (!q) fail(key, show(*n), why, std::string("give ") + kind_name(kind) + " in SI or with " + kind_units(kind));
+    v = *q;
+  } else {
+    fail(key, show(*n), std::string("has the wrong type"),
+         std::string("give ") + kind_name(kind) +
+             (kind == Kind::kNone ? "" : std::string(", a number in SI or a string with ") + kind_units(kind)));
+  }
+  std::ostringstream range;
+  range << "give a value in " << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
+  if (!(lo_open ? v > lo : v >= lo) || !(v <= hi)) fail(key, show(*n), "is out of range", range.str());
+  return v;
+}
+
+double TableReader::required_quantity(const std::string& key, Kind kind, double lo, double hi,
+                                      bool lo_open) {
+  if (!has(key)) fail_missing(key, std::string("<") + kind_name(kind) + ">");
+  return quantity(key, kind, 0, lo, hi, lo_open);
+}
+
+std::int64_t TableReader::integer(const std::string& key, std::int64_t fallback, std::int64_t lo,
+                                  std::int64_t hi) {
+  const toml::node* n = node(key);
+  if (!n) return fallback;
+  if (!n->is_integer()) fail(key, show(*n), "has the wrong type", "give an integer");
+  const std::int64_t v = n->value<std::int64_t>().value();
+  if (v < lo || v > hi)
+    fail(key, show(*n), "is out of range",
+         "give an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return v;
+}
+
+bool TableReader::boolean(const std::string& key, bool fallback) {
+  const toml::node* n = node(key);
+  if (!n) return fallback;
+  if (!n->is_boolean()) fail(key, show(*n), "has the wrong type", "give true or false");
+  return n->value<bool>().value();
+}
+
+std::string TableReader::text(const std::string& key, const std::string& fallback,
+                              const std::vector<std::string>& allowed) {
+  const toml::node* n = node(key);
+  if (!n) return fallback;
+  if (!n->is_string()) fail(key, show(*n), "has the wrong type", "give a string in quotes");
+  const std::string v = n->as_string()->get();
+  if (!allowed.empty()) {
+    bool ok = false;
+    std::string list;
+    for (const auto& a : allowed) {
+      ok = ok || a == v;
+      list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
+    }
+    if (!ok) fail(key, show(*n), "is not a known choice", "use one of " + list);
+  }
+  return v;
+}
+
+std::string TableReader::required_text(const std::string& key, const std::vector<std::string>& allowed) {
+  if (!has(key)) {
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : " | ") + ("\"" + a + "\"");
+    fail_missing(key, list.empty() ? "\"...\"" : list);
+  }
+  return text(key, "", allowed);
+}
+
+const toml::table* TableReader::subtable(const std::string& key) {
+  const toml::node* n = node(key);
+  if (!n) return nullptr;
+  if (!n->is_table()) fail(key, show(*n), "has the wrong type", "give a table");
+  return n->as_table();
+}
+
+const toml::array* TableReader::array(const std::string& key) {
+  const toml::node* n = node(key);
+  if (!n) return nullptr;
+  if (!n->is_array()) fail(key, show(*n), "has the wrong type", "give an array");
+  return n->as_array();
+}
+
+void TableReader::finish() const {
+  if (!table_) return;
+  for (auto&& [k, v] : *table_) {
+    const std::string key(k.str());
+    if (!used_.count(key)) {
+      throw Error(where(&v) + ": [" + name_ + "] " + key + ": unknown key; check the spelling " +
+                  "against docs/scene-format.md");
+    }
+  }
+}
+
+}  // namespace bpm::scene

@@ -1,0 +1,18 @@
+// Quantities with optional unit suffixes ("25 mm", "8 MPa", "0.016 m/s"). SI numbers
+// pass through; a suffix must belong to the field's kind, so "8 MPa" for a length is
+// an error, not a silent conversion.
+#pragma once
+#include <optional>
+#include <string>
+
+namespace bpm::scene {
+
+enum class Kind { kNone, kLength, kStress, kVelocity, kTime, kDensity, kAngle };
+
+const char* kind_name(Kind k);
+const char* kind_units(Kind k);  // "m, mm, cm, um" ...
+
+// Parses "<number> [unit]"; returns the SI value, or nullopt with `why` filled.
+std::optional<double> parse_quantity(const std::string& text, Kind kind, std::string& why);
+
+}  // namespace bpm::scene
