@@ -11,18 +11,32 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-option(BPM_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
+# Native by default: every user builds from source (tools/setup.sh), and it is worth
+# 1.6x on the contact pass here (bench/README.md). OFF gives portable binaries.
+option(BPM_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
 option(BPM_REAL_FLOAT "Use float instead of double for Real" OFF)
 option(BPM_CUDA_CHECK "Compile every kernel as CUDA device code when nvcc is found" ON)
 option(BPM_BUILD_TESTS "Build the Catch2 tests" ON)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# Tools that plot or read HDF5 need Debian's python (matplotlib, h5py), not a bare one.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python with matplotlib and h5py")
+endif()
 find_package(Python3 COMPONENTS Interpreter)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Catch2 2 REQUIRED)
+# The commit recorded in outputs and bench results.
+find_package(Git QUIET)
+set(BPM_GIT_SHA "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE BPM_GIT_SHA OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
 

@@ -52,7 +52,7 @@ void build_tables(World& w) {
       w.law_mu[k] = std::min(ma.friction, mb.friction);
       w.bond_lambda[k] = Real(0.5) * (ma.pb_radius_multiplier + mb.pb_radius_multiplier);
       w.bond_ebar[k] = Real(0.5) * (ma.pb_modulus + mb.pb_modulus);
-      w.bond_ratio[k] = Real(0.5) * (ma.pb_kn_over_ks + mb.pb_kn_over_ks);
+      w.bond_ratio[k] = Real(1) / (Real(0.5) * (ma.pb_kn_over_ks + mb.pb_kn_over_ks));
     }
   w.wall_kn.assign(nm * nw, 0);
   w.wall_ks.assign(nm * nw, 0);
@@ -165,7 +165,7 @@ void record_cracks(World& w) {
         pair_geometry(dx, dy, std::sqrt(dx * dx + dy * dy), p.radius_[a], p.radius_[b]);
     const Index pair = p.material_[a] * nm + p.material_[b];
     const BondGeometry bg = bond_geometry(p.radius_[a], p.radius_[b], bl.lambda[pair],
-                                          bl.ebar[pair], bl.kn_over_ks[pair], bl.thickness);
+                                          bl.ebar[pair], bl.ks_over_kn[pair], bl.thickness);
     Crack cr;
     cr.x = p.x_[a] + g.arm_a * g.nx;
     cr.y = p.y_[a] + g.arm_a * g.ny;

@@ -81,7 +81,8 @@ struct World {
   NeighborSearch search;
 
   // Derived tables (law per material pair, per material-wall pair).
-  Column<Real> law_kn, law_ks, law_mu, bond_lambda, bond_ebar, bond_ratio;
+  Column<Real> law_kn, law_ks, law_mu, bond_lambda, bond_ebar;
+  Column<Real> bond_ratio;  // kbar_s / kbar_n (the inverse of the material's ratio)
   Column<Real> wall_kn, wall_ks, wall_mu;
   FeatureSet features;
 

@@ -15,7 +15,7 @@ struct BondLawView {
   Index n_materials = 0;
   const Real* lambda = nullptr;
   const Real* ebar = nullptr;
-  const Real* kn_over_ks = nullptr;
+  const Real* ks_over_kn = nullptr;  // inverse of kbar_n / kbar_s
   Real thickness = 1;
 };
 
@@ -60,7 +60,8 @@ BPM_HD inline ContactPassResult disc_contact_body(const ContactView& c, const Pa
   }
   const Real dist = k_sqrt(d2);
   const PairGeometry g = pair_geometry(dx, dy, dist, ra, rb);
-  const Index pair = p.material[a] * law.n_materials + p.material[b];
+  // One material (the study's case): no per-contact material lookups.
+  const Index pair = law.n_materials == 1 ? 0 : p.material[a] * law.n_materials + p.material[b];
   Real fn = g.overlap > Real(0) ? law.kn[pair] * g.overlap : Real(0);
   Real fs = Real(0), moment = Real(0);
   if constexpr (kShear) {
@@ -78,7 +79,7 @@ BPM_HD inline ContactPassResult disc_contact_body(const ContactView& c, const Pa
     if constexpr (kBonds) {
       if (bonded) {
         const BondGeometry bg = bond_geometry(ra, rb, bond_law.lambda[pair], bond_law.ebar[pair],
-                                              bond_law.kn_over_ks[pair], bond_law.thickness);
+                                              bond_law.ks_over_kn[pair], bond_law.thickness);
         BondForces bf{c.bfn[k], c.bfs[k], c.bm[k]};
         bf = bond_update(bg, bf, inc.dun, inc.dus, inc.dtheta);
         c.bfn[k] = bf.fn;

@@ -23,15 +23,17 @@ struct BondGeometry {
   Real kn_inertia; // kbar_n * I
 };
 
+// ks_over_kn is the inverse of the stiffness ratio kbar_n/kbar_s (tables store the
+// inverse so the per-step geometry costs one division).
 BPM_HD inline BondGeometry bond_geometry(Real ra, Real rb, Real lambda, Real ebar,
-                                         Real kn_over_ks, Real thickness) {
+                                         Real ks_over_kn, Real thickness) {
   BondGeometry b;
   b.rbar = lambda * k_min(ra, rb);
   b.area = Real(2) * b.rbar * thickness;
   b.inertia = Real(2) / Real(3) * b.rbar * b.rbar * b.rbar * thickness;
   const Real kn = ebar / (ra + rb);
   b.kn_area = kn * b.area;
-  b.ks_area = kn / kn_over_ks * b.area;
+  b.ks_area = kn * ks_over_kn * b.area;
   b.kn_inertia = kn * b.inertia;
   return b;
 }
@@ -58,10 +60,13 @@ BPM_HD inline Real bond_max_shear(const BondGeometry& b, const BondForces& f) {
 }
 
 // Failure, tension first: returns kBondIntact, kBondBrokenTension or kBondBrokenShear.
+// Multiplied through by A Rbar (with A Rbar^2 / I = 3) the tests need no division:
+// sigma_max >= sigma_c  <=>  -Fbar_n Rbar + 3 |Mbar| >= sigma_c A Rbar,
+// tau_max >= tau_c      <=>  |Fbar_s| >= tau_c A.
 BPM_HD inline std::uint8_t bond_failure(const BondGeometry& b, const BondForces& f, Real sigma_c,
                                         Real tau_c) {
-  if (bond_max_tension(b, f) >= sigma_c) return kBondBrokenTension;
-  if (bond_max_shear(b, f) >= tau_c) return kBondBrokenShear;
+  if (-f.fn * b.rbar + Real(3) * k_abs(f.m) >= sigma_c * b.area * b.rbar) return kBondBrokenTension;
+  if (k_abs(f.fs) >= tau_c * b.area) return kBondBrokenShear;
   return kBondIntact;
 }
 

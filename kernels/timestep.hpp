@@ -25,7 +25,8 @@ BPM_HD inline void add_pair_stiffness(StiffnessSum& s, const ContactView& c, con
   const Real dx = p.x[b] - p.x[a], dy = p.y[b] - p.y[a];
   const Real ra = p.radius[a], rb = p.radius[b];
   const Real overlap = ra + rb - k_sqrt(dx * dx + dy * dy);
-  const Index pair = p.material[a] * law.n_materials + p.material[b];
+  // One material (the study's case): no per-contact material lookups.
+  const Index pair = law.n_materials == 1 ? 0 : p.material[a] * law.n_materials + p.material[b];
   const Real arm = (as_a ? ra : rb) - Real(0.5) * k_max(overlap, Real(0));
   if (overlap > Real(0) || count_candidates) {
     const Real kn = law.kn[pair], ks = law.ks[pair];
@@ -35,7 +36,7 @@ BPM_HD inline void add_pair_stiffness(StiffnessSum& s, const ContactView& c, con
   if constexpr (kBonds) {
     if (c.bond_state[k] == kBondIntact) {
       const BondGeometry bg = bond_geometry(ra, rb, bond_law.lambda[pair], bond_law.ebar[pair],
-                                            bond_law.kn_over_ks[pair], bond_law.thickness);
+                                            bond_law.ks_over_kn[pair], bond_law.thickness);
       s.kt += k_max(bg.kn_area, bg.ks_area);
       s.kr += bg.ks_area * arm * arm + bg.kn_inertia;
     }

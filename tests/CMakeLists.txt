@@ -30,3 +30,7 @@ foreach(scene ${example_scenes})
   get_filename_component(name ${scene} NAME_WE)
   add_test(NAME scene_check_${name} COMMAND bpm2d check ${scene})
 endforeach()
+
+# The benchmark harness in its smoke mode (a few seconds; the full bench is run by hand).
+add_test(NAME bench_smoke COMMAND bpm2d-bench --smoke --results ${CMAKE_BINARY_DIR}/bench-smoke)
+set_tests_properties(bench_smoke PROPERTIES LABELS smoke)

@@ -27,7 +27,7 @@ struct BondPair {
     sim.add_particle({.x = 0, .y = 0, .radius = r, .fixed = true});
     sim.add_particle({.x = 2 * r, .y = 0, .radius = r, .fixed = true});
     REQUIRE(sim.install_bonds() == 1);
-    g = bond_geometry(r, r, lambda, ebar, ratio, 1.0);
+    g = bond_geometry(r, r, lambda, ebar, 1 / ratio, 1.0);
   }
   static Settings settings() {
     Settings s;
@@ -49,7 +49,7 @@ struct BondPair {
 }  // namespace
 
 TEST_CASE("bond geometry and stiffness follow the spec's formulas", "[bond]") {
-  const BondGeometry g = bond_geometry(1e-3, 2e-3, 1.4, 2e9, 2.5, 0.5);
+  const BondGeometry g = bond_geometry(1e-3, 2e-3, 1.4, 2e9, 1 / 2.5, 0.5);
   const double rbar = 1.4e-3, area = 2 * rbar * 0.5, inertia = 2.0 / 3 * rbar * rbar * rbar * 0.5;
   const double kn = 2e9 / 3e-3;
   CHECK(g.rbar == Approx(rbar).epsilon(1e-14));
@@ -58,6 +58,15 @@ TEST_CASE("bond geometry and stiffness follow the spec's formulas", "[bond]") {
   CHECK(g.kn_area == Approx(kn * area).epsilon(1e-14));
   CHECK(g.ks_area == Approx(kn / 2.5 * area).epsilon(1e-14));
   CHECK(g.kn_inertia == Approx(kn * inertia).epsilon(1e-14));
+  // The division-free failure test agrees with the stresses it stands for.
+  const BondForces just_below{-0.999 * 10e6 * area, 0, 0}, just_above{-1.001 * 10e6 * area, 0, 0};
+  CHECK(bond_failure(g, just_below, 10e6, 1e12) == kBondIntact);
+  CHECK(bond_failure(g, just_above, 10e6, 1e12) == kBondBrokenTension);
+  const double m_crit = 10e6 * inertia / rbar;
+  CHECK(bond_failure(g, {0, 0, 0.999 * m_crit}, 10e6, 1e12) == kBondIntact);
+  CHECK(bond_failure(g, {0, 0, -1.001 * m_crit}, 10e6, 1e12) == kBondBrokenTension);
+  CHECK(bond_failure(g, {0, 1.001 * 5e6 * area, 0}, 10e6, 5e6) == kBondBrokenShear);
+  CHECK(bond_max_tension(g, {-2e6 * area, 0, 0}) == Approx(2e6));
 }
 
 TEST_CASE("bonded pair: force-displacement slopes are kbar_n A and kbar_s A", "[bond]") {

@@ -1,9 +1,3 @@
-find_package(Git QUIET)
-set(BPM_GIT_SHA "unknown")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                  OUTPUT_VARIABLE BPM_GIT_SHA OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-endif()
 
 add_library(bpm_scene STATIC
   scene/scene.cpp

@@ -1,0 +1,57 @@
+#include "bench_cases.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "../kernels/rng.hpp"
+
+namespace bpm::bench {
+
+BuiltCase build_case(const CaseSpec& spec) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Settings s;
+  s.threads = spec.threads;
+  BuiltCase out{Simulation(s)};
+  Simulation& sim = out.sim;
+  Material m = table1_concrete();
+  const Index mat = sim.add_material(m);
+  // Triangular lattice of spacing a = 2 R_mean, R_mean of Table 1's radius range.
+  const double rmean = spec.rmin * (1 + 1.56) / 2;
+  const double a = 2 * rmean, row = a * std::sqrt(3.0) / 2;
+  const int nx = static_cast<int>(spec.width / a), ny = static_cast<int>(spec.height / row);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const double u = uniform01(hash_key(7, i, j, 3));
+      const double r = 0.5 * a * (1.0 + 0.01 * u);
+      sim.add_particle({.x = a * (i + 0.5 * (j % 2)) + rmean, .y = row * j + rmean, .radius = r, .material = mat});
+    }
+  const double w = nx * a + a, h = (ny - 1) * row + 2 * rmean;
+  const double lo = -0.5 * a;
+  out.walls_bottom = sim.add_wall({.name = "bottom", .x0 = lo - w, .y0 = 0, .x1 = w * 2, .y1 = 0, .vy = 0.05});
+  out.walls_top = sim.add_wall({.name = "top", .x0 = w * 2, .y0 = h, .x1 = lo - w, .y1 = h, .vy = -0.05});
+  // Side walls keep the lattice from spreading: a dense, confined packing.
+  sim.add_wall({.name = "right", .x0 = w, .y0 = -h, .x1 = w, .y1 = 2 * h});
+  sim.add_wall({.name = "left", .x0 = lo + 0.5 * a - rmean, .y0 = 2 * h, .x1 = lo + 0.5 * a - rmean, .y1 = -h});
+  if (spec.kind == "bonded") sim.install_bonds({.max_gap = 0});
+  sim.step(2000);  // settle the lattice overlaps before timing
+  out.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+double engine_bytes_per_particle(const Simulation& sim) {
+  const World& w = sim.world();
+  auto b = [](const auto& col) { return static_cast<double>(col.capacity() * sizeof(col[0])); };
+  const ParticleStore& p = w.particles;
+  double total = b(p.id_) + b(p.x_) + b(p.y_) + b(p.vx_) + b(p.vy_) + b(p.theta_) + b(p.omega_) +
+                 b(p.fx_) + b(p.fy_) + b(p.torque_) + b(p.radius_) + b(p.inv_mass_) +
+                 b(p.inv_inertia_) + b(p.x_ref_) + b(p.y_ref_) + b(p.material_) + b(p.flags_);
+  const ContactStore& c = w.contacts;
+  total += b(c.i_) + b(c.j_) + b(c.fs_) + b(c.fx_) + b(c.fy_) + b(c.ti_) + b(c.tj_) +
+           b(c.bond_state_) + b(c.bfn_) + b(c.bfs_) + b(c.bm_) + b(c.sigma_c_) + b(c.tau_c_) +
+           b(c.i_offset_) + b(c.j_offset_) + b(c.j_list_);
+  const WallContactStore& wc = w.wall_contacts;
+  total += b(wc.p_) + b(wc.w_) + b(wc.fs_) + b(wc.fx_) + b(wc.fy_) + b(wc.t_) + b(wc.kn_) + b(wc.offset_);
+  return total / std::max<Index>(p.size(), 1);
+}
+
+}  // namespace bpm::bench

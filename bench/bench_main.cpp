@@ -1,0 +1,188 @@
+// bpm2d-bench: particle-steps per second (median, min, max over repeats, after a
+// warm-up) on contacts-only and bonded scenes from 3x6 mm to 216x432 mm, on 1 and 2
+// threads, with phase shares and engine bytes per disc. Results are appended to
+// bench/results/results.jsonl and tabulated in bench/results/latest.md.
+//   bpm2d-bench [--smoke] [--cases contacts,bonded,genesis] [--sizes 54x108,...]
+//               [--threads 1,2] [--steps N] [--repeats R] [--results DIR]
+#include <sys/resource.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "../specimens/genesis.hpp"
+#include "bench_cases.hpp"
+
+using namespace bpm;
+using namespace bpm::bench;
+
+namespace {
+
+struct Row {
+  std::string name, kind;
+  Index n = 0, contacts = 0;
+  int threads = 1;
+  std::int64_t steps = 0;
+  double median = 0, min = 0, max = 0;  // particle-steps/s
+  double setup_s = 0, bytes = 0;
+  double share_rebuild = 0, share_forces = 0, share_walls = 0, share_bonds = 0, share_integrate = 0;
+};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::string git_sha() {
+#ifdef BPM_GIT_SHA
+  return BPM_GIT_SHA;
+#else
+  return "unknown";
+#endif
+}
+
+double seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+Row measure(const CaseSpec& spec, std::int64_t steps, int repeats) {
+  BuiltCase c = build_case(spec);
+  Simulation& sim = c.sim;
+  sim.step(steps / 4 + 1);  // warm-up
+  const PhaseTimers before = sim.timers();
+  std::vector<double> rates;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    sim.step(steps);
+    rates.push_back(sim.n_particles() * double(steps) / seconds(t0));
+  }
+  std::sort(rates.begin(), rates.end());
+  const PhaseTimers& after = sim.timers();
+  const double total = after.total() - before.total();
+  Row row;
+  row.name = spec.name;
+  row.kind = spec.kind;
+  row.n = sim.n_particles();
+  row.contacts = sim.world().contacts.size();
+  row.threads = spec.threads;
+  row.steps = steps * repeats;
+  row.median = rates[rates.size() / 2];
+  row.min = rates.front();
+  row.max = rates.back();
+  row.setup_s = c.setup_seconds;
+  row.bytes = engine_bytes_per_particle(sim);
+  row.share_rebuild = (after.rebuild - before.rebuild) / total;
+  row.share_forces = (after.forces - before.forces) / total;
+  row.share_walls = (after.walls - before.walls) / total;
+  row.share_bonds = (after.bonds - before.bonds) / total;
+  row.share_integrate = (after.integrate - before.integrate) / total;
+  return row;
+}
+
+Row measure_genesis(const std::string& size, double w, double h, int threads) {
+  Settings s;
+  s.threads = threads;
+  Simulation sim(s);
+  const Index mat = sim.add_material(table1_concrete());
+  GenesisSpec g;
+  g.shape = Shape::rectangle(w, h);
+  const GenesisReport r = build_specimen(sim, g, mat);
+  Row row;
+  row.name = "genesis-" + size;
+  row.kind = "genesis";
+  row.n = r.particles;
+  row.contacts = sim.world().contacts.size();
+  row.threads = threads;
+  row.steps = r.steps;
+  row.median = row.min = row.max = r.particles * double(r.steps) / r.seconds;
+  row.setup_s = r.seconds;
+  row.bytes = engine_bytes_per_particle(sim);
+  return row;
+}
+
+std::string json(const Row& r) {
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "{\"git_sha\": \"%s\", \"case\": \"%s\", \"kind\": \"%s\", \"n\": %d, \"contacts\": %d, "
+                "\"threads\": %d, \"steps\": %lld, \"particle_steps_per_s\": %.6g, \"min\": %.6g, "
+                "\"max\": %.6g, \"setup_s\": %.4g, \"bytes_per_particle\": %.1f, \"share_rebuild\": %.4f, "
+                "\"share_forces\": %.4f, \"share_walls\": %.4f, \"share_bonds\": %.4f, "
+                "\"share_integrate\": %.4f}",
+                git_sha().c_str(), r.name.c_str(), r.kind.c_str(), r.n, r.contacts, r.threads,
+                static_cast<long long>(r.steps), r.median, r.min, r.max, r.setup_s, r.bytes,
+                r.share_rebuild, r.share_forces, r.share_walls, r.share_bonds, r.share_integrate);
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"bpm2d-bench: stepping throughput of bpm2d"};
+  bool smoke = false;
+  std::string cases = "contacts,bonded", sizes = "3x6,6x12,12x24,25x50,54x108,108x216,216x432",
+              threads = "1,2", results = "bench/results";
+  std::int64_t steps = 2000;
+  int repeats = 3;
+  app.add_flag("--smoke", smoke, "small cases, few steps (CI: under 30 s)");
+  app.add_option("--cases", cases, "contacts, bonded, genesis (comma separated)");
+  app.add_option("--sizes", sizes, "WxH in mm (comma separated)");
+  app.add_option("--threads", threads, "thread counts (comma separated)");
+  app.add_option("--steps", steps, "steps per repeat")->check(CLI::Range(1, 100000000));
+  app.add_option("--repeats", repeats, "timed repeats")->check(CLI::Range(1, 100));
+  app.add_option("--results", results, "folder for results.jsonl and latest.md");
+  CLI11_PARSE(app, argc, argv);
+  if (smoke) {
+    sizes = "6x12,25x50";
+    steps = 200;
+    repeats = 2;
+    if (cases == "contacts,bonded") cases = "contacts,bonded";
+  }
+  std::filesystem::create_directories(results);
+  std::vector<Row> rows;
+  for (const std::string& kind : split(cases))
+    for (const std::string& size : split(sizes))
+      for (const std::string& t : split(threads)) {
+        double w = 0, h = 0;
+        if (std::sscanf(size.c_str(), "%lfx%lf", &w, &h) != 2 || !(w > 0) || !(h > 0)) {
+          std::fprintf(stderr, "bpm2d-bench: --sizes entry '%s' is not WxH in mm; use e.g. 54x108\n", size.c_str());
+          return 2;
+        }
+        const int nt = std::stoi(t);
+        Row r = kind == "genesis" ? measure_genesis(size, w * 1e-3, h * 1e-3, nt)
+                                  : measure({kind + "-" + size, kind, w * 1e-3, h * 1e-3, 0.27e-3, nt},
+                                            steps, repeats);
+        std::printf("%-18s threads %d  N %7d  %8.2f M particle-steps/s (min %.2f, max %.2f)  %5.0f B/disc  "
+                    "forces %2.0f%% integrate %2.0f%% walls %2.0f%% rebuild %2.0f%%\n",
+                    r.name.c_str(), r.threads, r.n, r.median / 1e6, r.min / 1e6, r.max / 1e6, r.bytes,
+                    100 * r.share_forces, 100 * r.share_integrate, 100 * r.share_walls, 100 * r.share_rebuild);
+        std::fflush(stdout);
+        rows.push_back(r);
+      }
+  {
+    std::ofstream out(results + "/results.jsonl", std::ios::app);
+    for (const Row& r : rows) out << json(r) << "\n";
+  }
+  std::ofstream md(results + "/latest.md");
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  md << "# bpm2d-bench " << (smoke ? "(smoke) " : "") << "at " << git_sha() << "\n\n"
+     << "| case | threads | N | contacts | M particle-steps/s (median) | min | max | bytes/disc | forces | integrate | walls | rebuild | setup s |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const Row& r : rows) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf, "| %s | %d | %d | %d | %.2f | %.2f | %.2f | %.0f | %.0f%% | %.0f%% | %.0f%% | %.0f%% | %.2f |\n",
+                  r.name.c_str(), r.threads, r.n, r.contacts, r.median / 1e6, r.min / 1e6, r.max / 1e6, r.bytes,
+                  100 * r.share_forces, 100 * r.share_integrate, 100 * r.share_walls, 100 * r.share_rebuild, r.setup_s);
+    md << buf;
+  }
+  md << "\nPeak resident memory of the bench process: " << ru.ru_maxrss / 1024.0 << " MiB.\n";
+  return 0;
+}
