@@ -249,7 +249,8 @@ void cycle(World& w, std::int64_t n_steps) {
 
     t0 = Clock::now();
     const GatherView g = gather_view(w.contacts, w.wall_contacts);
-    const StepConstants k{w.dt, w.settings.damping, w.settings.gravity_x, w.settings.gravity_y};
+    const Real dt_v = w.dt_prev > 0 ? Real(0.5) * (w.dt_prev + w.dt) : w.dt;
+    const StepConstants k{w.dt, dt_v, w.settings.damping, w.settings.gravity_x, w.settings.gravity_y};
     const IntegrateResult ir = be.ordered_reduce<IntegrateResult>(pv.n, [=](Index q) {
       return gather_integrate_body<kShear, kDamping, kEnergy>(pv, cv, wcv, g, k, q);
     });

@@ -19,7 +19,10 @@ struct GatherView {
 };
 
 struct StepConstants {
-  Real dt = 0;
+  Real dt = 0;    // position step: x(t+dt) = x(t) + v(t+dt/2) dt
+  // Velocity step: the mean of the previous and the current step, so that a step
+  // that changes at a rebuild keeps leapfrog second order (variable-step leapfrog).
+  Real dt_v = 0;
   Real damping = 0;  // local damping coefficient alpha
   Real gx = 0, gy = 0;
 };
@@ -86,13 +89,13 @@ BPM_HD inline IntegrateResult gather_integrate_body(const ParticleView& p, const
       fy = local_damping(fy, vy0, k.damping);
       if constexpr (kRotation) t = local_damping(t, w0, k.damping);
     }
-    const Real vx1 = vx0 + fx * inv_m * k.dt;
-    const Real vy1 = vy0 + fy * inv_m * k.dt;
+    const Real vx1 = vx0 + fx * inv_m * k.dt_v;
+    const Real vy1 = vy0 + fy * inv_m * k.dt_v;
     p.vx[q] = vx1;
     p.vy[q] = vy1;
     Real w1 = w0;
     if constexpr (kRotation) {
-      w1 = w0 + t * p.inv_inertia[q] * k.dt;
+      w1 = w0 + t * p.inv_inertia[q] * k.dt_v;
       p.omega[q] = w1;
     }
     if constexpr (kEnergy) {
@@ -108,7 +111,7 @@ BPM_HD inline IntegrateResult gather_integrate_body(const ParticleView& p, const
                      k_abs(p.fy[q]) * k_sign(vy0) * (vy0 + vy1));
         if constexpr (kRotation)
           loss += Real(0.5) * k.damping * k_abs(p.torque[q]) * k_sign(w0) * (w0 + w1);
-        r.damping_loss = loss * k.dt;
+        r.damping_loss = loss * k.dt_v;
       }
     }
   }

@@ -32,7 +32,7 @@ struct ShearTestSpec {
   Real normal_stress = 8e6;       // Pa, on the ligament
   Real ligament_length = 0.06;    // m (100 - 2 * 20 mm)
   Real servo_tolerance = 0.02;    // normal stress held within this fraction
-  Real servo_max_speed = 0.2;     // m/s
+  Real servo_max_speed = 2.0;     // m/s; a lower cap lets dilatancy outrun the servo
   Real stop_fraction = 0.8;
   Real displacement_limit = 0.004;  // m of relative platen displacement
   std::int64_t history_interval = 100;
