@@ -74,7 +74,10 @@ TEST_CASE("direct shear on a small notched box holds the normal stress", "[lab]"
 TEST_CASE("a bonded rectangle loaded to a small strain and unloaded retraces its line", "[lab]") {
   Simulation sim = specimen(Shape::rectangle(0.006, 0.012));
   const Extent e = disc_extent(sim);
-  const double h = e.ymax - e.ymin, w = e.xmax - e.xmin, v = 0.002;
+  // Slow platens: local damping slows the specimen's elastic recovery, and platens
+  // that retreat faster than it lose contact (measured: at 0.002 m/s they part from
+  // the specimen at a third of the peak stress).
+  const double h = e.ymax - e.ymin, w = e.xmax - e.xmin, v = 0.0005;
   const Index bottom = sim.add_wall({.name = "b", .x0 = e.xmin - w, .y0 = e.ymin, .x1 = e.xmax + w,
                                      .y1 = e.ymin, .vy = v});
   const Index top = sim.add_wall({.name = "t", .x0 = e.xmax + w, .y0 = e.ymax, .x1 = e.xmin - w,
