@@ -5,7 +5,7 @@
 #include <cstdint>
 
 #if defined(__CUDACC__)
-#define BPM_HD __host__ __device__ __forceinline__
+#define BPM_HD __host__ __device__  // nvcc inlines device functions itself
 #elif defined(__GNUC__)
 // Loop bodies must inline into the backend's loops: a call per contact costs more
 // than the contact law itself (measured in bench/README.md).
