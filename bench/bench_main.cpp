@@ -15,6 +15,7 @@
 #include <sstream>
 #include <vector>
 
+#include "../engine/version.hpp"
 #include "../specimens/genesis.hpp"
 #include "bench_cases.hpp"
 
@@ -39,14 +40,6 @@ std::vector<std::string> split(const std::string& s) {
   for (std::string item; std::getline(ss, item, ',');)
     if (!item.empty()) out.push_back(item);
   return out;
-}
-
-std::string git_sha() {
-#ifdef BPM_GIT_SHA
-  return BPM_GIT_SHA;
-#else
-  return "unknown";
-#endif
 }
 
 double seconds(std::chrono::steady_clock::time_point t0) {
@@ -116,7 +109,7 @@ std::string json(const Row& r) {
                 "\"max\": %.6g, \"setup_s\": %.4g, \"bytes_per_particle\": %.1f, \"share_rebuild\": %.4f, "
                 "\"share_forces\": %.4f, \"share_walls\": %.4f, \"share_bonds\": %.4f, "
                 "\"share_integrate\": %.4f}",
-                git_sha().c_str(), r.name.c_str(), r.kind.c_str(), r.n, r.contacts, r.threads,
+                bpm::git_sha(), r.name.c_str(), r.kind.c_str(), r.n, r.contacts, r.threads,
                 static_cast<long long>(r.steps), r.median, r.min, r.max, r.setup_s, r.bytes,
                 r.share_rebuild, r.share_forces, r.share_walls, r.share_bonds, r.share_integrate);
   return buf;
@@ -173,7 +166,7 @@ int main(int argc, char** argv) {
   std::ofstream md(results + "/latest.md");
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
-  md << "# bpm2d-bench " << (smoke ? "(smoke) " : "") << "at " << git_sha() << "\n\n"
+  md << "# bpm2d-bench " << (smoke ? "(smoke) " : "") << "at " << bpm::git_sha() << "\n\n"
      << "| case | threads | N | contacts | M particle-steps/s (median) | min | max | bytes/disc | forces | integrate | walls | rebuild | setup s |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : rows) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "../kernels/parallel_bond.hpp"
@@ -253,12 +254,20 @@ Index Simulation::install_bonds(const BondInstallOptions& opt) {
   Stepper::rebuild(w);
   ContactStore& c = w.contacts;
   const ParticleStore& p = w.particles;
+  std::set<std::pair<std::int64_t, std::int64_t>> wanted;
+  if (opt.pairs)
+    for (const auto& [x, y] : *opt.pairs) {
+      index_checked(x, "bond pair id");
+      index_checked(y, "bond pair id");
+      wanted.insert({std::min(x, y), std::max(x, y)});
+    }
   Index made = 0;
   for (Index k = 0; k < c.size(); ++k) {
     if (c.bond_state_[k] == kBondIntact) continue;
     const Index a = c.i_[k], b = c.j_[k];
     const Real gap = std::hypot(p.x_[b] - p.x_[a], p.y_[b] - p.y_[a]) - p.radius_[a] - p.radius_[b];
     if (gap > opt.max_gap) continue;
+    if (opt.pairs && !wanted.erase({std::min(p.id(a), p.id(b)), std::max(p.id(a), p.id(b))})) continue;
     const Material& ma = w.materials[p.material_[a]];
     const Material& mb = w.materials[p.material_[b]];
     // Strength draws keyed by (seed, smaller id, larger id): the same specimen
@@ -274,6 +283,13 @@ Index Simulation::install_bonds(const BondInstallOptions& opt) {
         hash_key(w.settings.seed, ida, idb, 2), 0.5 * (ma.pb_shear_mean + mb.pb_shear_mean),
         0.5 * (ma.pb_shear_std + mb.pb_shear_std)));
     ++made;
+  }
+  if (!wanted.empty()) {
+    std::ostringstream os;
+    os << "bond pair " << wanted.begin()->first << ", " << wanted.begin()->second << " (and "
+       << wanted.size() - 1 << " more): the discs are more than max_gap = " << opt.max_gap
+       << " m apart; raise the gap or remove the pair";
+    throw Error(os.str());
   }
   w.intact_bonds = c.count_intact_bonds();
   invalidate();

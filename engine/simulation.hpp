@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "world.hpp"
@@ -18,6 +19,8 @@ struct Snapshot {
 
 struct BondInstallOptions {
   Real max_gap = 0;  // bond pairs whose gap is at most this (m); 0: touching pairs
+  // When set, bond only these pairs of ids (each must be within max_gap).
+  const std::vector<std::pair<std::int64_t, std::int64_t>>* pairs = nullptr;
 };
 
 class Simulation {

@@ -40,7 +40,6 @@ struct ContactView {
   Real* fy = nullptr;
   Real* ti = nullptr;  // torque on i
   Real* tj = nullptr;  // torque on j
-  Real* energy = nullptr;  // per-step scratch: slip loss (energy tally only)
   // Parallel-bond columns (physics.md "Parallel bond"); bond_state 0 = no bond.
   std::uint8_t* bond_state = nullptr;
   Real* bfn = nullptr;
@@ -60,7 +59,6 @@ struct WallContactView {
   Real* fy = nullptr;
   Real* t = nullptr;   // torque on the particle
   Real* kn = nullptr;  // normal stiffness while touching, 0 otherwise (servo gain)
-  Real* energy = nullptr;
 };
 
 struct WallView {

@@ -12,7 +12,7 @@ add_executable(bpm2d
   bpm2d/progress.cpp
   bpm2d/run_scene.cpp)
 target_link_libraries(bpm2d PRIVATE bpm_scene bpm::io CLI11::CLI11 bpm_options)
-target_compile_definitions(bpm2d PRIVATE BPM_GIT_SHA="${BPM_GIT_SHA}"
+target_compile_definitions(bpm2d PRIVATE
   BPM_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_run.py")
 if(Python3_EXECUTABLE)
   target_compile_definitions(bpm2d PRIVATE BPM_PYTHON="${Python3_EXECUTABLE}")

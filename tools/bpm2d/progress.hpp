@@ -20,6 +20,7 @@ class Progress {
   bool enabled_;
   std::string test_;
   double peak_ = 0;
+  std::chrono::steady_clock::time_point peak_time_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_ = start_;
   std::int64_t first_step_ = -1;

@@ -12,6 +12,7 @@
 
 #include "../../engine/error.hpp"
 #include "../../engine/io/checkpoint.hpp"
+#include "../../engine/io/packing_file.hpp"
 #include "../../engine/io/run_file.hpp"
 #include "../../engine/io/summary_json.hpp"
 #include "../../engine/io/vdb_export.hpp"
@@ -35,21 +36,24 @@ GenesisReport build(Simulation& sim, const scene::Scene& s, Index mat) {
   }
   GenesisReport r;
   const auto t0 = std::chrono::steady_clock::now();
-  for (const auto& d : scene::read_packing_csv(s.packing_file))
-    sim.add_particle({.x = d.x, .y = d.y, .radius = d.radius, .material = mat, .fixed = d.fixed});
+  std::vector<std::int64_t> ids;
+  for (const PackedDisc& d : read_packing(s.packing_file, s.packing_group))
+    ids.push_back(sim.add_particle({.x = d.x, .y = d.y, .radius = d.radius, .material = mat, .fixed = d.fixed}));
   if (s.bonds == "all") sim.install_bonds({.max_gap = s.genesis.bond_gap});
+  if (s.bonds == "file") {
+    std::vector<std::pair<std::int64_t, std::int64_t>> pairs;
+    for (const auto& [a, b] : read_bond_pairs(s.bonds_file)) {
+      if (a >= static_cast<std::int64_t>(ids.size()) || b >= static_cast<std::int64_t>(ids.size()))
+        throw Error("bonds file = " + s.bonds_file + ": pair " + std::to_string(a) + ", " + std::to_string(b) +
+                    " names a disc beyond the packing's " + std::to_string(ids.size()) + "; number rows from 0");
+      pairs.emplace_back(ids[a], ids[b]);
+    }
+    sim.install_bonds({.max_gap = s.genesis.bond_gap, .pairs = &pairs});
+  }
   r.particles = r.packed_count = sim.n_particles();
   r.bonds = sim.intact_bonds();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
-}
-
-std::string git_sha() {
-#ifdef BPM_GIT_SHA
-  return BPM_GIT_SHA;
-#else
-  return "unknown";
-#endif
 }
 
 void run_pictures(const std::string& dir, bool quiet) {
@@ -100,7 +104,7 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
     if (w.servo.enabled) sim.set_servo(k, w.servo);
   }
 
-  RunFile file(dir + "/run.h5", {kVersion, git_sha(), s.settings.seed, s.test, s.text});
+  RunFile file(dir + "/run.h5", {kVersion, bpm::git_sha(), s.settings.seed, s.test, s.text});
   VtpSeries vtp(dir);
   file.write_frame(sim);
   if (s.output.vtp) vtp.write_frame(sim);
@@ -177,7 +181,7 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
 
   SummaryFields out;
   out.text = {{"test", s.test}, {"status", status}, {"stop_reason", failure.empty() ? result.stop_reason : failure},
-              {"engine_version", kVersion}, {"git_sha", git_sha()}, {"scene", s.file}};
+              {"engine_version", kVersion}, {"git_sha", bpm::git_sha()}, {"scene", s.file}};
   const std::int64_t steps = sim.step_count() - step0;
   out.numbers = {{"n_particles", double(sim.n_particles())}};
   for (const char* key : {"n_bonds_initial", "n_bonds_broken", "cracks_tensile", "cracks_shear", "peak_stress_pa",

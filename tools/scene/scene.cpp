@@ -51,6 +51,7 @@ void read_specimen(TableReader t, Scene& s) {
     }
   } else {
     s.packing_file = t.required_text("packing_file");
+    s.packing_group = t.text("packing_group", "/");
   }
   if (s.shape != "file") {
     s.particle_size = t.quantity("particle_size", Kind::kLength, s.particle_size, 0, 1, true);
@@ -68,9 +69,16 @@ void read_specimen(TableReader t, Scene& s) {
 }
 
 void read_bonds(TableReader t, Scene& s) {
-  s.bonds = t.text("mode", s.bonds, {"none", "all"});
-  s.genesis.bond_gap = t.quantity("gap", Kind::kLength, 0, 0, 1);
+  s.bonds = t.text("mode", s.bonds, {"none", "all", "file"});
+  if (s.bonds == "file") {
+    s.bonds_file = t.required_text("file");
+    if (s.shape != "file")
+      t.fail("mode", "\"file\"", "needs a specimen from a packing file (the pairs name its rows)",
+             "set [specimen] shape = \"file\", or use mode = \"all\"");
+  }
+  if (s.bonds != "file") s.genesis.bond_gap = t.quantity("gap", Kind::kLength, 0, 0, 1);
   s.genesis.install_bonds = s.bonds == "all";
+  if (s.bonds == "file") s.genesis.bond_gap = t.quantity("gap", Kind::kLength, 1e-3, 0, 1);
   t.finish();
 }
 
@@ -199,34 +207,6 @@ Scene load_scene(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_scene(ss.str(), path);
-}
-
-std::vector<PackedDisc> read_packing_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error("packing_file = " + path + ": cannot be opened; check the path");
-  std::vector<PackedDisc> out;
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#') continue;
-    for (char& c : line)
-      if (c == ',') c = ' ';
-    std::istringstream ls(line);
-    PackedDisc d{0, 0, 0, false};
-    int fixed = 0;
-    if (!(ls >> d.x >> d.y >> d.radius)) {
-      if (number == 1) continue;  // a header
-      throw Error(path + ":" + std::to_string(number) + ": expected x, y, radius[, fixed]; fix that line");
-    }
-    if (ls >> fixed) d.fixed = fixed != 0;
-    if (!(d.radius > 0))
-      throw Error(path + ":" + std::to_string(number) + ": radius = " + std::to_string(d.radius) +
-                  ": must be positive; give metres");
-    out.push_back(d);
-  }
-  if (out.empty()) throw Error("packing_file = " + path + ": holds no disc; give lines of x, y, radius");
-  return out;
 }
 
 }  // namespace bpm::scene

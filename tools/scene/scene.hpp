@@ -34,11 +34,13 @@ struct Scene {
   double width = 0.025, height = 0.05, diameter = 0.054;
   double notch_width = 0.0375, notch_depth = 0.02;
   std::vector<Eigen::Vector2d> outline;
-  std::string packing_file;         // CSV: x, y, radius[, fixed]
+  std::string packing_file;         // CSV (x, y, radius[, fixed]) or HDF5
+  std::string packing_group = "/";  // HDF5 group holding x, y, radius (e.g. a run.h5 frame)
+  std::string bonds_file;           // bonds mode "file": CSV pairs of packing row numbers
   GenesisSpec genesis;
   double particle_size = 0.27e-3;
   ParticleSizeMeaning size_meaning = ParticleSizeMeaning::kMinimumRadius;
-  std::string bonds = "all";        // none | all
+  std::string bonds = "all";        // none | all | file
   std::string test = "ucs";         // ucs | brazilian | direct_shear | none
   PlatenTestSpec platen;
   ShearTestSpec shear;
@@ -53,11 +55,6 @@ struct Scene {
 Scene load_scene(const std::string& path);  // throws bpm::Error naming file, line and key
 Scene parse_scene(const std::string& text, const std::string& name);
 
-// Reads a packing CSV (header optional): x, y, radius[, fixed], SI units.
-struct PackedDisc {
-  double x, y, radius;
-  bool fixed;
-};
-std::vector<PackedDisc> read_packing_csv(const std::string& path);
+
 
 }  // namespace bpm::scene
