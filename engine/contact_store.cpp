@@ -46,14 +46,16 @@ ContactView ContactStore::view() {
 void ContactStore::build_index(Index n_particles) {
   // Counting sort by i gives the offsets (contacts are sorted by i already); by j,
   // filled in ascending contact order, gives the deterministic j-side list.
-  Column<Index> count(n_particles, 0);
+  Column<Index>& count = scratch_count_;
+  count.assign(n_particles, 0);
   for (Index k = 0; k < size(); ++k) ++count[i_[k]];
   exclusive_scan(count, i_offset_, n_particles);
   std::fill(count.begin(), count.end(), 0);
   for (Index k = 0; k < size(); ++k) ++count[j_[k]];
   exclusive_scan(count, j_offset_, n_particles);
   j_list_.resize(size());
-  Column<Index> fill(j_offset_.begin(), j_offset_.end() - 1);
+  Column<Index>& fill = scratch_fill_;
+  fill.assign(j_offset_.begin(), j_offset_.end() - 1);
   for (Index k = 0; k < size(); ++k) j_list_[fill[j_[k]]++] = k;
 }
 
@@ -126,9 +128,9 @@ WallContactView WallContactStore::view() {
 }
 
 void WallContactStore::build_index(Index n_particles) {
-  Column<Index> count(n_particles, 0);
-  for (Index k = 0; k < size(); ++k) ++count[p_[k]];
-  exclusive_scan(count, offset_, n_particles);
+  scratch_count_.assign(n_particles, 0);
+  for (Index k = 0; k < size(); ++k) ++scratch_count_[p_[k]];
+  exclusive_scan(scratch_count_, offset_, n_particles);
 }
 
 void WallContactStore::sort_by_particle(Index n_particles) {

@@ -32,6 +32,9 @@ class ContactStore {
   Column<Real> bfn_, bfs_, bm_, sigma_c_, tau_c_;
   // CSR: offsets by i (n_particles + 1), and the j-side list.
   Column<Index> i_offset_, j_offset_, j_list_;
+
+ private:
+  Column<Index> scratch_count_, scratch_fill_;  // reused by build_index: no allocation per rebuild
 };
 
 class WallContactStore {
@@ -45,6 +48,9 @@ class WallContactStore {
   Column<Index> p_, w_;
   Column<Real> fs_, fx_, fy_, t_, kn_;
   Column<Index> offset_;  // by particle (n_particles + 1)
+
+ private:
+  Column<Index> scratch_count_;
 };
 
 GatherView gather_view(const ContactStore& c, const WallContactStore& w);

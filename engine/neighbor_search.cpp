@@ -29,15 +29,15 @@ void NeighborSearch::bin(const ParticleStore& p, Real cutoff) {
   const Index cells = grid_.nx * grid_.ny;
   // Counting sort: count, prefix sum, fill (stable, so equal cells keep index order).
   cell_of_.resize(n);
-  Column<Index> count(cells, 0);
+  cell_count_.assign(cells, 0);
   for (Index k = 0; k < n; ++k) {
     cell_of_[k] = cell_of(grid_, p.x_[k], p.y_[k]);
-    ++count[cell_of_[k]];
+    ++cell_count_[cell_of_[k]];
   }
-  exclusive_scan(count, cell_start_, cells);
+  exclusive_scan(cell_count_, cell_start_, cells);
   cell_items_.resize(n);
-  Column<Index> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (Index k = 0; k < n; ++k) cell_items_[fill[cell_of_[k]]++] = k;
+  cell_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (Index k = 0; k < n; ++k) cell_items_[cell_fill_[cell_of_[k]]++] = k;
 }
 
 void NeighborSearch::reorder_store(ParticleStore& p, ContactStore& contacts,

@@ -39,7 +39,7 @@ class NeighborSearch {
                        WallStore& walls, Real skin, const Backend& backend);
 
   GridSpec grid_;
-  Column<Index> cell_of_, cell_start_, cell_items_;
+  Column<Index> cell_of_, cell_start_, cell_items_, cell_count_, cell_fill_;
   Column<Index> cand_count_, cand_offset_, cand_j_;
   Column<Index> merged_count_, merged_offset_;
   ContactStore next_;

@@ -267,7 +267,6 @@ void cycle(World& w, std::int64_t n_steps) {
     ++w.step;
     ++w.timers.steps;
     w.dt_prev = w.dt;
-    w.max_disp2 = ir.max_disp2;
     if (!(ir.max_disp2 < kHugeReal)) fail_unstable(w, true);
     if (ir.max_jump > 0) fail_unstable(w, false);
     // Rebuild when two discs, or a disc and a wall, may have closed the skin.

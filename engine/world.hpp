@@ -91,7 +91,6 @@ struct World {
   Real dt = 0;       // step used by the next integration
   Real dt_prev = 0;  // step that produced the current positions (force increments)
   Real skin = 0;
-  Real max_disp2 = 0;
   bool prepared = false;
   bool need_rebuild = true;
   int rebuilds_since_reorder = 0;

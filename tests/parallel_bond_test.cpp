@@ -1,5 +1,6 @@
 // Parallel bond against hand-computed forces and strengths (physics.md "Parallel bond").
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 
 #include "helpers.hpp"
@@ -121,12 +122,13 @@ TEST_CASE("a bond bent breaks in tension at |Mbar| = sigma_c I / Rbar", "[bond]"
   p.sim.world().particles.omega_[p.a()] = -0.1;
   p.sim.world().particles.omega_[p.b()] = 0.1;
   const Index k = p.bond();
-  double moment = 0;
+  double moment = 0, worst_shear = 0;
   while (p.sim.cracks().empty() && p.sim.step_count() < 10000000) {
     moment = std::abs(p.c().bm_[k]);
-    CHECK(std::abs(p.c().bfs_[k]) < 1e-9 * (1 + moment));
+    worst_shear = std::max(worst_shear, std::abs(p.c().bfs_[k]) / (1 + moment));
     p.sim.step(1);
   }
+  CHECK(worst_shear < 1e-9);
   REQUIRE(p.sim.cracks().size() == 1);
   CHECK(p.sim.cracks()[0].type == 0);
   const double critical = sigma_c * p.g.inertia / p.g.rbar;

@@ -4,6 +4,7 @@
 
 #include "../error.hpp"
 #include "../stepper.hpp"
+#include "crack_table.hpp"
 #include "h5_columns.hpp"
 
 namespace bpm {
@@ -105,7 +106,6 @@ void save_checkpoint(const Simulation& sim, const std::string& path) {
     h5::write_attribute<double>(sg, "dt", w.dt);
     h5::write_attribute<double>(sg, "dt_prev", w.dt_prev);
     h5::write_attribute<double>(sg, "skin", w.skin);
-    h5::write_attribute<double>(sg, "max_disp2", w.max_disp2);
     h5::write_attribute<std::int64_t>(sg, "need_rebuild", w.need_rebuild);
     h5::write_attribute<std::int64_t>(sg, "rebuilds_since_reorder", w.rebuilds_since_reorder);
     const EnergyTally& e = w.energy;
@@ -116,16 +116,7 @@ void save_checkpoint(const Simulation& sim, const std::string& path) {
     h5::write_attribute<double>(sg, "e_boundary_work", e.boundary_work);
     h5::write_attribute<double>(sg, "e_initial_stored", e.initial_stored);
     H5::Group crg = f.createGroup("/cracks");
-    std::vector<double> cx, cy, ca, cl, ct, ce;
-    std::vector<std::int64_t> ctype, cstep, cida, cidb;
-    for (const Crack& k : w.cracks) {
-      cx.push_back(k.x), cy.push_back(k.y), ca.push_back(k.angle), cl.push_back(k.length);
-      ct.push_back(k.time), ce.push_back(k.energy), ctype.push_back(k.type);
-      cstep.push_back(k.step), cida.push_back(k.id_a), cidb.push_back(k.id_b);
-    }
-    put(crg, "x", cx), put(crg, "y", cy), put(crg, "angle", ca), put(crg, "length", cl);
-    put(crg, "time", ct), put(crg, "energy", ce), put(crg, "type", ctype), put(crg, "step", cstep);
-    put(crg, "id_a", cida), put(crg, "id_b", cidb);
+    h5::write_crack_table(crg, w.cracks);
     f.close();
   } catch (const H5::Exception& e) {
     throw Error("checkpoint file = " + tmp + ": cannot be written (" + e.getDetailMsg() +
@@ -230,7 +221,6 @@ Simulation load_checkpoint(const std::string& path, int threads) {
     w.dt = h5::read_attribute<double>(sg, "dt");
     w.dt_prev = h5::read_attribute<double>(sg, "dt_prev");
     w.skin = h5::read_attribute<double>(sg, "skin");
-    w.max_disp2 = h5::read_attribute<double>(sg, "max_disp2");
     w.need_rebuild = h5::read_attribute<std::int64_t>(sg, "need_rebuild");
     w.rebuilds_since_reorder = static_cast<int>(h5::read_attribute<std::int64_t>(sg, "rebuilds_since_reorder"));
     w.energy.kinetic = h5::read_attribute<double>(sg, "e_kinetic");
@@ -239,17 +229,7 @@ Simulation load_checkpoint(const std::string& path, int threads) {
     w.energy.broken_bonds = h5::read_attribute<double>(sg, "e_broken_bonds");
     w.energy.boundary_work = h5::read_attribute<double>(sg, "e_boundary_work");
     w.energy.initial_stored = h5::read_attribute<double>(sg, "e_initial_stored");
-    H5::Group crg = f.openGroup("/cracks");
-    const auto cx = h5::read_vector<double>(crg, "x"), cy = h5::read_vector<double>(crg, "y");
-    const auto ca = h5::read_vector<double>(crg, "angle"), cl = h5::read_vector<double>(crg, "length");
-    const auto ct = h5::read_vector<double>(crg, "time"), ce = h5::read_vector<double>(crg, "energy");
-    const auto ctype = h5::read_vector<std::int64_t>(crg, "type");
-    const auto cstep = h5::read_vector<std::int64_t>(crg, "step");
-    const auto cida = h5::read_vector<std::int64_t>(crg, "id_a");
-    const auto cidb = h5::read_vector<std::int64_t>(crg, "id_b");
-    for (std::size_t k = 0; k < cx.size(); ++k)
-      w.cracks.push_back({cx[k], cy[k], ca[k], cl[k], static_cast<int>(ctype[k]), cstep[k], ct[k],
-                          cida[k], cidb[k], ce[k]});
+    w.cracks = h5::read_crack_table(f.openGroup("/cracks"));
     Stepper::restore(w);
     return sim;
   } catch (const H5::Exception& e) {

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "../error.hpp"
+#include "crack_table.hpp"
 #include "h5_columns.hpp"
 
 namespace bpm {
@@ -105,30 +106,7 @@ void RunFile::write_bonds_and_cracks(const Simulation& sim) {
   h5::write_vector(b, "moment", m);
   H5::Group cr = impl_->file.createGroup("/cracks");
   h5::write_string_attribute(cr, "type_codes", "0 tensile, 1 shear");
-  std::vector<double> x, y, angle, length, time, energy;
-  std::vector<std::int64_t> type, step, a, bb;
-  for (const Crack& k : sim.cracks()) {
-    x.push_back(k.x);
-    y.push_back(k.y);
-    angle.push_back(k.angle);
-    length.push_back(k.length);
-    time.push_back(k.time);
-    energy.push_back(k.energy);
-    type.push_back(k.type);
-    step.push_back(k.step);
-    a.push_back(k.id_a);
-    bb.push_back(k.id_b);
-  }
-  h5::write_vector(cr, "x", x);
-  h5::write_vector(cr, "y", y);
-  h5::write_vector(cr, "angle", angle);
-  h5::write_vector(cr, "length", length);
-  h5::write_vector(cr, "type", type);
-  h5::write_vector(cr, "step", step);
-  h5::write_vector(cr, "time", time);
-  h5::write_vector(cr, "id_a", a);
-  h5::write_vector(cr, "id_b", bb);
-  h5::write_vector(cr, "energy", energy);
+  h5::write_crack_table(cr, sim.cracks());
 }
 
 void RunFile::flush() {
