@@ -1,2 +1,2 @@
-add_executable(bpm2d-bench bench_main.cpp bench_cases.cpp)
-target_link_libraries(bpm2d-bench PRIVATE bpm::specimens CLI11::CLI11 bpm_options)
+add_executable(bpm2d-bench bench_main.cpp bench_cases.cpp accuracy.cpp)
+target_link_libraries(bpm2d-bench PRIVATE bpm::specimens bpm::io CLI11::CLI11 bpm_options)

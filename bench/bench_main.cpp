@@ -17,6 +17,7 @@
 
 #include "../engine/version.hpp"
 #include "../specimens/genesis.hpp"
+#include "accuracy.hpp"
 #include "bench_cases.hpp"
 
 using namespace bpm;
@@ -131,7 +132,28 @@ int main(int argc, char** argv) {
   app.add_option("--steps", steps, "steps per repeat")->check(CLI::Range(1, 100000000));
   app.add_option("--repeats", repeats, "timed repeats")->check(CLI::Range(1, 100));
   app.add_option("--results", results, "folder for results.jsonl and latest.md");
+  bool accuracy = false;
+  AccuracyOptions acc;
+  std::string acc_size = "25x50";
+  app.add_flag("--accuracy", accuracy,
+               "run time against error: UCS tests over time-step factor, loading velocity, skin and "
+               "density scaling (accuracy.jsonl; tabulate with bench/accuracy_report.py)");
+  app.add_option("--accuracy-size", acc_size, "specimen WxH in mm for --accuracy (25x50)");
+  app.add_option("--only", acc.only, "--accuracy: only these cases (comma separated)");
+  app.add_option("--specimen", acc.specimen, "--accuracy: specimen checkpoint (made when missing)");
   CLI11_PARSE(app, argc, argv);
+  if (accuracy) {
+    double w = 0, h = 0;
+    if (std::sscanf(acc_size.c_str(), "%lfx%lf", &w, &h) != 2 || !(w > 0) || !(h > 0)) {
+      std::fprintf(stderr, "bpm2d-bench: --accuracy-size '%s' is not WxH in mm; use e.g. 25x50\n", acc_size.c_str());
+      return 2;
+    }
+    acc.width = w * 1e-3;
+    acc.height = h * 1e-3;
+    acc.results = results;
+    acc.threads = std::stoi(split(threads).front());
+    return run_accuracy(acc);
+  }
   if (smoke) {
     sizes = "6x12,25x50";
     steps = 200;

@@ -46,10 +46,13 @@ void validate_settings(const Settings& s) {
   require_positive("thickness", s.thickness, "give the out-of-plane thickness in m (PFC2D: 1)");
   if (!(finite(s.damping) && s.damping >= 0 && s.damping < 1))
     fail_value("damping", s.damping, "must be in [0, 1)", "use 0.7 (PFC default) or 0 for none");
-  if (!(finite(s.timestep_factor) && s.timestep_factor > 0 && s.timestep_factor <= 1))
-    fail_value("timestep_factor", s.timestep_factor, "must be in (0, 1]",
-               "use 0.8; for a step past the estimate set fixed_timestep with "
-               "check_fixed_timestep off");
+  // Past 1 the step exceeds the stability estimate: allowed only when asked for (the
+  // stability stress tests), and then watched by the instability checks.
+  const Real factor_limit = s.check_fixed_timestep ? 1 : 10;
+  if (!(finite(s.timestep_factor) && s.timestep_factor > 0 && s.timestep_factor <= factor_limit))
+    fail_value("timestep_factor", s.timestep_factor,
+               s.check_fixed_timestep ? "must be in (0, 1]" : "must be in (0, 10]",
+               "use 0.8; a step past the stable estimate needs check_timestep = false");
   require_non_negative("fixed_timestep", s.fixed_timestep, "give seconds, or 0 for automatic");
   require_non_negative("skin", s.skin, "give metres, or 0 for 0.2 * smallest radius");
   if (!finite(s.gravity_x) || !finite(s.gravity_y))
@@ -225,6 +228,18 @@ void Simulation::set_friction(Index material, Real mu) {
   invalidate();
 }
 
+void Simulation::update_settings(const Settings& s) {
+  validate_settings(s);
+  if (s.density_scaling && !world_.settings.density_scaling) world_.dt = 0;
+  const int threads = s.threads > 0 ? s.threads : omp_get_num_procs();
+  world_.settings = s;
+  world_.settings.threads = threads;
+  world_.backend = Backend(threads);
+  world_.skin = 0;  // taken afresh from settings.skin (or 0.2 Rmin) at the next prepare
+  world_.need_rebuild = true;
+  invalidate();
+}
+
 void Simulation::set_track_energy(bool on) {
   world_.settings.track_energy = on;
   invalidate();
@@ -363,6 +378,7 @@ void Simulation::reset_energy() {
   }
   const StrainEnergy s = strain_energy(world_);
   e.initial_stored = e.kinetic + s.contacts + s.bonds;
+  e.has_baseline = true;
 }
 
 void Simulation::wall_force(Index wall, Real& fx, Real& fy) const {

@@ -43,6 +43,10 @@ class Simulation {
   void set_track_energy(bool on);
   void set_damping(Real alpha);
   void set_gravity(Real gx, Real gy);
+  // Replaces the run settings mid-run (time-step factor or fixed step, skin, density
+  // scaling, damping ...); validated like the constructor's. Turning density scaling on
+  // takes the step afresh from the current (physical) masses.
+  void update_settings(const Settings& s);
   // Parallel bonds at every disc-disc pair within max_gap, strengths drawn per
   // physics.md; returns the number of bonds made.
   Index install_bonds(const BondInstallOptions& opt = {});

@@ -149,7 +149,7 @@ double move_walls(World& w) {
 }
 
 // Appends a crack for every bond that failed this step, in contact order.
-void record_cracks(World& w) {
+void record_cracks(World& w, Real dt_inc) {
   ContactStore& c = w.contacts;
   ParticleStore& p = w.particles;
   const BondLawView bl = bond_law(w);
@@ -176,7 +176,12 @@ void record_cracks(World& w) {
     cr.time = w.time;
     cr.id_a = p.id(a);
     cr.id_b = p.id(b);
-    cr.energy = bond_strain_energy(bg, {c.bfn_[k], c.bfs_[k], c.bm_[k]});
+    // Redo the failing increment (positions and velocities are as the contact pass saw them).
+    const BondForces before{c.bfn_[k], c.bfs_[k], c.bm_[k]};
+    const PairIncrement inc = pair_increment(g, p.vx_[b] - p.vx_[a], p.vy_[b] - p.vy_[a],
+                                             p.omega_[a], p.omega_[b], dt_inc);
+    const BondForces at = bond_update(bg, before, inc.dun, inc.dus, inc.dtheta);
+    cr.energy = bond_released_energy(bg, before, at);
     w.energy.broken_bonds += cr.energy;
     w.cracks.push_back(cr);
     c.bfn_[k] = c.bfs_[k] = c.bm_[k] = 0;
@@ -184,16 +189,65 @@ void record_cracks(World& w) {
   }
 }
 
-[[noreturn]] void fail_unstable(const World& w, bool non_finite) {
+// Overlap, as a fraction of the smaller radius, past which a run is stopped as unstable.
+constexpr Real kMaxOverlapFraction = 0.9;
+
+// Why a run was stopped as unstable (physics.md "Local damping and time integration":
+// leapfrog is stable only below the critical step; past it energy grows without work).
+enum class Instability { kNonFinite, kJump, kEnergy, kOverlap };
+
+[[noreturn]] void fail_unstable(const World& w, Instability cause, const std::string& detail = "") {
   std::ostringstream os;
-  os << "step " << w.step << ": "
-     << (non_finite ? "a disc position became non-finite"
-                    : "a disc moved more than half its radius in one step")
-     << " (the run is unstable); "
-     << "lower the time-step safety factor (now " << w.settings.timestep_factor
-     << ") or the fixed time step (now " << w.settings.fixed_timestep
-     << " s), and check the input for large initial overlaps";
+  os << "step " << w.step << ": ";
+  switch (cause) {
+    case Instability::kNonFinite: os << "a disc position became non-finite"; break;
+    case Instability::kJump: os << "a disc moved more than half its radius in one step"; break;
+    case Instability::kEnergy: os << "kinetic energy is rising without work"; break;
+    case Instability::kOverlap: os << "two bodies interpenetrate"; break;
+  }
+  if (!detail.empty()) os << " (" << detail << ")";
+  os << "; the run is unstable and was stopped. Fix: ";
+  if (cause == Instability::kOverlap)
+    os << "separate discs that start deeper than " << kMaxOverlapFraction
+       << " of the smaller radius, slow the walls, or ";
+  os << "lower the time-step safety factor (now " << w.settings.timestep_factor << ")";
+  if (w.settings.fixed_timestep > 0)
+    os << " or the fixed time step (now " << w.settings.fixed_timestep << " s, the estimate is "
+       << w.dt_estimate << " s)";
   throw RunFailure(os.str());
+}
+
+// Overlap past kMaxOverlapFraction of the smaller radius (a wall: of the disc's) means the
+// linear law has lost its meaning: a stable run never gets there. Checked at every
+// rebuild, which comes at least every skin/2 of motion, so detection is prompt.
+void check_overlaps(const World& w) {
+  const ParticleStore& p = w.particles;
+  const ContactStore& c = w.contacts;
+  for (Index k = 0; k < c.size(); ++k) {
+    const Index a = c.i_[k], b = c.j_[k];
+    const Real dx = p.x_[b] - p.x_[a], dy = p.y_[b] - p.y_[a];
+    const Real overlap = p.radius_[a] + p.radius_[b] - std::sqrt(dx * dx + dy * dy);
+    const Real smaller = std::min(p.radius_[a], p.radius_[b]);
+    if (overlap > kMaxOverlapFraction * smaller) {
+      std::ostringstream os;
+      os << "discs " << p.id(a) << " and " << p.id(b) << " overlap by " << overlap / smaller
+         << " of the smaller radius, limit " << kMaxOverlapFraction;
+      fail_unstable(w, Instability::kOverlap, os.str());
+    }
+  }
+  const WallContactStore& wc = w.wall_contacts;
+  const WallStore& ws = w.walls;
+  for (Index k = 0; k < wc.size(); ++k) {
+    const Index a = wc.p_[k], wall = wc.w_[k];
+    const SegmentPoint sp =
+        closest_on_segment(p.x_[a], p.y_[a], ws.x0_[wall], ws.y0_[wall], ws.x1_[wall], ws.y1_[wall]);
+    if (p.radius_[a] - sp.dist > kMaxOverlapFraction * p.radius_[a]) {
+      std::ostringstream os;
+      os << "disc " << p.id(a) << " is " << (p.radius_[a] - sp.dist) / p.radius_[a]
+         << " of its radius into wall " << wall << ", limit " << kMaxOverlapFraction;
+      fail_unstable(w, Instability::kOverlap, os.str());
+    }
+  }
 }
 
 template <bool kShear, bool kBonds, bool kDamping, bool kEnergy>
@@ -242,7 +296,7 @@ void cycle(World& w, std::int64_t n_steps) {
     if constexpr (kBonds) {
       if (cres.breaks > 0) {
         t0 = Clock::now();
-        record_cracks(w);
+        record_cracks(w, dt_inc);
         w.timers.bonds += seconds_since(t0);
       }
     }
@@ -267,8 +321,23 @@ void cycle(World& w, std::int64_t n_steps) {
     ++w.step;
     ++w.timers.steps;
     w.dt_prev = w.dt;
-    if (!(ir.max_disp2 < kHugeReal)) fail_unstable(w, true);
-    if (ir.max_jump > 0) fail_unstable(w, false);
+    if (!(ir.max_disp2 < kHugeReal)) fail_unstable(w, Instability::kNonFinite);
+    if (ir.max_jump > 0) fail_unstable(w, Instability::kJump);
+    if constexpr (kEnergy) {
+      // Kinetic energy plus all the losses can never exceed what was put in (strain
+      // energy is never negative), and a stable run balances to ~1e-4. Past the critical
+      // step the integrator makes energy, which the damping then burns: 25% over the
+      // input (plus 0.1% of the starting store, for the first contacts) is a blow-up.
+      const EnergyTally& e = w.energy;
+      const double input = e.initial_stored + e.boundary_work;
+      const double spent = e.kinetic + e.dissipated();
+      if (e.has_baseline && !w.settings.density_scaling && spent > 1.25 * std::max(input, 0.0) + 1e-3 * e.initial_stored + 1e-300) {
+        std::ostringstream os;
+        os << "kinetic energy and losses " << spent << " J exceed the " << input
+           << " J put in by the start state, walls and gravity";
+        fail_unstable(w, Instability::kEnergy, os.str());
+      }
+    }
     // Rebuild when two discs, or a disc and a wall, may have closed the skin.
     const Real disp = std::sqrt(ir.max_disp2);
     Real wall_disp = 0;
@@ -298,6 +367,33 @@ void dispatch_damping(World& w, std::int64_t n) {
 
 }  // namespace
 
+namespace {
+
+// Density scaling: m_i = kt_i (dt / f)^2 and I_i = kr_i (dt / f)^2, so that each ball's
+// critical step f sqrt(m_i / kt_i) is the run's dt. A ball touching nothing keeps its mass.
+void scale_masses(World& w) {
+  const ParticleView pv = w.particles.view();
+  const ContactView cv = w.contacts.view();
+  const WallContactView wcv = w.wall_contacts.view();
+  const WallView wv = w.walls.view();
+  const GatherView g = gather_view(w.contacts, w.wall_contacts);
+  const PairLawView law = pair_law(w);
+  const BondLawView bl = bond_law(w);
+  const WallLawView wl = wall_law(w);
+  const Real tau = w.dt / w.settings.timestep_factor;
+  const Real inv_tau2 = Real(1) / (tau * tau);
+  const bool bonds = w.intact_bonds > 0;
+  w.backend.parallel_for(pv.n, [=](Index q) {
+    if (pv.flags[q] & kFlagFixed) return;
+    const StiffnessSum s = bonds ? stiffness_sum_body<true>(pv, cv, wcv, wv, g, law, wl, bl, true, q)
+                                 : stiffness_sum_body<false>(pv, cv, wcv, wv, g, law, wl, bl, true, q);
+    if (s.kt > Real(0)) pv.inv_mass[q] = inv_tau2 / s.kt;
+    if (s.kr > Real(0)) pv.inv_inertia[q] = inv_tau2 / s.kr;
+  });
+}
+
+}  // namespace
+
 void Stepper::rebuild(World& w) {
   const auto t0 = Clock::now();
   const int every = w.settings.reorder_every;
@@ -305,8 +401,15 @@ void Stepper::rebuild(World& w) {
   ++w.rebuilds_since_reorder;
   w.search.rebuild(w.particles, w.contacts, w.wall_contacts, w.walls, w.skin, w.backend, reorder);
   w.need_rebuild = false;
+  check_overlaps(w);
   ++w.timers.rebuilds;
-  if (w.settings.fixed_timestep <= 0) w.dt = estimate_timestep(w, true);
+  if (w.settings.density_scaling) {
+    // The step is set once, from the physical masses; then the masses follow the contacts.
+    if (w.dt <= 0) w.dt = w.settings.fixed_timestep > 0 ? w.settings.fixed_timestep : estimate_timestep(w, true);
+    scale_masses(w);
+  } else if (w.settings.fixed_timestep <= 0) {
+    w.dt = estimate_timestep(w, true);
+  }
   w.timers.rebuild += seconds_since(t0);
 }
 
@@ -357,6 +460,7 @@ void Stepper::prepare(World& w) {
   rebuild(w);
   if (w.settings.fixed_timestep > 0) {
     const Real estimate = estimate_timestep(w, false);
+    w.dt_estimate = estimate;
     if (w.settings.check_fixed_timestep && w.settings.fixed_timestep > estimate) {
       std::ostringstream os;
       os << "fixed_timestep = " << w.settings.fixed_timestep

@@ -24,6 +24,10 @@ struct Settings {
   Real skin = 0;                // m; 0 = 0.2 * smallest radius
   int threads = 1;
   bool track_energy = false;
+  // Density scaling (physics.md "Time step"): masses follow each ball's stiffness so that
+  // every ball's critical step equals the run's step (quasi-static runs only: inertia is
+  // no longer physical, and the energy check on kinetic energy is off).
+  bool density_scaling = false;
   int reorder_every = 20;       // rebuilds between reorders along the cell order; 0 = never
   std::uint64_t seed = 1;       // keys bond-strength draws
 };
@@ -49,8 +53,9 @@ struct EnergyTally {
   double damping = 0;
   double friction = 0;
   double broken_bonds = 0;
-  double boundary_work = 0;  // work done by walls and velocity-driven discs
+  double boundary_work = 0;  // external work: walls, velocity-driven discs and gravity
   double initial_stored = 0; // stored energy when tracking (re)started
+  bool has_baseline = false; // reset_energy() has set initial_stored (instability check on)
   double stored() const { return kinetic + strain_contacts + strain_bonds; }
   double dissipated() const { return damping + friction + broken_bonds; }
   // |W - (change of E_kin + E_strain since the start + losses)| / max(|W|, tiny)
@@ -90,6 +95,7 @@ struct World {
   double time = 0;
   Real dt = 0;       // step used by the next integration
   Real dt_prev = 0;  // step that produced the current positions (force increments)
+  Real dt_estimate = 0;  // the stable estimate a fixed step was checked against
   Real skin = 0;
   bool prepared = false;
   bool need_rebuild = true;

@@ -52,16 +52,22 @@ BPM_HD inline ContactPassResult disc_contact_body(const ContactView& c, const Pa
   const Real d2 = dx * dx + dy * dy;
   bool bonded = false;
   if constexpr (kBonds) bonded = c.bond_state[k] == kBondIntact;
+  // One material (the study's case): no per-contact material lookups.
+  const Index pair = law.n_materials == 1 ? 0 : p.material[a] * law.n_materials + p.material[b];
   if (!bonded && d2 >= reach * reach) {
-    // Open and unbonded: the contact is gone, and with it its shear history.
-    if constexpr (kShear) c.fs[k] = Real(0);
+    // Open and unbonded: the contact is gone, and with it its shear history; the shear
+    // spring's stored energy is lost with it (counted with friction).
+    if constexpr (kShear) {
+      if (c.fs[k] != Real(0)) {
+        out.slip_loss = c.fs[k] * c.fs[k] / (Real(2) * law.ks[pair]);
+        c.fs[k] = Real(0);
+      }
+    }
     clear_contact_slot(c, k);
     return out;
   }
   const Real dist = k_sqrt(d2);
   const PairGeometry g = pair_geometry(dx, dy, dist, ra, rb);
-  // One material (the study's case): no per-contact material lookups.
-  const Index pair = law.n_materials == 1 ? 0 : p.material[a] * law.n_materials + p.material[b];
   Real fn = g.overlap > Real(0) ? law.kn[pair] * g.overlap : Real(0);
   Real fs = Real(0), moment = Real(0);
   if constexpr (kShear) {
@@ -73,25 +79,26 @@ BPM_HD inline ContactPassResult disc_contact_body(const ContactView& c, const Pa
       c.fs[k] = lf.fs;
       fs = lf.fs;
       out.slip_loss = lf.slip_loss;
-    } else {
+    } else if (c.fs[k] != Real(0)) {  // bonded, touching no more: as for an open contact
+      out.slip_loss = c.fs[k] * c.fs[k] / (Real(2) * law.ks[pair]);
       c.fs[k] = Real(0);
     }
     if constexpr (kBonds) {
       if (bonded) {
         const BondGeometry bg = bond_geometry(ra, rb, bond_law.lambda[pair], bond_law.ebar[pair],
                                               bond_law.ks_over_kn[pair], bond_law.thickness);
-        BondForces bf{c.bfn[k], c.bfs[k], c.bm[k]};
-        bf = bond_update(bg, bf, inc.dun, inc.dus, inc.dtheta);
-        c.bfn[k] = bf.fn;
-        c.bfs[k] = bf.fs;
-        c.bm[k] = bf.m;
+        const BondForces bf =
+            bond_update(bg, {c.bfn[k], c.bfs[k], c.bm[k]}, inc.dun, inc.dus, inc.dtheta);
         const std::uint8_t state = bond_failure(bg, bf, c.sigma_c[k], c.tau_c[k]);
         if (state != kBondIntact) {
-          // The bond's force and moment vanish at once; the values at failure stay in
-          // the columns until the crack is recorded (its strain energy).
+          // The bond's force and moment vanish at once. The columns keep the last forces
+          // the discs felt; record_cracks redoes this increment for the released energy.
           c.bond_state[k] = static_cast<std::uint8_t>(state | kBondJustBroken);
           out.breaks = 1;
         } else {
+          c.bfn[k] = bf.fn;
+          c.bfs[k] = bf.fs;
+          c.bm[k] = bf.m;
           fn += bf.fn;
           fs += bf.fs;
           moment = bf.m;

@@ -29,8 +29,8 @@ struct StepConstants {
 
 struct IntegrateResult {
   Real damping_loss = 0;
-  Real kinetic = 0;        // at the full step t, from (v(t-dt/2) + v(t+dt/2)) / 2
-  Real boundary_work = 0;  // work done on the assembly by fixed (velocity-driven) discs
+  Real kinetic = 0;        // at the full step t: m v(t-dt/2) . v(t+dt/2) / 2
+  Real boundary_work = 0;  // work done on the assembly by driven (fixed) discs and gravity
   Real max_disp2 = 0;      // largest squared displacement since the last rebuild
   // Largest (step displacement)^2 - (R/2)^2: positive means a disc moved more than
   // half its radius in one step, which no stable explicit run does.
@@ -82,7 +82,9 @@ BPM_HD inline IntegrateResult gather_integrate_body(const ParticleView& p, const
   const Real vx0 = p.vx[q], vy0 = p.vy[q], w0 = p.omega[q];
   if (p.flags[q] & kFlagFixed) {
     // Prescribed velocity: the disc moves as told and does work on the assembly.
-    if constexpr (kEnergy) r.boundary_work = -(fx * vx0 + fy * vy0) * k.dt;
+    // (Gravity on a driven disc is taken by its drive, not by the assembly.)
+    if constexpr (kEnergy)
+      r.boundary_work = -((fx - k.gx / inv_m) * vx0 + (fy - k.gy / inv_m) * vy0) * k.dt;
   } else {
     if constexpr (kDamping) {
       fx = local_damping(fx, vx0, k.damping);
@@ -99,10 +101,14 @@ BPM_HD inline IntegrateResult gather_integrate_body(const ParticleView& p, const
       p.omega[q] = w1;
     }
     if constexpr (kEnergy) {
-      const Real ux = Real(0.5) * (vx0 + vx1), uy = Real(0.5) * (vy0 + vy1);
-      const Real uw = Real(0.5) * (w0 + w1);
-      r.kinetic = Real(0.5) * (ux * ux + uy * uy) / inv_m;
-      if constexpr (kRotation) r.kinetic += Real(0.5) * uw * uw / p.inv_inertia[q];
+      // Leapfrog's own kinetic energy at t, m v(t-dt/2) . v(t+dt/2) / 2: its change over
+      // a step is exactly the trapezoid of the forces at both ends times the step moved,
+      // which is how the springs' energy changes, so the balance closes to rounding
+      // (the mean-velocity form drifts by O(dt) at every discontinuity).
+      r.kinetic = Real(0.5) * (vx0 * vx1 + vy0 * vy1) / inv_m;
+      // Gravity's work over the step it moves the disc (a constant force: exact).
+      r.boundary_work = (k.gx * vx1 + k.gy * vy1) * k.dt / inv_m;
+      if constexpr (kRotation) r.kinetic += Real(0.5) * w0 * w1 / p.inv_inertia[q];
       if constexpr (kDamping) {
         // Damping force times the full-step velocity: the exact drop in the
         // leapfrog's kinetic energy that damping causes.

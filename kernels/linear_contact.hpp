@@ -47,11 +47,14 @@ BPM_HD inline PairIncrement pair_increment(const PairGeometry& g, Real dvx, Real
 struct LinearForce {
   Real fn;          // normal force, compression positive
   Real fs;          // shear force along s after the Coulomb cap
-  Real slip_loss;   // strain energy removed by the cap this step (friction loss)
+  Real slip_loss;   // energy dissipated by the Coulomb cap this step (friction loss)
 };
 
 // Fn = Kn U for U > 0 (no tension); Fs <- Fs - Ks dUs, capped at mu Fn.
-// The cap removes (Fs_trial^2 - Fs^2) / (2 Ks) of stored shear energy: that is the slip loss.
+// Slip loss, as leapfrog counts work: the discs pay the trapezoid -(Fs_old + Fs) dUs / 2
+// for the step (physics.md "Energy"), the spring keeps (Fs^2 - Fs_old^2) / (2 Ks), and the
+// difference is (Fs_old + Fs)(Fs_trial - Fs) / (2 Ks). In steady sliding that is
+// mu Fn |dUs|, the friction work; it is zero when the cap does not act.
 BPM_HD inline LinearForce linear_contact(Real overlap, Real fs_old, Real dus, Real kn, Real ks,
                                          Real mu) {
   LinearForce f;
@@ -62,7 +65,7 @@ BPM_HD inline LinearForce linear_contact(Real overlap, Real fs_old, Real dus, Re
   f.slip_loss = Real(0);
   if (k_abs(trial) > limit) {
     f.fs = trial > Real(0) ? limit : -limit;
-    f.slip_loss = ks > Real(0) ? (trial * trial - limit * limit) / (Real(2) * ks) : Real(0);
+    f.slip_loss = ks > Real(0) ? (fs_old + f.fs) * (trial - f.fs) / (Real(2) * ks) : Real(0);
   }
   return f;
 }

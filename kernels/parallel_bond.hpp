@@ -71,6 +71,16 @@ BPM_HD inline std::uint8_t bond_failure(const BondGeometry& b, const BondForces&
 }
 
 // Fbar_n^2/(2 kbar_n A) + Fbar_s^2/(2 kbar_s A) + Mbar^2/(2 kbar_n I) (physics.md "Energy").
+// The energy a bond takes with it when it breaks between the forces `before` (last felt
+// by the discs) and `at` (this step's, never applied). Leapfrog pays spring work as the
+// trapezoid of the two, so the discs paid (at . before) / (2 k) per component: the
+// product form, where at^2 / (2 k) would count the unpaid half increment as lost.
+BPM_HD inline Real bond_released_energy(const BondGeometry& b, const BondForces& before,
+                                        const BondForces& at) {
+  return before.fn * at.fn / (Real(2) * b.kn_area) + before.fs * at.fs / (Real(2) * b.ks_area) +
+         before.m * at.m / (Real(2) * b.kn_inertia);
+}
+
 BPM_HD inline Real bond_strain_energy(const BondGeometry& b, const BondForces& f) {
   return f.fn * f.fn / (Real(2) * b.kn_area) + f.fs * f.fs / (Real(2) * b.ks_area) +
          f.m * f.m / (Real(2) * b.kn_inertia);

@@ -44,12 +44,14 @@ BPM_HD inline void add_pair_stiffness(StiffnessSum& s, const ContactView& c, con
 }
 
 // Returns the squared critical step of disc q (kHugeReal when nothing restrains it).
+// kt_i and kr_i of ball q (physics.md "Time step"): its contacts, bonds and walls.
 template <bool kBonds>
-BPM_HD inline Real critical_step2_body(const ParticleView& p, const ContactView& c,
-                                       const WallContactView& wc, const WallView& walls,
-                                       const GatherView& g, const PairLawView& law,
-                                       const WallLawView& wall_law, const BondLawView& bond_law,
-                                       bool count_candidates, Index q) {
+BPM_HD inline StiffnessSum stiffness_sum_body(const ParticleView& p, const ContactView& c,
+                                              const WallContactView& wc, const WallView& walls,
+                                              const GatherView& g, const PairLawView& law,
+                                              const WallLawView& wall_law,
+                                              const BondLawView& bond_law, bool count_candidates,
+                                              Index q) {
   StiffnessSum s;
   for (Index m = g.i_offset[q]; m < g.i_offset[q + 1]; ++m)
     add_pair_stiffness<kBonds>(s, c, p, law, bond_law, count_candidates, m, true);
@@ -67,6 +69,18 @@ BPM_HD inline Real critical_step2_body(const ParticleView& p, const ContactView&
       s.kr += wall_law.ks[idx] * arm * arm;
     }
   }
+  return s;
+}
+
+// min(m_i / kt_i, I_i / kr_i): the square of ball q's critical step.
+template <bool kBonds>
+BPM_HD inline Real critical_step2_body(const ParticleView& p, const ContactView& c,
+                                       const WallContactView& wc, const WallView& walls,
+                                       const GatherView& g, const PairLawView& law,
+                                       const WallLawView& wall_law, const BondLawView& bond_law,
+                                       bool count_candidates, Index q) {
+  const StiffnessSum s =
+      stiffness_sum_body<kBonds>(p, c, wc, walls, g, law, wall_law, bond_law, count_candidates, q);
   Real dt2 = kHugeReal;
   if (s.kt > Real(0)) dt2 = k_min(dt2, Real(1) / (p.inv_mass[q] * s.kt));
   if (s.kr > Real(0)) dt2 = k_min(dt2, Real(1) / (p.inv_inertia[q] * s.kr));

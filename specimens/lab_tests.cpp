@@ -68,6 +68,36 @@ void validate_platen(const PlatenTestSpec& s) {
     fail_value("history_interval", s.history_interval, "must be at least 1", "use 100");
 }
 
+// The energy columns of a lab-test history (physics.md "Energy and equilibrium"),
+// counted from the start of the test: the stored energy at that moment (genesis
+// leaves strain locked in the bonds) is the baseline, so closure compares the walls'
+// work with the change of stored energy plus everything dissipated since.
+const std::vector<std::string> kEnergyColumns = {
+    "work_walls",      "energy_kinetic",  "energy_strain_contacts", "energy_strain_bonds",
+    "energy_damping",  "energy_friction", "energy_broken_bonds",    "energy_closure"};
+
+void start_energy(Simulation& sim, bool on, History& h) {
+  if (!on) return;
+  sim.set_track_energy(true);
+  sim.reset_energy();
+  std::vector<std::string> names = h.names();
+  names.insert(names.end(), kEnergyColumns.begin(), kEnergyColumns.end());
+  h = History(names);
+}
+
+void append_energy(Simulation& sim, bool on, std::vector<double>& row) {
+  if (!on) return;
+  const EnergyTally e = sim.energy();
+  const double stored0 = e.initial_stored;
+  // Before the walls have done measurable work the ratio is noise over nothing; the
+  // column reports the absolute imbalance over max(W, 1e-3 of the stored baseline).
+  const double w = e.boundary_work;
+  const double imbalance = w - (e.stored() - stored0 + e.dissipated());
+  const double scale = std::max({std::abs(w), 1e-3 * stored0, 1e-300});
+  row.insert(row.end(), {w, e.kinetic, e.strain_contacts, e.strain_bonds, e.damping, e.friction,
+                         e.broken_bonds, std::abs(imbalance) / scale});
+}
+
 enum class PlatenKind { kUcs, kBrazilian };
 
 void add_common_summary(LabResult& r, const Simulation& sim, Index bonds0, std::int64_t steps,
@@ -84,6 +114,21 @@ void add_common_summary(LabResult& r, const Simulation& sim, Index bonds0, std::
   r.summary.push_back({"threads", sim.settings().threads});
   r.summary.push_back({"particle_steps_per_s", sim.n_particles() * steps / std::max(wall_s, 1e-12)});
   r.summary.push_back({"seed", static_cast<double>(sim.settings().seed)});
+  r.summary.push_back({"density_scaling", sim.settings().density_scaling ? 1.0 : 0.0});
+  r.summary.push_back({"timestep_factor", sim.settings().timestep_factor});
+  const auto& names = r.history.names();
+  if (std::find(names.begin(), names.end(), "energy_closure") != names.end()) {
+    // Worst closure once the walls have done 1% of their final work (before that the
+    // ratio divides by almost nothing), and the closure at the end.
+    const auto& w = r.history.column("work_walls");
+    const auto& c = r.history.column("energy_closure");
+    const double w_end = std::abs(w.back());
+    double worst = 0;
+    for (std::size_t k = 0; k < w.size(); ++k)
+      if (std::abs(w[k]) >= 0.01 * w_end) worst = std::max(worst, c[k]);
+    r.summary.push_back({"energy_closure_final", c.back()});
+    r.summary.push_back({"energy_closure_max", worst});
+  }
 }
 
 LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind kind,
@@ -119,6 +164,7 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
   r.history = History({"step", "time", "axial_strain", "lateral_strain", "stress", "force_top",
                        "force_bottom", "kinetic_energy", "intact_bonds", "cracks_tensile",
                        "cracks_shear"});
+  start_energy(sim, s.track_energy, r.history);
   const Index bonds0 = sim.intact_bonds();
   const std::int64_t step0 = sim.step_count();
   const double time0 = sim.time();
@@ -127,7 +173,11 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
   std::size_t peak_row = 0;
   const double stress_scale = kind == PlatenKind::kUcs ? 1 / (width * t)
                                                        : 2 / (std::numbers::pi * width * t);
-  r.history.add({double(step0), time0, 0, 0, 0, 0, 0, kinetic_energy(sim), double(bonds0), 0, 0});
+  {
+    std::vector<double> row = {double(step0), time0, 0, 0, 0, 0, 0, kinetic_energy(sim), double(bonds0), 0, 0};
+    append_energy(sim, s.track_energy, row);
+    r.history.add(row);
+  }
   while (true) {
     sim.step(s.history_interval);
     const World& w = sim.world();
@@ -137,8 +187,10 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
     const double stress = 0.5 * (ft + fb) * stress_scale;
     const double lateral = (mean_x(right) - mean_x(left) - lateral0) / lateral0;
     cracks.update(sim);
-    r.history.add({double(sim.step_count()), sim.time(), strain, lateral, stress, ft, fb,
-                   kinetic_energy(sim), double(sim.intact_bonds()), cracks.tensile, cracks.shear});
+    std::vector<double> row = {double(sim.step_count()), sim.time(), strain, lateral, stress, ft, fb,
+                               kinetic_energy(sim), double(sim.intact_bonds()), cracks.tensile, cracks.shear};
+    append_energy(sim, s.track_energy, row);
+    r.history.add(row);
     if (stress > peak) {
       peak = stress;
       peak_strain = strain;
@@ -246,6 +298,7 @@ LabResult run_direct_shear(Simulation& sim, const ShearTestSpec& s, const Sample
   r.history = History({"step", "time", "shear_displacement", "shear_stress", "normal_stress",
                        "force_top", "force_bottom", "kinetic_energy", "intact_bonds",
                        "cracks_tensile", "cracks_shear"});
+  start_energy(sim, s.track_energy, r.history);
   const Index bonds0 = sim.intact_bonds();
   const std::int64_t step0 = sim.step_count();
   const double time0 = sim.time();
@@ -261,8 +314,10 @@ LabResult run_direct_shear(Simulation& sim, const ShearTestSpec& s, const Sample
     const double tau = 0.5 * (ft + fb) / (s.ligament_length * t);
     const double sn = -normal_stress();
     cracks.update(sim);
-    r.history.add({double(sim.step_count()), sim.time(), disp, tau, sn, ft, fb, kinetic_energy(sim),
-                   double(sim.intact_bonds()), cracks.tensile, cracks.shear});
+    std::vector<double> row = {double(sim.step_count()), sim.time(), disp, tau, sn, ft, fb,
+                               kinetic_energy(sim), double(sim.intact_bonds()), cracks.tensile, cracks.shear};
+    append_energy(sim, s.track_energy, row);
+    r.history.add(row);
     sn_sum += sn;
     sn_dev = std::max(sn_dev, std::abs(sn - s.normal_stress) / s.normal_stress);
     ++samples;

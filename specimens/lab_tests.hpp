@@ -16,6 +16,7 @@ struct PlatenTestSpec {
   Real modulus_to = 0.5;
   std::int64_t history_interval = 100;  // steps between samples
   std::int64_t max_steps = 100'000'000;
+  bool track_energy = true;  // energy columns and closure in the history (physics.md "Energy")
 };
 
 // UCS: frictionless platens wider than the specimen close at v each;
@@ -38,6 +39,7 @@ struct ShearTestSpec {
   std::int64_t history_interval = 100;
   std::int64_t max_steps = 100'000'000;
   std::int64_t max_consolidation_steps = 200'000;
+  bool track_energy = true;
 };
 
 // Direct shear of the notched box: a servo-controlled left wall holds the normal

@@ -47,6 +47,25 @@ Eigen::Matrix2d average_stress(const Simulation& sim, double area) {
   return s / (area * w.settings.thickness);
 }
 
+Eigen::Matrix2d circle_stress(const Simulation& sim, double cx, double cy, double r) {
+  const World& w = sim.world();
+  const ParticleStore& p = w.particles;
+  const ContactStore& c = w.contacts;
+  Eigen::Matrix2d s = Eigen::Matrix2d::Zero();
+  for (Index k = 0; k < c.size(); ++k) {
+    if (c.fx_[k] == 0 && c.fy_[k] == 0) continue;  // a candidate that is not touching
+    const Index a = c.i_[k], b = c.j_[k];
+    const Eigen::Vector2d l(p.x_[b] - p.x_[a], p.y_[b] - p.y_[a]);
+    const double dist = l.norm();
+    // Contact point on the line of centres, the overlap shared equally (as the kernels).
+    const double arm_a = p.radius_[a] - 0.5 * (p.radius_[a] + p.radius_[b] - dist);
+    const Eigen::Vector2d xc = Eigen::Vector2d(p.x_[a], p.y_[a]) + l * (arm_a / dist);
+    if ((xc - Eigen::Vector2d(cx, cy)).squaredNorm() > r * r) continue;
+    s += Eigen::Vector2d(c.fx_[k], c.fy_[k]) * l.transpose();
+  }
+  return s / (std::numbers::pi * r * r * w.settings.thickness);
+}
+
 Extent disc_extent(const Simulation& sim) {
   const ParticleStore& p = sim.world().particles;
   Extent e{INFINITY, -INFINITY, INFINITY, -INFINITY};

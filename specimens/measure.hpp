@@ -15,6 +15,11 @@ std::vector<int> contacts_per_disc(const Simulation& sim);
 // compression positive.
 Eigen::Matrix2d average_stress(const Simulation& sim, double area);
 
+// Stress in a measurement circle (centre cx, cy, radius r): the same sum over the
+// disc-disc contacts whose contact point lies inside, over the circle's area;
+// compression positive. An estimate of the local continuum stress.
+Eigen::Matrix2d circle_stress(const Simulation& sim, double cx, double cy, double r);
+
 // Extent of the discs (centre +- radius).
 struct Extent {
   double xmin, xmax, ymin, ymax;

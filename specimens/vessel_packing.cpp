@@ -101,9 +101,17 @@ Vessel pack_vessel(Simulation& sim, const VesselSpec& s) {
     sim.add_particle({.x = px[k], .y = py[k], .radius = radius[k] * scale, .material = s.material});
   const Vessel v = add_vessel(sim, s.x0, s.y0, s.width, s.height);
   // Expand to full size in stages, so overlaps grow gently and no disc is pushed
-  // through a wall.
-  const Real stage = std::pow(Real(1) / scale, Real(1) / std::max(1, s.expansion_stages));
-  for (int k = 0; k < s.expansion_stages; ++k) {
+  // through a wall. A stage may grow the largest disc by at most 0.1 Rmin: at wide size
+  // ratios a bigger jump buries the small discs past what one step can resolve (the
+  // stability stress test found this at ratio 10). At the study's 1.56 that is 8 stages.
+  const double growth = 1 - std::exp(std::log(scale) / std::max(1, s.expansion_stages));
+  const int stages = std::max(
+      s.expansion_stages,
+      growth * s.size_ratio <= 0.1 ? 0
+                                   : static_cast<int>(std::ceil(std::log(1 / scale) /
+                                                                -std::log(1 - 0.1 / s.size_ratio))));
+  const Real stage = std::pow(Real(1) / scale, Real(1) / stages);
+  for (int k = 0; k < stages; ++k) {
     sim.scale_radii(stage);
     sim.step(s.steps_per_stage);
   }

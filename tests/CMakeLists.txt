@@ -1,6 +1,7 @@
 include(Catch)
 add_executable(bpm_tests
   main.cpp
+  analytic_validation_test.cpp
   binning_test.cpp
   contact_law_test.cpp
   determinism_test.cpp
@@ -16,6 +17,12 @@ target_link_libraries(bpm_tests PRIVATE bpm::specimens bpm::io hdf5::hdf5_cpp hd
 target_include_directories(bpm_tests PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 catch_discover_tests(bpm_tests)
 
+# Long validations, run on demand: ctest -L validation (about two minutes on 2 cores).
+add_executable(bpm_validation main.cpp validation/validation_test.cpp)
+target_link_libraries(bpm_validation PRIVATE bpm::specimens Catch2::Catch2 bpm_options)
+target_include_directories(bpm_validation PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+catch_discover_tests(bpm_validation PROPERTIES LABELS validation)
+
 # The command line end to end: outputs readable by h5py, bad scenes exit 2 naming
 # key and line, Ctrl-C leaves a readable run.h5.
 foreach(script check_outputs bad_scenes interrupt packing_files)
@@ -23,6 +30,12 @@ foreach(script check_outputs bad_scenes interrupt packing_files)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.sh $<TARGET_FILE:bpm2d>
                    ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
+
+# The stability stress test, short form: a step twice the estimate is stopped with a
+# diagnosis and a NaN-free file; deep overlaps and a 10 m/s platen run clean.
+add_test(NAME stability_quick
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/stability.py $<TARGET_FILE:bpm2d>
+                 --quick --out ${CMAKE_BINARY_DIR}/stability-quick)
 
 # Every example scene validates.
 file(GLOB example_scenes ${PROJECT_SOURCE_DIR}/specimens/scenes/*.toml)

@@ -61,3 +61,32 @@ TEST_CASE("undamped frictionless packing conserves energy over 1e5 steps at f = 
   CHECK((hi - lo) / first < 1e-2);
   CHECK(sim.energy().boundary_work == 0);  // the walls are at rest
 }
+
+TEST_CASE("energy balance across bond breaks: a free disc tears off its bond", "[energy][bond]") {
+  Settings s;
+  s.damping = 0;
+  Simulation sim(s);
+  Material m = bpm::test::plain_material(1e9, 0.5, 2.5, 2500);
+  m.pb_modulus = 2e9;
+  m.pb_tensile_mean = 2e6;
+  m.pb_tensile_std = 0;
+  m.pb_shear_mean = 1e12;
+  m.pb_shear_std = 0;
+  sim.add_material(m);
+  const Real r = 1e-3;
+  sim.add_particle({.x = 0, .y = 0, .radius = r, .fixed = true});
+  sim.add_particle({.x = 2 * r, .y = 0, .radius = r});
+  REQUIRE(sim.install_bonds() == 1);
+  sim.world().particles.vx_[sim.world().particles.index_of(1)] = 2.0;
+  sim.set_track_energy(true);
+  sim.reset_energy();
+  const double e0 = sim.energy().initial_stored;
+  while (sim.cracks().empty() && sim.step_count() < 1000000) sim.step(1);
+  REQUIRE(sim.cracks().size() == 1);
+  sim.step(10);
+  const EnergyTally e = sim.energy();
+  INFO("e0 " << e0 << " kin " << e.kinetic << " bonds " << e.strain_bonds << " broken " << e.broken_bonds
+             << " steps " << sim.step_count());
+  // Leapfrog-consistent kinetic energy and released bond energy: exact to rounding.
+  CHECK(std::abs(e.stored() + e.dissipated() - e0) / e0 < 1e-9);
+}

@@ -36,6 +36,12 @@ void check_common(const LabResult& r, const Simulation& sim) {
   CHECK(r.value("cracks_tensile") + r.value("cracks_shear") == r.value("n_bonds_broken"));
   CHECK(static_cast<double>(sim.cracks().size()) == r.value("n_bonds_broken"));
   CHECK(r.history.rows() > 10);
+  // The energy balance closes through the whole test (physics.md "Energy"), with every
+  // loss term at work: damping, friction and broken bonds.
+  CHECK(r.value("energy_closure_max") < 0.005);
+  CHECK(r.history.column("energy_damping").back() > 0);
+  CHECK(r.history.column("energy_broken_bonds").back() > 0);
+  CHECK(r.history.column("work_walls").back() > 0);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "run_file.hpp"
 
+#include <cmath>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -83,7 +85,13 @@ void RunFile::write_bonds_and_cracks(const Simulation& sim) {
   std::vector<std::int64_t> ida, idb;
   std::vector<std::uint8_t> state;
   std::vector<double> sc, tc, fn, fs, m;
-  for (Index k = 0; k < c.size(); ++k) {
+  // After an instability the bond forces may be past meaning; the table is written only
+  // when every value is finite (the file never holds NaN), else omitted with a note.
+  bool finite = true;
+  for (Index k = 0; k < c.size(); ++k)
+    if (c.bond_state_[k] != 0 && !(std::isfinite(c.bfn_[k]) && std::isfinite(c.bfs_[k]) && std::isfinite(c.bm_[k])))
+      finite = false;
+  for (Index k = 0; k < c.size() && finite; ++k) {
     if (c.bond_state_[k] == 0) continue;
     ida.push_back(w.particles.id(c.i_[k]));
     idb.push_back(w.particles.id(c.j_[k]));
@@ -96,6 +104,7 @@ void RunFile::write_bonds_and_cracks(const Simulation& sim) {
   }
   H5::Group b = impl_->file.createGroup("/bonds");
   h5::write_string_attribute(b, "state_codes", "1 intact, 2 broken in tension, 3 broken in shear");
+  if (!finite) h5::write_string_attribute(b, "omitted", "bond forces were not finite when the run failed");
   h5::write_vector(b, "id_a", ida);
   h5::write_vector(b, "id_b", idb);
   h5::write_vector(b, "state", state);

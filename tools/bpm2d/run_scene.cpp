@@ -104,6 +104,13 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
     if (w.servo.enabled) sim.set_servo(k, w.servo);
   }
 
+  // A scene's own energy tracking (lab tests set theirs up themselves) starts here, so
+  // the instability check on kinetic energy has its baseline.
+  if (s.settings.track_energy) {
+    sim.set_track_energy(true);
+    sim.reset_energy();
+  }
+
   RunFile file(dir + "/run.h5", {kVersion, bpm::git_sha(), s.settings.seed, s.test, s.text});
   VtpSeries vtp(dir);
   file.write_frame(sim);
@@ -123,7 +130,15 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   Progress progress(tty, s.test);
   const auto t0 = std::chrono::steady_clock::now();
   const std::int64_t step0 = sim.step_count();
+  // Rows sampled so far, kept here too: a test that throws takes its history with it.
+  History sampled;
   auto observe = [&](const Simulation& m, const History& h) {
+    if (sampled.names() != h.names()) sampled = History(h.names());
+    while (sampled.rows() < h.rows()) {
+      std::vector<double> row;
+      for (const auto& col : h.columns()) row.push_back(col[sampled.rows()]);
+      sampled.add(row);
+    }
     if (m.step_count() >= next_frame) {
       // History goes to the file with each frame (HDF5 appends cost more than a
       // sample), so an interrupted or failed run still keeps all but its last rows.
@@ -167,6 +182,9 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   }
   progress.finish();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // A failed run keeps the rows sampled before the failure (all finite: a row is taken
+  // only after a step that passed the instability checks) and no frame of the failed state.
+  if (status == "failed") result.history = sampled;
   file.append_history(result.history.names(), result.history.columns());
   if (code == 0 || status == "interrupted") {
     file.write_frame(sim);

@@ -138,12 +138,17 @@ void read_run(TableReader t, Scene& s) {
   Settings& st = s.settings;
   st.threads = static_cast<int>(t.integer("threads", st.threads, 0, 1024));
   st.seed = static_cast<std::uint64_t>(t.integer("seed", 1, 0, INT64_MAX));
-  st.timestep_factor = t.quantity("timestep_factor", Kind::kNone, st.timestep_factor, 0, 1, true);
+  // check_timestep = false admits steps past the stable estimate (stability studies);
+  // the run is then watched by the instability checks.
+  st.check_fixed_timestep = t.boolean("check_timestep", st.check_fixed_timestep);
+  st.timestep_factor = t.quantity("timestep_factor", Kind::kNone, st.timestep_factor, 0,
+                                  st.check_fixed_timestep ? 1 : 10, true);
   st.fixed_timestep = t.quantity("fixed_timestep", Kind::kTime, 0, 0, 1);
   st.damping = t.quantity("damping", Kind::kNone, st.damping, 0, 0.999);
   st.thickness = t.quantity("thickness", Kind::kLength, st.thickness, 0, 1e3, true);
   st.gravity_y = t.quantity("gravity_y", Kind::kNone, 0);
   st.track_energy = t.boolean("track_energy", st.track_energy);
+  st.density_scaling = t.boolean("density_scaling", st.density_scaling);
   s.steps = t.integer("steps", s.test == "none" ? -1 : 0, 0, INT64_MAX);
   if (s.test == "none" && s.steps < 0) t.fail_missing("steps", "<number of steps>");
   s.genesis.seed = st.seed;

@@ -1,0 +1,106 @@
+#include "accuracy.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "../engine/io/checkpoint.hpp"
+#include "../engine/version.hpp"
+#include "../specimens/genesis.hpp"
+#include "../specimens/lab_tests.hpp"
+
+namespace bpm::bench {
+namespace {
+
+struct Variant {
+  std::string name;
+  double factor = 0.8, velocity = 0.016, skin_rmin = 0.2;
+  bool density_scaling = false;
+};
+
+// The reference is the smallest step and the slowest loading of the sweeps; each other
+// case changes one setting from the default (f 0.8, 0.016 m/s, skin 0.2 Rmin, unscaled).
+std::vector<Variant> variants() {
+  std::vector<Variant> v{{.name = "reference", .factor = 0.2, .velocity = 0.004}};
+  // (factor_0.1 costs 8x the default case: 50 min at 25 x 50 mm on one core; run it
+  // with --only factor_0.1.)
+  for (double f : {0.1, 0.2, 0.4, 0.6, 0.8, 1.0}) {
+    char name[32];
+    std::snprintf(name, sizeof name, "factor_%.1f", f);
+    v.push_back({.name = name, .factor = f});
+  }
+  for (double vel : {0.004, 0.008, 0.032, 0.064}) {
+    char name[32];
+    std::snprintf(name, sizeof name, "velocity_%.3f", vel);
+    v.push_back({.name = name, .velocity = vel});
+  }
+  v.push_back({.name = "skin_0.1", .skin_rmin = 0.1});
+  v.push_back({.name = "skin_0.4", .skin_rmin = 0.4});
+  v.push_back({.name = "density_scaling", .density_scaling = true});
+  v.push_back({.name = "density_scaling_velocity_0.064", .velocity = 0.064, .density_scaling = true});
+  return v;
+}
+
+bool wanted(const std::string& only, const std::string& name) {
+  if (only.empty()) return name != "factor_0.1";
+  std::stringstream ss(only);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (item == name) return true;
+  return false;
+}
+
+}  // namespace
+
+int run_accuracy(const AccuracyOptions& opt) {
+  const Real rmin = 0.27e-3;
+  std::string specimen = opt.specimen;
+  if (specimen.empty()) specimen = opt.results + "/accuracy_specimen.h5";
+  std::filesystem::create_directories(opt.results);
+  if (!std::filesystem::exists(specimen)) {
+    Settings s;
+    s.threads = opt.threads;
+    s.seed = 1;
+    Simulation sim(s);
+    const Index mat = sim.add_material(table1_concrete());
+    GenesisSpec g;
+    g.shape = Shape::rectangle(opt.width, opt.height);
+    g.seed = 1;
+    build_specimen(sim, g, mat);
+    save_checkpoint(sim, specimen);
+    std::printf("built %d discs into %s\n", sim.n_particles(), specimen.c_str());
+  }
+  const char* real = sizeof(Real) == 4 ? "float" : "double";
+  for (const Variant& v : variants()) {
+    if (!wanted(opt.only, v.name)) continue;
+    Simulation sim = load_checkpoint(specimen, opt.threads);
+    Settings s = sim.settings();
+    s.timestep_factor = v.factor;
+    s.skin = v.skin_rmin * rmin;
+    s.density_scaling = v.density_scaling;
+    sim.update_settings(s);
+    PlatenTestSpec spec;
+    spec.platen_velocity = v.velocity;
+    const auto t0 = std::chrono::steady_clock::now();
+    const LabResult r = run_ucs(sim, spec);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    char line[1024];
+    std::snprintf(line, sizeof line,
+                  "{\"git_sha\": \"%s\", \"case\": \"%s\", \"real\": \"%s\", \"threads\": %d, \"n\": %d, "
+                  "\"factor\": %.3g, \"velocity\": %.4g, \"skin_rmin\": %.3g, \"density_scaling\": %s, "
+                  "\"wall_s\": %.4g, \"steps\": %.0f, \"ucs_pa\": %.8g, \"youngs_modulus_pa\": %.8g, "
+                  "\"cracks\": %.0f, \"energy_closure_max\": %.4g, \"completed\": %s}",
+                  bpm::git_sha(), v.name.c_str(), real, opt.threads, sim.n_particles(), v.factor, v.velocity,
+                  v.skin_rmin, v.density_scaling ? "true" : "false", wall, r.value("steps"), r.value("ucs_pa"),
+                  r.value("youngs_modulus_pa"), r.value("cracks_tensile") + r.value("cracks_shear"),
+                  r.value("energy_closure_max"), r.completed ? "true" : "false");
+    std::printf("%s\n", line);
+    std::fflush(stdout);
+    std::ofstream(opt.results + "/accuracy.jsonl", std::ios::app) << line << "\n";
+  }
+  return 0;
+}
+
+}  // namespace bpm::bench

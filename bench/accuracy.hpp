@@ -1,0 +1,19 @@
+// Run time against error (issue: accuracy and stability, part 2): one specimen, UCS
+// tests with the time-step factor, loading velocity, skin and density scaling varied
+// one at a time, each timed and written as a JSON line for bench/accuracy_report.py.
+#pragma once
+#include <string>
+
+namespace bpm::bench {
+
+struct AccuracyOptions {
+  double width = 0.025, height = 0.05;  // m
+  std::string only;                     // comma-separated case names; empty: all
+  std::string specimen;                 // checkpoint of the built specimen (made when missing)
+  std::string results = "bench/results";
+  int threads = 1;
+};
+
+int run_accuracy(const AccuracyOptions& opt);
+
+}  // namespace bpm::bench

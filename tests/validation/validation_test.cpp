@@ -1,0 +1,122 @@
+// Long validations (ctest label "validation"): a statistical check of the granular
+// Brazilian field against the elastic solution, and the energy balance of a whole UCS
+// test on the study's 25 x 50 mm specimen.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "specimens/genesis.hpp"
+#include "specimens/lab_tests.hpp"
+#include "specimens/measure.hpp"
+
+using namespace bpm;
+
+namespace {
+
+// Frocht's point-load solution for a disc of radius R (thickness t, load P):
+// sigma_x = -(2P/(pi t)) [(R-y) x^2 / r1^4 + (R+y) x^2 / r2^4 - 1/(2R)], tension positive,
+// r1^2 = x^2 + (R-y)^2, r2^2 = x^2 + (R+y)^2; at the centre it is P / (pi R t) = 2P/(pi D t).
+double frocht_sigma_x(double x, double y, double radius, double p, double t) {
+  const double r1 = x * x + (radius - y) * (radius - y), r2 = x * x + (radius + y) * (radius + y);
+  return -2 * p / (std::numbers::pi * t) *
+         ((radius - y) * x * x / (r1 * r1) + (radius + y) * x * x / (r2 * r2) - 1 / (2 * radius));
+}
+
+// Mean of sigma_x over the circle of radius rho at the centre (polar midpoint rule).
+double frocht_circle_mean(double rho, double radius, double p, double t) {
+  const int nr = 200, na = 400;
+  double sum = 0, area = 0;
+  for (int i = 0; i < nr; ++i) {
+    const double rr = (i + 0.5) * rho / nr;
+    for (int j = 0; j < na; ++j) {
+      const double phi = (j + 0.5) * 2 * std::numbers::pi / na;
+      sum += frocht_sigma_x(rr * std::cos(phi), rr * std::sin(phi), radius, p, t) * rr;
+      area += rr;
+    }
+  }
+  return sum / area;
+}
+
+}  // namespace
+
+TEST_CASE("elastic Brazilian disc: horizontal stress at the centre is 2F/(pi D t)", "[validation][bond]") {
+  // A bonded 20 mm disc (Table 1, strengths out of reach) squeezed between platens to
+  // 2F/(pi D t) = 2 MPa and let settle. The centre stress comes from the contact forces
+  // in a measurement circle of radius D/8, less what the circle held before loading
+  // (genesis locks self-equilibrated stress into the bonds), and is compared with the
+  // elastic point-load solution averaged over the same circle (6% below 2F/(pi D t)).
+  // A random packing's field scatters about the continuum one: over 8 seeds we
+  // measured a seed-to-seed spread of 11% and a mean 13% below the elastic value
+  // (standard error 4%): the granular disc carries less tension at its centre than the
+  // continuum (the flat platens spread the load over several boundary discs, and the
+  // bonded assembly is a micropolar, not a classical, medium). The test asserts the
+  // mean within 20% and the spread under 20%, so a broken stress measure, load or
+  // bond law (off by a factor, a sign or a lost term) fails it.
+  std::vector<double> ratios;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    Settings s;
+    s.threads = 2;
+    s.seed = seed;
+    Simulation sim(s);
+    Material m = table1_concrete();
+    m.pb_tensile_mean = m.pb_shear_mean = 1e15;
+    const Index mat = sim.add_material(m);
+    const double d = 0.02;
+    GenesisSpec g;
+    g.shape = Shape::disc(d, 0.5 * d, 0.5 * d);
+    g.seed = seed;
+    build_specimen(sim, g, mat);
+    const Extent e = disc_extent(sim);
+    const double cx = 0.5 * (e.xmin + e.xmax), cy = 0.5 * (e.ymin + e.ymax);
+    const double width = e.xmax - e.xmin;
+    const Index bottom = sim.add_wall({.name = "b", .x0 = e.xmin - width, .y0 = e.ymin, .x1 = e.xmax + width,
+                                       .y1 = e.ymin, .vy = 0.02});
+    const Index top = sim.add_wall({.name = "t", .x0 = e.xmax + width, .y0 = e.ymax, .x1 = e.xmin - width,
+                                    .y1 = e.ymax, .vy = -0.02});
+    // Genesis locks self-equilibrated stress into the bonds; the load's stress is the change.
+    sim.step(1);
+    const Eigen::Matrix2d sigma0 = circle_stress(sim, cx, cy, 0.125 * width);
+    // Load to a few MPa of 2F/(pi D t), then hold the platens and settle.
+    auto force = [&] { return 0.5 * (std::abs(sim.world().walls.force_y_[top]) +
+                                     std::abs(sim.world().walls.force_y_[bottom])); };
+    while (2 * force() / (std::numbers::pi * width) < 2e6) sim.step(100);
+    sim.set_wall_velocity(top, 0, 0);
+    sim.set_wall_velocity(bottom, 0, 0);
+    sim.step(40000);
+    const double f = force();
+    const Eigen::Matrix2d sigma = circle_stress(sim, cx, cy, 0.125 * width) - sigma0;  // compression positive
+    const double measured = -sigma(0, 0);
+    const double expected = frocht_circle_mean(0.125 * width, 0.5 * width, f, 1.0);
+    INFO("seed " << seed << ": sigma_x " << measured << " Pa, elastic " << expected << " Pa, 2F/(pi D t) "
+                 << 2 * f / (std::numbers::pi * width));
+    CHECK(expected > 0);
+    ratios.push_back(measured / expected);
+  }
+  double mean = 0, var = 0;
+  for (double r : ratios) mean += r / ratios.size();
+  for (double r : ratios) var += (r - mean) * (r - mean) / (ratios.size() - 1);
+  const double std_error = std::sqrt(var / ratios.size());
+  INFO("mean ratio " << mean << ", seed-to-seed std " << std::sqrt(var) << ", standard error " << std_error);
+  CHECK(std::abs(mean - 1) < 0.20);
+  CHECK(std::sqrt(var) < 0.20);
+}
+
+TEST_CASE("UCS of the 25 x 50 mm Table-1 specimen: energy closes within 0.5% throughout", "[validation][energy]") {
+  // Closure = |W_walls - (dE_kin + dE_strain + E_damping + E_friction + E_broken)| / W_walls,
+  // every 100 steps from the start of loading to the end of the post-peak drop.
+  Settings s;
+  s.threads = 2;
+  s.seed = 1;
+  Simulation sim(s);
+  const Index mat = sim.add_material(table1_concrete());
+  GenesisSpec g;
+  g.shape = Shape::rectangle(0.025, 0.05);
+  g.seed = 1;
+  build_specimen(sim, g, mat);
+  const LabResult r = run_ucs(sim, PlatenTestSpec{});
+  REQUIRE(r.completed);
+  INFO("final closure " << r.value("energy_closure_final") << ", peak stress " << r.value("peak_stress_pa"));
+  CHECK(r.value("energy_closure_max") < 0.005);
+  CHECK(r.value("n_bonds_broken") > 100);
+}
