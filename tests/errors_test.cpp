@@ -4,6 +4,8 @@
 
 #include "engine/error.hpp"
 #include "helpers.hpp"
+#include "specimens/genesis.hpp"
+#include "specimens/lab_tests.hpp"
 
 using namespace bpm;
 using Catch::Contains;
@@ -56,4 +58,56 @@ TEST_CASE("an unstable run is stopped with a diagnosis, not left to fill with Na
   sim.add_material(bpm::test::plain_material(1e9));
   for (int k = 0; k < 20; ++k) sim.add_particle({.x = k * 1.9e-3, .y = 0, .radius = 1e-3});
   REQUIRE_THROWS_WITH(sim.step(100000), Contains("the run is unstable") && Contains("lower the time-step"));
+}
+
+TEST_CASE("a step past critical that damping hides is caught as energy made without work", "[errors]") {
+  // A bonded 6 x 12 mm specimen under UCS loading at twice the stable estimate: local
+  // damping burns what the integrator makes, so no position runs away at first; the
+  // energy check sees kinetic energy plus losses outgrow the platens' work.
+  Settings s;
+  s.threads = 1;
+  Simulation sim(s);
+  const Index mat = sim.add_material(table1_concrete());
+  GenesisSpec g;
+  g.shape = Shape::rectangle(0.006, 0.012);
+  build_specimen(sim, g, mat);
+  Settings past = sim.settings();
+  past.timestep_factor = 2.0;
+  past.check_fixed_timestep = false;
+  sim.update_settings(past);
+  const std::int64_t start = sim.step_count();
+  REQUIRE_THROWS_WITH(run_ucs(sim, PlatenTestSpec{}), Contains("rising without work") && Contains("Fix:"));
+  CHECK(sim.step_count() - start < 1000);
+}
+
+TEST_CASE("discs that interpenetrate are refused with the pair named", "[errors]") {
+  Simulation sim;
+  sim.add_material(bpm::test::plain_material(1e9));
+  sim.add_particle({.x = 0, .y = 0, .radius = 1e-3});
+  sim.add_particle({.x = 1.5e-4, .y = 0, .radius = 1e-3});  // 0.85 R apart: overlap 1.85 R
+  REQUIRE_THROWS_WITH(sim.step(1), Contains("interpenetrate") && Contains("discs 0 and 1"));
+}
+
+TEST_CASE("density scaling gives each ball the run's critical step", "[timestep]") {
+  // Three touching discs in a row, frictional (Ks = Kn / 1.7 < Kn), Kn = t Ec. A ball with
+  // n contacts has kt = n Kn and kr = n Ks R^2; with I = m R^2 / 2 the rotational limit
+  // I / kr = 1.7 m / (2 n Kn) is below m / (n Kn), so the middle ball (n = 2) sets
+  // dt = f sqrt(0.425 m / Kn). Scaling makes m_i = kt_i (dt/f)^2: 0.85 m in the middle,
+  // 0.425 m at the ends, and I_i = kr_i (dt/f)^2: the physical m R^2 / 2 in the middle.
+  Settings s;
+  s.density_scaling = true;
+  Simulation sim(s);
+  const Real ec = 1e9, r = 1e-3, rho = 2500;
+  sim.add_material(bpm::test::plain_material(ec, 0.5, 1.7, rho));
+  for (int k = 0; k < 3; ++k) sim.add_particle({.x = k * 2 * r * (1 - 1e-4), .y = 0, .radius = r});
+  sim.step(1);
+  const double m = bpm::test::disc_mass(rho, r), kn = ec;
+  // The lever arm to the contact point is R - overlap/2 = R (1 - 1e-4).
+  const double q = 1 / ((1 - 1e-4) * (1 - 1e-4));
+  CHECK(sim.timestep() == Approx(0.8 * std::sqrt(0.425 * q * m / kn)).epsilon(1e-9));
+  const ParticleStore& p = sim.world().particles;
+  CHECK(1 / p.inv_mass_[p.index_of(1)] == Approx(0.85 * q * m).epsilon(1e-9));
+  CHECK(1 / p.inv_mass_[p.index_of(0)] == Approx(0.425 * q * m).epsilon(1e-9));
+  CHECK(1 / p.inv_mass_[p.index_of(2)] == Approx(0.425 * q * m).epsilon(1e-9));
+  CHECK(1 / p.inv_inertia_[p.index_of(1)] == Approx(0.5 * m * r * r).epsilon(1e-9));
 }

@@ -16,6 +16,7 @@ struct ShortcutOptions {
   double particle_size_mm = 0.27;
   std::string size_meaning = "rmin";
   double velocity = 0.016;
+  double timestep_factor = 0.8;
   double normal_stress_mpa = 8;
   int threads = 0;
   long seed = 1;
@@ -39,12 +40,13 @@ std::string shortcut_scene(const ShortcutOptions& o, const std::string& test) {
   s << "# made by `bpm2d " << test << "` from its flags\n[specimen]\n";
   if (test == "ucs") s << "shape = \"rectangle\"\nwidth = \"" << o.width_mm << " mm\"\nheight = \"" << o.height_mm << " mm\"\n";
   if (test == "brazilian") s << "shape = \"disc\"\ndiameter = \"" << o.diameter_mm << " mm\"\n";
-  if (test == "direct_shear") s << "shape = \"notched_shear_box\"\n";
+  if (test == "direct_shear")
+    s << "shape = \"notched_shear_box\"\nwidth = \"" << o.width_mm << " mm\"\nheight = \"" << o.height_mm << " mm\"\n";
   s << "particle_size = \"" << o.particle_size_mm << " mm\"\nsize_meaning = \""
     << (o.size_meaning == "mean-diameter" ? "mean_diameter" : "rmin") << "\"\n";
   s << "\n[test]\nkind = \"" << test << "\"\nplaten_velocity = \"" << o.velocity << " m/s\"\n";
   if (test == "direct_shear") s << "normal_stress = \"" << o.normal_stress_mpa << " MPa\"\n";
-  s << "\n[run]\nthreads = " << o.threads << "\nseed = " << o.seed << "\n";
+  s << "\n[run]\nthreads = " << o.threads << "\nseed = " << o.seed << "\ntimestep_factor = " << o.timestep_factor << "\n";
   return s.str();
 }
 
@@ -58,6 +60,8 @@ CLI::App* add_shortcut(CLI::App& app, const std::string& name, const std::string
       ->check(CLI::IsMember({"rmin", "mean-diameter"}));
   cmd->add_option("--velocity", o->velocity, "platen speed, m/s")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->seed, "random seed")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--timestep-factor", o->timestep_factor, "safety factor on the stable step (0.8)")
+      ->check(CLI::Range(1e-3, 1.0));
   add_output_flags(cmd, *r);
   cmd->callback([o, r, test, &exit_code] {
     if (r->threads >= 0) o->threads = r->threads;
@@ -101,9 +105,14 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
   b->add_option("--diameter", bz->diameter_mm, "disc diameter, mm")->check(CLI::PositiveNumber);
   auto sh = std::make_shared<ShortcutOptions>();
   sh->particle_size_mm = 0.47;
+  sh->width_mm = 75;
+  sh->height_mm = 100;
   CLI::App* s = add_shortcut(app, "shear", "direct_shear", "Direct shear of the notched 75 x 100 mm box",
                              sh, std::make_shared<RunOptions>(), exit_code);
   s->add_option("--normal-stress", sh->normal_stress_mpa, "normal stress, MPa")->check(CLI::PositiveNumber);
+  s->add_option("--width", sh->width_mm, "box width, mm (75; notches width/2 by 0.2 height)")
+      ->check(CLI::PositiveNumber);
+  s->add_option("--height", sh->height_mm, "box height, mm (100)")->check(CLI::PositiveNumber);
 }
 
 }  // namespace bpm::cli

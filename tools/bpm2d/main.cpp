@@ -11,6 +11,7 @@
 #include "demo_command.hpp"
 #include "lab_commands.hpp"
 #include "run_scene.hpp"
+#include "study_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"bpm2d: 2D bonded-particle simulation of rock and concrete lab tests"};
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   bpm::cli::add_demo_command(app);
   bpm::cli::add_scene_commands(app, exit_code);
+  bpm::cli::add_study_command(app, exit_code);
   app.add_subcommand("info", "Version, build options and threads")->callback([] {
     std::printf("bpm2d %s\nreal type: %s\nthreads available: %d\n", bpm::kVersion,
                 sizeof(bpm::Real) == 8 ? "double" : "float", omp_get_num_procs());

@@ -1,0 +1,272 @@
+#include "study_command.hpp"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../../engine/error.hpp"
+#include "../../engine/version.hpp"
+
+namespace bpm::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct StudyOptions {
+  std::string study;  // "paper"
+  std::string out = "out/study";
+  int seeds = 3;
+  int jobs = 0;  // 0: one per core
+  int threads_per_job = 1;
+  bool quick = false;
+  double velocity = 0.016;  // m/s, the paper's
+  double timestep_factor = 0.8;
+  bool no_report = false;
+};
+
+// One run of the study: its group, the command line after `bpm2d`, and a cost
+// estimate (discs x steps ~ area x height / size^3) to start the longest first.
+struct Case {
+  std::string name, group, test;
+  double width = 0, height = 0, diameter = 0, particle_size = 0;  // mm
+  int seed = 1;
+  double cost = 0;
+  std::vector<std::string> args;
+};
+
+std::string mm(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+Case make_case(const StudyOptions& o, const std::string& group, const std::string& test, double w, double h,
+               double d, double size, int seed) {
+  Case c;
+  c.group = group;
+  c.test = test;
+  c.width = w;
+  c.height = h;
+  c.diameter = d;
+  c.particle_size = size;
+  c.seed = seed;
+  std::ostringstream name;
+  if (test == "brazilian") name << "brazilian_d" << d;
+  else if (test == "shear") name << "shear_" << w << "x" << h;
+  else name << "ucs_" << w << "x" << h;
+  name << "_p" << size << "_s" << seed;
+  c.name = name.str();
+  c.args = {test, "--particle-size", mm(size), "--seed", std::to_string(seed), "--velocity", mm(o.velocity),
+            "--timestep-factor", mm(o.timestep_factor), "--threads", std::to_string(o.threads_per_job),
+            "--quiet", "--no-pictures"};
+  if (test == "brazilian") {
+    c.args.insert(c.args.end(), {"--diameter", mm(d)});
+    c.cost = d * d * d / (size * size * size);
+  } else {
+    c.args.insert(c.args.end(), {"--width", mm(w), "--height", mm(h)});
+    c.cost = w * h * h / (size * size * size);
+  }
+  return c;
+}
+
+// The paper's cases (section 3; Figs. 2-10), or the --quick stand-ins: smaller
+// specimens of the same kinds, so CI checks the whole chain in under 3 minutes.
+std::vector<Case> paper_cases(const StudyOptions& o) {
+  std::vector<Case> out;
+  std::map<std::string, bool> seen;
+  auto add = [&](Case c) {
+    // The 54x108 mm case at 0.27 mm serves both the scale and the size series.
+    if (seen[c.name]) {
+      for (Case& e : out)
+        if (e.name == c.name && e.group.find(c.group) == std::string::npos) e.group += "+" + c.group;
+      return;
+    }
+    seen[c.name] = true;
+    out.push_back(std::move(c));
+  };
+  const std::vector<double> scales = o.quick ? std::vector<double>{3, 6, 12} : std::vector<double>{3, 6, 12, 25, 54};
+  const double size_series_width = o.quick ? 12 : 54;
+  const std::vector<double> sizes = o.quick ? std::vector<double>{0.27, 0.47, 0.67}
+                                            : std::vector<double>{0.27, 0.47, 0.67, 0.87, 1.07, 1.87, 2.27};
+  const std::vector<double> shear_sizes = o.quick ? std::vector<double>{0.67, 0.77}
+                                                  : std::vector<double>{0.47, 0.57, 0.67, 0.77};
+  const double shear_w = o.quick ? 30 : 75, shear_h = o.quick ? 40 : 100;
+  const double disc = o.quick ? 20 : 54;
+  for (int seed = 1; seed <= o.seeds; ++seed) {
+    add(make_case(o, "brazilian", "brazilian", 0, 0, disc, 0.27, seed));
+    for (double w : scales) add(make_case(o, "scale", "ucs", w, 2 * w, 0, 0.27, seed));
+    for (double p : sizes) add(make_case(o, "size", "ucs", size_series_width, 2 * size_series_width, 0, p, seed));
+    for (double p : shear_sizes) add(make_case(o, "shear", "shear", shear_w, shear_h, 0, p, seed));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Case& a, const Case& b) { return a.cost > b.cost; });
+  return out;
+}
+
+bool completed(const std::string& dir) {
+  std::ifstream in(dir + "/summary.json");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str().find("\"status\": \"completed\"") != std::string::npos;
+}
+
+std::atomic<bool> g_stop{false};
+void on_sigint(int) { g_stop = true; }
+
+// Starts `self args... --out dir` with stdout and stderr into dir/log.txt.
+pid_t spawn(const std::string& self, const Case& c, const std::string& dir) {
+  fs::create_directories(dir);
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  const int fd = open((dir + "/log.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd >= 0) {
+    dup2(fd, 1);
+    dup2(fd, 2);
+    close(fd);
+  }
+  std::vector<std::string> args = c.args;
+  args.insert(args.begin(), self);
+  args.push_back("--out");
+  args.push_back(dir);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(self.c_str(), argv.data());
+  std::perror("bpm2d study: exec");
+  _exit(127);
+}
+
+std::string json_escape(const std::string& s) {
+  std::string o;
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') o += '\\';
+    o += ch;
+  }
+  return o;
+}
+
+struct Outcome {
+  int exit_code = 0;
+  double wall_s = 0;
+  bool skipped = false;
+};
+
+void write_manifest(const StudyOptions& o, const std::vector<Case>& cases, const std::vector<Outcome>& out,
+                    double wall_s, const std::string& path) {
+  std::ofstream f(path + ".tmp");
+  f << "{\n  \"study\": \"" << o.study << "\",\n  \"engine_version\": \"" << kVersion << "\",\n  \"git_sha\": \""
+    << bpm::git_sha() << "\",\n  \"quick\": " << (o.quick ? "true" : "false") << ",\n  \"seeds\": " << o.seeds
+    << ",\n  \"jobs\": " << o.jobs << ",\n  \"threads_per_job\": " << o.threads_per_job
+    << ",\n  \"velocity_m_s\": " << o.velocity << ",\n  \"timestep_factor\": " << o.timestep_factor
+    << ",\n  \"wall_time_s\": " << wall_s << ",\n  \"cases\": [\n";
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const Case& c = cases[k];
+    f << "    {\"name\": \"" << c.name << "\", \"group\": \"" << c.group << "\", \"test\": \"" << c.test
+      << "\", \"width_mm\": " << c.width << ", \"height_mm\": " << c.height << ", \"diameter_mm\": " << c.diameter
+      << ", \"particle_size_mm\": " << c.particle_size << ", \"seed\": " << c.seed
+      << ", \"exit_code\": " << out[k].exit_code << ", \"skipped\": " << (out[k].skipped ? "true" : "false")
+      << ", \"wall_s\": " << out[k].wall_s << ", \"command\": \"bpm2d";
+    for (const std::string& a : c.args) f << " " << json_escape(a);
+    f << "\"}" << (k + 1 < cases.size() ? "," : "") << "\n";
+  }
+  f << "  ]\n}\n";
+  f.close();
+  fs::rename(path + ".tmp", path);
+}
+
+int run_study(StudyOptions o) {
+  if (o.study != "paper")
+    throw Error("study = " + o.study + ": unknown; the one study built in is `paper`");
+  if (o.jobs <= 0) o.jobs = std::max(1, static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
+  std::error_code ec;
+  fs::create_directories(o.out + "/cases", ec);
+  if (ec) throw Error("--out = " + o.out + ": cannot be created (" + ec.message() + "); give a writable folder");
+  const std::string self = fs::read_symlink("/proc/self/exe").string();
+  const std::vector<Case> cases = paper_cases(o);
+  std::vector<Outcome> outcome(cases.size());
+  std::signal(SIGINT, on_sigint);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::map<pid_t, std::pair<std::size_t, std::chrono::steady_clock::time_point>> running;
+  std::size_t next = 0, done = 0, failed = 0;
+  std::fprintf(stderr, "bpm2d study: %zu cases, %d jobs of %d thread(s)\n", cases.size(), o.jobs, o.threads_per_job);
+  while (next < cases.size() || !running.empty()) {
+    while (!g_stop && next < cases.size() && static_cast<int>(running.size()) < o.jobs) {
+      const std::size_t k = next++;
+      const std::string dir = o.out + "/cases/" + cases[k].name;
+      if (completed(dir)) {  // finished in an earlier run of the study: keep it
+        outcome[k].skipped = true;
+        ++done;
+        continue;
+      }
+      running[spawn(self, cases[k], dir)] = {k, std::chrono::steady_clock::now()};
+    }
+    if (running.empty()) break;
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const auto [k, start] = it->second;
+    running.erase(it);
+    outcome[k].exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    outcome[k].wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ++done;
+    if (outcome[k].exit_code != 0) ++failed;
+    std::fprintf(stderr, "bpm2d study: [%zu/%zu] %s %s in %.1f s\n", done, cases.size(), cases[k].name.c_str(),
+                 outcome[k].exit_code == 0 ? "done" : "FAILED", outcome[k].wall_s);
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_manifest(o, cases, outcome, wall_s, o.out + "/study.json");
+  if (g_stop) {
+    std::fprintf(stderr, "bpm2d study: interrupted; a re-run skips the finished cases\n");
+    return 1;
+  }
+  if (!o.no_report) {
+#if defined(BPM_PYTHON) && defined(BPM_STUDY_SCRIPT)
+    const std::string cmd = std::string("\"") + BPM_PYTHON + "\" \"" + BPM_STUDY_SCRIPT + "\" \"" + o.out + "\"";
+    if (std::system(cmd.c_str()) != 0) {
+      std::fprintf(stderr, "bpm2d study: the report was not made (%s failed)\n", BPM_STUDY_SCRIPT);
+      return 1;
+    }
+#endif
+  }
+  std::fprintf(stderr, "bpm2d study: %zu cases (%zu failed) in %.1f s; report: %s/report.md\n", cases.size(), failed,
+               wall_s, o.out.c_str());
+  return failed == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+void add_study_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<StudyOptions>();
+  CLI::App* cmd = app.add_subcommand("study", "Run a whole study (its cases in parallel) and write its report");
+  cmd->add_option("study", o->study, "the study: paper (shared/paper/000)")->required();
+  cmd->add_option("--out", o->out, "output folder (out/study)");
+  cmd->add_option("--seeds", o->seeds, "seeds per case (3)")->check(CLI::Range(1, 100));
+  cmd->add_option("--jobs", o->jobs, "cases run at once (0: one per core)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads-per-job", o->threads_per_job, "threads of each case (1)")->check(CLI::Range(1, 256));
+  cmd->add_flag("--quick", o->quick, "smaller specimens, for CI (under 3 minutes on 2 cores)");
+  cmd->add_option("--velocity", o->velocity, "platen speed, m/s (the paper's 0.016)")->check(CLI::PositiveNumber);
+  cmd->add_option("--timestep-factor", o->timestep_factor, "safety factor on the stable step (0.8)")
+      ->check(CLI::Range(1e-3, 1.0));
+  cmd->add_flag("--no-report", o->no_report, "run the cases only");
+  cmd->callback([o, &exit_code] { exit_code = run_study(*o); });
+}
+
+}  // namespace bpm::cli
