@@ -7,6 +7,7 @@
 #include <sstream>
 #include <vector>
 
+#include "../engine/error.hpp"
 #include "../engine/io/checkpoint.hpp"
 #include "../engine/version.hpp"
 #include "../specimens/genesis.hpp"
@@ -75,7 +76,7 @@ int run_accuracy(const AccuracyOptions& opt) {
   const char* real = sizeof(Real) == 4 ? "float" : "double";
   for (const Variant& v : variants()) {
     if (!wanted(opt.only, v.name)) continue;
-    Simulation sim = load_checkpoint(specimen, opt.threads);
+    Simulation sim = load_checkpoint(specimen, opt.threads, /*convert_real=*/true);
     Settings s = sim.settings();
     s.timestep_factor = v.factor;
     s.skin = v.skin_rmin * rmin;
@@ -84,7 +85,27 @@ int run_accuracy(const AccuracyOptions& opt) {
     PlatenTestSpec spec;
     spec.platen_velocity = v.velocity;
     const auto t0 = std::chrono::steady_clock::now();
-    const LabResult r = run_ucs(sim, spec);
+    LabResult r;
+    try {
+      r = run_ucs(sim, spec);
+    } catch (const RunFailure& e) {
+      // A setting the engine cannot run stably is a result too: recorded, not fatal.
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::string why = e.what();
+      for (char& ch : why)
+        if (ch == '"' || ch == '\\') ch = '\'';
+      char line[2048];
+      std::snprintf(line, sizeof line,
+                    "{\"git_sha\": \"%s\", \"case\": \"%s\", \"real\": \"%s\", \"threads\": %d, \"n\": %d, "
+                    "\"factor\": %.3g, \"velocity\": %.4g, \"skin_rmin\": %.3g, \"density_scaling\": %s, "
+                    "\"wall_s\": %.4g, \"steps\": %lld, \"completed\": false, \"failure\": \"%s\"}",
+                    bpm::git_sha(), v.name.c_str(), real, opt.threads, sim.n_particles(), v.factor, v.velocity,
+                    v.skin_rmin, v.density_scaling ? "true" : "false", wall,
+                    static_cast<long long>(sim.step_count()), why.c_str());
+      std::printf("%s\n", line);
+      std::ofstream(opt.results + "/accuracy.jsonl", std::ios::app) << line << "\n";
+      continue;
+    }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     char line[1024];
     std::snprintf(line, sizeof line,

@@ -28,8 +28,11 @@ def main():
     ref = rows.get(("reference", "double"))
     if ref is None:
         sys.exit("accuracy.jsonl has no double-precision reference case")
+    failed = [r for r in rows.values() if not r.get("completed", True) or "failure" in r]
     out = []
     for (case, real), r in sorted(rows.items(), key=lambda kv: kv[1]["wall_s"]):
+        if r in failed:
+            continue
         err_ucs = (r["ucs_pa"] - ref["ucs_pa"]) / ref["ucs_pa"]
         err_e = (r["youngs_modulus_pa"] - ref["youngs_modulus_pa"]) / ref["youngs_modulus_pa"]
         err_c = (r["cracks"] - ref["cracks"]) / ref["cracks"]
@@ -38,8 +41,15 @@ def main():
     for r in out:
         r["pareto"] = not any(o["wall_s"] < r["wall_s"] and abs(o["err_ucs"]) <= abs(r["err_ucs"]) and o is not r
                               for o in out)
-    within = [r for r in out if abs(r["err_ucs"]) <= 0.01 and r["case"] != "reference"]
-    best = min(within, key=lambda r: r["wall_s"]) if within else None
+    # Recommend by step count (the same specimen, so cost is proportional to steps; wall
+    # times here carry the noise of two runs sharing the machine); between settings
+    # within 2% of the fewest steps, prefer physical inertia (no density scaling).
+    within = [r for r in out if abs(r["err_ucs"]) <= 0.01 and r["case"] != "reference" and r["real"] == "double"]
+    best = None
+    if within:
+        fewest = min(r["steps"] for r in within)
+        near = [r for r in within if r["steps"] <= 1.02 * fewest]
+        best = min(near, key=lambda r: (r["density_scaling"], r["steps"]))
     md = ["# Run time against error: UCS of the %d-disc 25 x 50 mm Table-1 specimen" % ref["n"], "",
           "`./build/bin/bpm2d-bench --accuracy --threads 1` then `/usr/bin/python3 bench/accuracy_report.py` "
           "(one thread per run; two runs at a time on this 2-core machine, so wall times carry about +-15%).",
@@ -54,15 +64,20 @@ def main():
             r["case"], r["real"], r["factor"], r["velocity"], r["skin_rmin"], "on" if r["density_scaling"] else "off",
             r["wall_s"], r["steps"], r["ucs_pa"] / 1e6, 100 * r["err_ucs"], 100 * r["err_e"], 100 * r["err_cracks"],
             r["energy_closure_max"], "yes" if r["pareto"] else ""))
+    for r in failed:
+        md.append("| %s | %s | %.2g | %.3g | %.2g | %s | %.1f | %d | stopped: %s | | | | | |" % (
+            r["case"], r["real"], r["factor"], r["velocity"], r["skin_rmin"], "on" if r["density_scaling"] else "off",
+            r["wall_s"], r["steps"], r["failure"].replace("|", "/")))
     md.append("")
     if best:
+        default = rows.get(("factor_0.8", "double"), best)
         md.append("**Recommendation**: `%s` (factor %.2g, %.3g m/s, skin %.2g Rmin, density scaling %s, %s) is the "
-                  "fastest setting within 1%% of the reference UCS: %.1f s, UCS error %+.2f%%, E error %+.2f%%, "
-                  "crack-count error %+.1f%%; the default case takes %.1f s." % (
+                  "cheapest setting within 1%% of the reference UCS: %d steps (%.1f s), UCS error %+.2f%%, E error "
+                  "%+.2f%%, crack-count error %+.1f%%; the default case takes %d steps (%.1f s), %.1fx more." % (
                       best["case"], best["factor"], best["velocity"], best["skin_rmin"],
-                      "on" if best["density_scaling"] else "off", best["real"], best["wall_s"],
-                      100 * best["err_ucs"], 100 * best["err_e"], 100 * best["err_cracks"],
-                      rows.get(("factor_0.8", "double"), best)["wall_s"]))
+                      "on" if best["density_scaling"] else "off", best["real"], best["steps"], best["wall_s"],
+                      100 * best["err_ucs"], 100 * best["err_e"], 100 * best["err_cracks"], default["steps"],
+                      default["wall_s"], default["steps"] / best["steps"]))
     md.append("")
     md.append("![Pareto plot](accuracy_pareto.png)")
     with open(os.path.join(folder, "accuracy.md"), "w") as f:

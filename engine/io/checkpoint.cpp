@@ -125,15 +125,15 @@ void save_checkpoint(const Simulation& sim, const std::string& path) {
   std::filesystem::rename(tmp, path);
 }
 
-Simulation load_checkpoint(const std::string& path, int threads) {
+Simulation load_checkpoint(const std::string& path, int threads, bool convert_real) {
   try {
     H5::Exception::dontPrint();
     H5::H5File f(path, H5F_ACC_RDONLY);
     H5::Group root = f.openGroup("/");
     if (h5::read_string_attribute(root, "format") != "bpm2d-checkpoint")
       throw Error("checkpoint file = " + path + ": is not a bpm2d checkpoint; give a file written by save_checkpoint");
-    if (h5::read_attribute<std::int64_t>(root, "real_bytes") != static_cast<std::int64_t>(sizeof(Real)))
-      throw Error("checkpoint file = " + path + ": was written by a build with another Real type; restart with that build");
+    if (!convert_real && h5::read_attribute<std::int64_t>(root, "real_bytes") != static_cast<std::int64_t>(sizeof(Real)))
+      throw Error("checkpoint file = " + path + ": was written by a build with another Real type; restart with that build, or load with convert_real");
     H5::Group st = f.openGroup("/settings");
     Settings s;
     s.thickness = h5::read_attribute<double>(st, "thickness");

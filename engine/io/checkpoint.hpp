@@ -10,7 +10,9 @@
 namespace bpm {
 
 void save_checkpoint(const Simulation& sim, const std::string& path);
-// threads: 0 keeps the thread count stored in the checkpoint.
-Simulation load_checkpoint(const std::string& path, int threads = 0);
+// threads: 0 keeps the thread count stored in the checkpoint. convert_real: accept a
+// checkpoint of the other Real type, rounded on reading (the restart is then no longer
+// bit for bit; the float-against-double comparison of bench --accuracy uses it).
+Simulation load_checkpoint(const std::string& path, int threads = 0, bool convert_real = false);
 
 }  // namespace bpm
