@@ -78,6 +78,33 @@ def main():
                       "on" if best["density_scaling"] else "off", best["real"], best["steps"], best["wall_s"],
                       100 * best["err_ucs"], 100 * best["err_e"], 100 * best["err_cracks"], default["steps"],
                       default["wall_s"], default["steps"] / best["steps"]))
+    skins = [abs(r["err_ucs"]) for r in out if r["case"].startswith("skin_") and r["real"] == "double"]
+    sweep = [r for r in out if r["real"] == "double" and r["case"].startswith(("factor_", "velocity_"))]
+    sweep_ucs = [abs(r["err_ucs"]) for r in sweep] or [0]
+    sweep_e = [abs(r["err_e"]) for r in sweep] or [0]
+    sweep_c = [abs(r["err_cracks"]) for r in sweep] or [0]
+    if skins:
+        md.append("")
+        md.append("**Noise floor**: the neighbour skin changes no force, only when the contact lists are rebuilt "
+                  "(and so the summation order after reordering), yet it moves the UCS by up to %.2f%%: a bonded "
+                  "specimen near its peak is chaotic, so differences below that are not resolved by one seed. "
+                  "Over the time-step factors and loading velocities swept, the UCS moves by at most %.2f%%, Young's "
+                  "modulus by at most %.2f%% and the crack count by up to %.0f%%." % (100 * max(skins), 100 * max(sweep_ucs), 100 * max(sweep_e), 100 * max(sweep_c)))
+    floats = [r for r in rows.values() if r["real"] == "float"]
+    if floats:
+        parts = []
+        for r in floats:
+            if "failure" in r:
+                parts.append("at %.3g m/s it was stopped at step %d (%s)" % (
+                    r["velocity"], r["steps"], r["failure"].split(";")[0].split(": ", 1)[-1]))
+            else:
+                parts.append("at %.3g m/s it ran with energy closure %.2g and a UCS %+.1f%% off" % (
+                    r["velocity"], r["energy_closure_max"], 100 * (r["ucs_pa"] - ref["ucs_pa"]) / ref["ucs_pa"]))
+        md.append("")
+        md.append("**Float against double**: " + "; ".join(parts) + ". In float, positions near 0.025 m are "
+                  "resolved to about 2e-9 m, coarser than one step's platen travel (1e-9 m at 0.016 m/s), so the "
+                  "integration injects energy: float needs positions relative to a local origin (or double "
+                  "positions and float elsewhere) before it is usable for lab tests at this scale.")
     md.append("")
     md.append("![Pareto plot](accuracy_pareto.png)")
     with open(os.path.join(folder, "accuracy.md"), "w") as f:

@@ -225,13 +225,37 @@ def run_case(bpm2d, work, name, kind, params, expect):
     }
 
 
+def write_report(rows, results):
+    os.makedirs(results, exist_ok=True)
+    with open(os.path.join(results, "stability.jsonl"), "w") as f:
+        for r in rows:
+            f.write(json.dumps(r) + "\n")
+    with open(os.path.join(results, "stability.md"), "w") as f:
+        f.write("# Stability stress test\n\n`/usr/bin/python3 bench/stability.py build/bin/bpm2d "
+                "--results bench/results` (1 thread per run). *either*: a step past the estimate may run, "
+                "but only with its energy balanced (closure under 1%), or be stopped with a diagnosis.\n\n")
+        f.write("| case | expected | outcome | exit | steps | wall s | peak MPa | energy closure | NaN in run.h5 | diagnosis |\n")
+        f.write("|---|---|---|---|---|---|---|---|---|---|\n")
+        for r in rows:
+            peak = f"{r['peak_mpa']:.1f}" if r.get("peak_mpa") else ""
+            closure = f"{r['closure']:.1e}" if r.get("closure") is not None else ""
+            diag = r["message"].replace("|", "/") if r["outcome"] != "stable" else ""
+            f.write(f"| {r['case']} | {r['expect']} | {r['outcome']} | {r['exit']} | {r['steps']} | "
+                    f"{r['wall_s']} | {peak} | {closure} | {r['nan_in_file']} | {diag} |\n")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("bpm2d")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--out", default="runs/stability")
     ap.add_argument("--results", default=None)
+    ap.add_argument("--report-only", action="store_true", help="rewrite stability.md from stability.jsonl")
     a = ap.parse_args()
+    if a.report_only:
+        with open(os.path.join(a.results, "stability.jsonl")) as f:
+            write_report([json.loads(line) for line in f], a.results)
+        return 0
     os.makedirs(a.out, exist_ok=True)
     rows = []
     # The base specimen: genesis only (one step of a free run), its first frame kept.
@@ -251,20 +275,7 @@ def main():
         print(f"{'ok ' if r['ok'] else 'BAD'} {name}: {r['outcome']} (exit {r['exit']}, "
               f"{r['steps']} steps, {r['wall_s']} s, NaN in file: {r['nan_in_file']}) {r['message'][:160]}")
     if a.results:
-        os.makedirs(a.results, exist_ok=True)
-        with open(os.path.join(a.results, "stability.jsonl"), "w") as f:
-            for r in rows:
-                f.write(json.dumps(r) + "\n")
-        with open(os.path.join(a.results, "stability.md"), "w") as f:
-            f.write("# Stability stress test\n\n`/usr/bin/python3 bench/stability.py build/bin/bpm2d "
-                    "--results bench/results` (1 thread per run).\n\n")
-            f.write("| case | expected | outcome | exit | steps | wall s | peak MPa | NaN in run.h5 | diagnosis |\n")
-            f.write("|---|---|---|---|---|---|---|---|---|\n")
-            for r in rows:
-                peak = f"{r['peak_mpa']:.1f}" if r["peak_mpa"] else ""
-                diag = r["message"].replace("|", "/") if r["outcome"] != "stable" else ""
-                f.write(f"| {r['case']} | {r['expect']} | {r['outcome']} | {r['exit']} | {r['steps']} | "
-                        f"{r['wall_s']} | {peak} | {r['nan_in_file']} | {diag} |\n")
+        write_report(rows, a.results)
     return 0 if all(r["ok"] for r in rows) else 1
 
 
