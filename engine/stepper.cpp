@@ -369,17 +369,29 @@ void dispatch_damping(World& w, std::int64_t n) {
 
 namespace {
 
+// What the per-ball stiffness sums read (physics.md "Time step"): shared by the step
+// estimate and density scaling.
+struct StiffnessInputs {
+  ParticleView pv;
+  ContactView cv;
+  WallContactView wcv;
+  WallView wv;
+  GatherView g;
+  PairLawView law;
+  BondLawView bl;
+  WallLawView wl;
+};
+
+StiffnessInputs stiffness_inputs(World& w) {
+  return {w.particles.view(), w.contacts.view(),  w.wall_contacts.view(),
+          w.walls.view(),     gather_view(w.contacts, w.wall_contacts),
+          pair_law(w),        bond_law(w),        wall_law(w)};
+}
+
 // Density scaling: m_i = kt_i (dt / f)^2 and I_i = kr_i (dt / f)^2, so that each ball's
 // critical step f sqrt(m_i / kt_i) is the run's dt. A ball touching nothing keeps its mass.
 void scale_masses(World& w) {
-  const ParticleView pv = w.particles.view();
-  const ContactView cv = w.contacts.view();
-  const WallContactView wcv = w.wall_contacts.view();
-  const WallView wv = w.walls.view();
-  const GatherView g = gather_view(w.contacts, w.wall_contacts);
-  const PairLawView law = pair_law(w);
-  const BondLawView bl = bond_law(w);
-  const WallLawView wl = wall_law(w);
+  const auto [pv, cv, wcv, wv, g, law, bl, wl] = stiffness_inputs(w);
   const Real tau = w.dt / w.settings.timestep_factor;
   const Real inv_tau2 = Real(1) / (tau * tau);
   const bool bonds = w.intact_bonds > 0;
@@ -414,14 +426,7 @@ void Stepper::rebuild(World& w) {
 }
 
 Real Stepper::estimate_timestep(World& w, bool count_candidates) {
-  const ParticleView pv = w.particles.view();
-  const ContactView cv = w.contacts.view();
-  const WallContactView wcv = w.wall_contacts.view();
-  const WallView wv = w.walls.view();
-  const GatherView g = gather_view(w.contacts, w.wall_contacts);
-  const PairLawView law = pair_law(w);
-  const BondLawView bl = bond_law(w);
-  const WallLawView wl = wall_law(w);
+  const auto [pv, cv, wcv, wv, g, law, bl, wl] = stiffness_inputs(w);
   MinReal m;
   if (w.intact_bonds > 0) {
     m = w.backend.ordered_reduce<MinReal>(pv.n, [=](Index q) {
