@@ -1,3 +1,9 @@
+# The commit recorded in outputs and bench results, refreshed at every build.
+add_custom_target(bpm_git_sha
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/version.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/GitVersion.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/version.cpp
+  COMMENT "git sha")
 add_library(bpm_engine STATIC
   contact_store.cpp
   diagnostics.cpp
@@ -7,7 +13,7 @@ add_library(bpm_engine STATIC
   stepper.cpp
   wall_store.cpp
   ${CMAKE_BINARY_DIR}/generated/version.cpp)
-configure_file(version.cpp.in ${CMAKE_BINARY_DIR}/generated/version.cpp @ONLY)
 add_library(bpm::engine ALIAS bpm_engine)
+add_dependencies(bpm_engine bpm_git_sha)
 target_link_libraries(bpm_engine PUBLIC bpm::kernels OpenMP::OpenMP_CXX PRIVATE bpm_options)
 target_include_directories(bpm_engine PUBLIC ${PROJECT_SOURCE_DIR})

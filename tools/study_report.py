@@ -371,6 +371,13 @@ def main():
             v = "not resolved at %d seeds" % seeds
         txt = "against particle size: end fraction slope %.3g /mm (%.3g to %.3g), diagonality slope %.3g /mm " \
               "(%.3g to %.3g)" % (t_end["slope"], t_end["lo"], t_end["hi"], t_diag["slope"], t_diag["lo"], t_diag["hi"])
+        counts = by_key([r for r in size_rows if r.get("pattern")], "particle_size_mm")
+        if counts:
+            lo_k, hi_k = min(counts), max(counts)
+            mean_cracks = lambda k: np.mean([(r.get("cracks_tensile") or 0) + (r.get("cracks_shear") or 0)
+                                             for r in counts[k]])
+            txt += "; mean cracks %.0f at %g mm and %.0f at %g mm (a cloud of few cracks reads as more elongated)" % (
+                mean_cracks(lo_k), lo_k, mean_cracks(hi_k), hi_k)
     else:
         v, txt = "not resolved at %d seeds" % seeds, "too few cracked UCS runs in the size series"
     verdicts.append(("(e) diagonal pattern for small particles, spread to top and bottom for large", v, txt))
