@@ -129,6 +129,32 @@ TEST_CASE("2N steps equal N steps, a checkpoint restart, and N more, bit for bit
   CHECK(ga == gb);
 }
 
+TEST_CASE("a density-scaled run with energy tracked restarts bit for bit", "[io][restart]") {
+  // Density scaling and the energy baseline (the instability check's reference) are
+  // state too: a restart that lost them would change the masses or the checks.
+  const fs::path dir = temp_dir("restart_scaled");
+  Simulation straight = loaded_specimen();
+  Settings s = straight.settings();
+  s.density_scaling = true;
+  straight.update_settings(s);
+  straight.set_track_energy(true);
+  straight.reset_energy();
+  Simulation first = straight;
+  const std::int64_t n = 800;
+  first.step(n);
+  save_checkpoint(first, (dir / "state.h5").string());
+  Simulation resumed = load_checkpoint((dir / "state.h5").string());
+  CHECK(resumed.settings().density_scaling);
+  CHECK(resumed.world().energy.has_baseline);
+  straight.step(2 * n);
+  resumed.step(n);
+  const Snapshot a = straight.snapshot(), b = resumed.snapshot();
+  REQUIRE(a.x.size() == b.x.size());
+  CHECK(std::memcmp(a.x.data(), b.x.data(), a.x.size() * sizeof(Real)) == 0);
+  CHECK(std::memcmp(a.vx.data(), b.vx.data(), a.vx.size() * sizeof(Real)) == 0);
+  CHECK(straight.energy().damping == resumed.energy().damping);
+}
+
 TEST_CASE("the .vdb export reads back with OpenVDB: point count and crack grid", "[io][vdb]") {
   const fs::path dir = temp_dir("vdb");
   Simulation sim = loaded_specimen();

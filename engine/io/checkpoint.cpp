@@ -47,6 +47,7 @@ void save_checkpoint(const Simulation& sim, const std::string& path) {
     h5::write_attribute<double>(st, "skin", s.skin);
     h5::write_attribute<std::int64_t>(st, "threads", s.threads);
     h5::write_attribute<std::int64_t>(st, "track_energy", s.track_energy);
+    h5::write_attribute<std::int64_t>(st, "density_scaling", s.density_scaling);
     h5::write_attribute<std::int64_t>(st, "reorder_every", s.reorder_every);
     h5::write_attribute<std::uint64_t>(st, "seed", s.seed);
     H5::Group mats = f.createGroup("/materials");
@@ -105,6 +106,7 @@ void save_checkpoint(const Simulation& sim, const std::string& path) {
     h5::write_attribute<double>(sg, "time", w.time);
     h5::write_attribute<double>(sg, "dt", w.dt);
     h5::write_attribute<double>(sg, "dt_prev", w.dt_prev);
+    h5::write_attribute<double>(sg, "dt_estimate", w.dt_estimate);
     h5::write_attribute<double>(sg, "skin", w.skin);
     h5::write_attribute<std::int64_t>(sg, "need_rebuild", w.need_rebuild);
     h5::write_attribute<std::int64_t>(sg, "rebuilds_since_reorder", w.rebuilds_since_reorder);
@@ -115,6 +117,7 @@ void save_checkpoint(const Simulation& sim, const std::string& path) {
     h5::write_attribute<double>(sg, "e_broken_bonds", e.broken_bonds);
     h5::write_attribute<double>(sg, "e_boundary_work", e.boundary_work);
     h5::write_attribute<double>(sg, "e_initial_stored", e.initial_stored);
+    h5::write_attribute<std::int64_t>(sg, "e_has_baseline", e.has_baseline);
     H5::Group crg = f.createGroup("/cracks");
     h5::write_crack_table(crg, w.cracks);
     f.close();
@@ -146,6 +149,8 @@ Simulation load_checkpoint(const std::string& path, int threads, bool convert_re
     s.skin = h5::read_attribute<double>(st, "skin");
     s.threads = threads > 0 ? threads : static_cast<int>(h5::read_attribute<std::int64_t>(st, "threads"));
     s.track_energy = h5::read_attribute<std::int64_t>(st, "track_energy");
+    // Added after format 1 was first written: absent in older checkpoints (then off).
+    if (st.attrExists("density_scaling")) s.density_scaling = h5::read_attribute<std::int64_t>(st, "density_scaling");
     s.reorder_every = static_cast<int>(h5::read_attribute<std::int64_t>(st, "reorder_every"));
     s.seed = h5::read_attribute<std::uint64_t>(st, "seed");
     Simulation sim(s);
@@ -220,6 +225,7 @@ Simulation load_checkpoint(const std::string& path, int threads, bool convert_re
     w.time = h5::read_attribute<double>(sg, "time");
     w.dt = h5::read_attribute<double>(sg, "dt");
     w.dt_prev = h5::read_attribute<double>(sg, "dt_prev");
+    if (sg.attrExists("dt_estimate")) w.dt_estimate = h5::read_attribute<double>(sg, "dt_estimate");
     w.skin = h5::read_attribute<double>(sg, "skin");
     w.need_rebuild = h5::read_attribute<std::int64_t>(sg, "need_rebuild");
     w.rebuilds_since_reorder = static_cast<int>(h5::read_attribute<std::int64_t>(sg, "rebuilds_since_reorder"));
@@ -229,6 +235,7 @@ Simulation load_checkpoint(const std::string& path, int threads, bool convert_re
     w.energy.broken_bonds = h5::read_attribute<double>(sg, "e_broken_bonds");
     w.energy.boundary_work = h5::read_attribute<double>(sg, "e_boundary_work");
     w.energy.initial_stored = h5::read_attribute<double>(sg, "e_initial_stored");
+    if (sg.attrExists("e_has_baseline")) w.energy.has_baseline = h5::read_attribute<std::int64_t>(sg, "e_has_baseline");
     w.cracks = h5::read_crack_table(f.openGroup("/cracks"));
     Stepper::restore(w);
     return sim;
