@@ -85,39 +85,35 @@ int run_accuracy(const AccuracyOptions& opt) {
     PlatenTestSpec spec;
     spec.platen_velocity = v.velocity;
     const auto t0 = std::chrono::steady_clock::now();
-    LabResult r;
+    const std::int64_t step0 = sim.step_count();  // the checkpoint carries genesis's steps
+    // The case's settings, then what it gave: one JSON line either way.
+    char head[512];
+    std::snprintf(head, sizeof head,
+                  "{\"git_sha\": \"%s\", \"case\": \"%s\", \"real\": \"%s\", \"threads\": %d, \"n\": %d, "
+                  "\"factor\": %.3g, \"velocity\": %.4g, \"skin_rmin\": %.3g, \"density_scaling\": %s, ",
+                  bpm::git_sha(), v.name.c_str(), real, opt.threads, sim.n_particles(), v.factor, v.velocity,
+                  v.skin_rmin, v.density_scaling ? "true" : "false");
+    char tail[1024];
     try {
-      r = run_ucs(sim, spec);
+      const LabResult r = run_ucs(sim, spec);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::snprintf(tail, sizeof tail,
+                    "\"wall_s\": %.4g, \"steps\": %.0f, \"ucs_pa\": %.8g, \"youngs_modulus_pa\": %.8g, "
+                    "\"cracks\": %.0f, \"energy_closure_max\": %.4g, \"completed\": %s}",
+                    wall, r.value("steps"), r.value("ucs_pa"), r.value("youngs_modulus_pa"),
+                    r.value("cracks_tensile") + r.value("cracks_shear"), r.value("energy_closure_max"),
+                    r.completed ? "true" : "false");
     } catch (const RunFailure& e) {
       // A setting the engine cannot run stably is a result too: recorded, not fatal.
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::string why = e.what();
       for (char& ch : why)
         if (ch == '"' || ch == '\\') ch = '\'';
-      char line[2048];
-      std::snprintf(line, sizeof line,
-                    "{\"git_sha\": \"%s\", \"case\": \"%s\", \"real\": \"%s\", \"threads\": %d, \"n\": %d, "
-                    "\"factor\": %.3g, \"velocity\": %.4g, \"skin_rmin\": %.3g, \"density_scaling\": %s, "
-                    "\"wall_s\": %.4g, \"steps\": %lld, \"completed\": false, \"failure\": \"%s\"}",
-                    bpm::git_sha(), v.name.c_str(), real, opt.threads, sim.n_particles(), v.factor, v.velocity,
-                    v.skin_rmin, v.density_scaling ? "true" : "false", wall,
-                    static_cast<long long>(sim.step_count()), why.c_str());
-      std::printf("%s\n", line);
-      std::ofstream(opt.results + "/accuracy.jsonl", std::ios::app) << line << "\n";
-      continue;
+      std::snprintf(tail, sizeof tail, "\"wall_s\": %.4g, \"steps\": %lld, \"completed\": false, \"failure\": \"%s\"}",
+                    wall, static_cast<long long>(sim.step_count() - step0), why.c_str());
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    char line[1024];
-    std::snprintf(line, sizeof line,
-                  "{\"git_sha\": \"%s\", \"case\": \"%s\", \"real\": \"%s\", \"threads\": %d, \"n\": %d, "
-                  "\"factor\": %.3g, \"velocity\": %.4g, \"skin_rmin\": %.3g, \"density_scaling\": %s, "
-                  "\"wall_s\": %.4g, \"steps\": %.0f, \"ucs_pa\": %.8g, \"youngs_modulus_pa\": %.8g, "
-                  "\"cracks\": %.0f, \"energy_closure_max\": %.4g, \"completed\": %s}",
-                  bpm::git_sha(), v.name.c_str(), real, opt.threads, sim.n_particles(), v.factor, v.velocity,
-                  v.skin_rmin, v.density_scaling ? "true" : "false", wall, r.value("steps"), r.value("ucs_pa"),
-                  r.value("youngs_modulus_pa"), r.value("cracks_tensile") + r.value("cracks_shear"),
-                  r.value("energy_closure_max"), r.completed ? "true" : "false");
-    std::printf("%s\n", line);
+    const std::string line = std::string(head) + tail;
+    std::printf("%s\n", line.c_str());
     std::fflush(stdout);
     std::ofstream(opt.results + "/accuracy.jsonl", std::ios::app) << line << "\n";
   }
