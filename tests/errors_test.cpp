@@ -64,13 +64,7 @@ TEST_CASE("a step past critical that damping hides is caught as energy made with
   // A bonded 6 x 12 mm specimen under UCS loading at twice the stable estimate: local
   // damping burns what the integrator makes, so no position runs away at first; the
   // energy check sees kinetic energy plus losses outgrow the platens' work.
-  Settings s;
-  s.threads = 1;
-  Simulation sim(s);
-  const Index mat = sim.add_material(table1_concrete());
-  GenesisSpec g;
-  g.shape = Shape::rectangle(0.006, 0.012);
-  build_specimen(sim, g, mat);
+  Simulation sim = bpm::test::genesis_specimen(Shape::rectangle(0.006, 0.012), 1, 1);
   Settings past = sim.settings();
   past.timestep_factor = 2.0;
   past.check_fixed_timestep = false;

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "helpers.hpp"
 #include "specimens/genesis.hpp"
 #include "specimens/lab_tests.hpp"
 #include "specimens/measure.hpp"
@@ -11,17 +12,7 @@ using namespace bpm;
 namespace {
 
 Simulation specimen(const Shape& shape, std::uint64_t seed = 3, Real rmin = 0.27e-3) {
-  Settings s;
-  s.threads = 2;
-  s.seed = seed;
-  Simulation sim(s);
-  const Index mat = sim.add_material(table1_concrete());
-  GenesisSpec g;
-  g.shape = shape;
-  g.seed = seed;
-  g.rmin = rmin;
-  build_specimen(sim, g, mat);
-  return sim;
+  return bpm::test::genesis_specimen(shape, seed, 2, table1_concrete(), rmin);
 }
 
 void check_common(const LabResult& r, const Simulation& sim) {

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <vector>
 
+#include "helpers.hpp"
 #include "specimens/genesis.hpp"
 #include "specimens/lab_tests.hpp"
 #include "specimens/measure.hpp"
@@ -55,18 +56,10 @@ TEST_CASE("elastic Brazilian disc: horizontal stress at the centre is 2F/(pi D t
   // bond law (off by a factor, a sign or a lost term) fails it.
   std::vector<double> ratios;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
-    Settings s;
-    s.threads = 2;
-    s.seed = seed;
-    Simulation sim(s);
     Material m = table1_concrete();
     m.pb_tensile_mean = m.pb_shear_mean = 1e15;
-    const Index mat = sim.add_material(m);
     const double d = 0.02;
-    GenesisSpec g;
-    g.shape = Shape::disc(d, 0.5 * d, 0.5 * d);
-    g.seed = seed;
-    build_specimen(sim, g, mat);
+    Simulation sim = bpm::test::genesis_specimen(Shape::disc(d, 0.5 * d, 0.5 * d), seed, 2, m);
     const Extent e = disc_extent(sim);
     const double cx = 0.5 * (e.xmin + e.xmax), cy = 0.5 * (e.ymin + e.ymax);
     const double width = e.xmax - e.xmin;
@@ -105,15 +98,7 @@ TEST_CASE("elastic Brazilian disc: horizontal stress at the centre is 2F/(pi D t
 TEST_CASE("UCS of the 25 x 50 mm Table-1 specimen: energy closes within 0.5% throughout", "[validation][energy]") {
   // Closure = |W_walls - (dE_kin + dE_strain + E_damping + E_friction + E_broken)| / W_walls,
   // every 100 steps from the start of loading to the end of the post-peak drop.
-  Settings s;
-  s.threads = 2;
-  s.seed = 1;
-  Simulation sim(s);
-  const Index mat = sim.add_material(table1_concrete());
-  GenesisSpec g;
-  g.shape = Shape::rectangle(0.025, 0.05);
-  g.seed = 1;
-  build_specimen(sim, g, mat);
+  Simulation sim = bpm::test::genesis_specimen(Shape::rectangle(0.025, 0.05), 1, 2);
   const LabResult r = run_ucs(sim, PlatenTestSpec{});
   REQUIRE(r.completed);
   INFO("final closure " << r.value("energy_closure_final") << ", peak stress " << r.value("peak_stress_pa"));
