@@ -45,7 +45,8 @@ class Simulation {
   void set_gravity(Real gx, Real gy);
   // Replaces the run settings mid-run (time-step factor or fixed step, skin, density
   // scaling, damping ...); validated like the constructor's. Turning density scaling on
-  // takes the step afresh from the current (physical) masses.
+  // takes the step afresh from the current (physical) masses; turning it off keeps the
+  // masses it last set.
   void update_settings(const Settings& s);
   // Parallel bonds at every disc-disc pair within max_gap, strengths drawn per
   // physics.md; returns the number of bonds made.
