@@ -20,6 +20,7 @@ struct Variant {
   std::string name;
   double factor = 0.8, velocity = 0.016, skin_rmin = 0.2;
   bool density_scaling = false;
+  LoadingSpec loading{.mode = Loading::kConstant};
 };
 
 // The reference is the smallest step and the slowest loading of the sweeps; each other
@@ -42,6 +43,11 @@ std::vector<Variant> variants() {
   v.push_back({.name = "skin_0.4", .skin_rmin = 0.4});
   v.push_back({.name = "density_scaling", .density_scaling = true});
   v.push_back({.name = "density_scaling_velocity_0.064", .velocity = 0.064, .density_scaling = true});
+  // Quasi-static loading control (specimens/loading_control.hpp) at the default rate:
+  // its defaults, the fast phase ended by the first broken bond, and a higher speed-up.
+  v.push_back({.name = "quasi_static", .loading = LoadingSpec{}});
+  v.push_back({.name = "quasi_static_first_crack", .loading = LoadingSpec{.crack_onset = 0}});
+  v.push_back({.name = "quasi_static_x16", .loading = LoadingSpec{.max_speedup = 16}});
   return v;
 }
 
@@ -58,17 +64,21 @@ bool wanted(const std::string& only, const std::string& name) {
 int run_accuracy(const AccuracyOptions& opt) {
   const Real rmin = 0.27e-3;
   std::string specimen = opt.specimen;
-  if (specimen.empty()) specimen = opt.results + "/accuracy_specimen.h5";
+  if (specimen.empty()) {
+    char name[128];
+    std::snprintf(name, sizeof name, "/accuracy_specimen_%gx%g_s%d.h5", opt.width * 1e3, opt.height * 1e3, opt.seed);
+    specimen = opt.results + name;
+  }
   std::filesystem::create_directories(opt.results);
   if (!std::filesystem::exists(specimen)) {
     Settings s;
     s.threads = opt.threads;
-    s.seed = 1;
+    s.seed = opt.seed;
     Simulation sim(s);
     const Index mat = sim.add_material(table1_concrete());
     GenesisSpec g;
     g.shape = Shape::rectangle(opt.width, opt.height);
-    g.seed = 1;
+    g.seed = opt.seed;
     build_specimen(sim, g, mat);
     save_checkpoint(sim, specimen);
     std::printf("built %d discs into %s\n", sim.n_particles(), specimen.c_str());
@@ -84,15 +94,19 @@ int run_accuracy(const AccuracyOptions& opt) {
     sim.update_settings(s);
     PlatenTestSpec spec;
     spec.platen_velocity = v.velocity;
+    spec.loading = v.loading;
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t step0 = sim.step_count();  // the checkpoint carries genesis's steps
     // The case's settings, then what it gave: one JSON line either way.
-    char head[512];
+    char head[1024];
     std::snprintf(head, sizeof head,
                   "{\"git_sha\": \"%s\", \"case\": \"%s\", \"real\": \"%s\", \"threads\": %d, \"n\": %d, "
-                  "\"factor\": %.3g, \"velocity\": %.4g, \"skin_rmin\": %.3g, \"density_scaling\": %s, ",
+                  "\"factor\": %.3g, \"velocity\": %.4g, \"skin_rmin\": %.3g, \"density_scaling\": %s, "
+                  "\"loading\": \"%s\", \"max_speedup\": %.3g, \"crack_onset\": %.3g, \"width_mm\": %.4g, "
+                  "\"height_mm\": %.4g, \"seed\": %d, ",
                   bpm::git_sha(), v.name.c_str(), real, opt.threads, sim.n_particles(), v.factor, v.velocity,
-                  v.skin_rmin, v.density_scaling ? "true" : "false");
+                  v.skin_rmin, v.density_scaling ? "true" : "false", loading_name(v.loading.mode),
+                  v.loading.max_speedup, v.loading.crack_onset, opt.width * 1e3, opt.height * 1e3, opt.seed);
     char tail[1024];
     try {
       const LabResult r = run_ucs(sim, spec);

@@ -12,6 +12,7 @@ struct AccuracyOptions {
   std::string specimen;                 // checkpoint of the built specimen (made when missing)
   std::string results = "bench/results";
   int threads = 1;
+  int seed = 1;  // of the specimen's genesis
 };
 
 int run_accuracy(const AccuracyOptions& opt);

@@ -307,8 +307,9 @@ PYBIND11_MODULE(bpm2d, m) {
       "load_checkpoint", [](const std::string& path, int threads) { return load_checkpoint(path, threads); },
       py::arg("path"), py::arg("threads") = 0);
 
-  auto platen_spec = [](Real velocity, Real stop_fraction, Real strain_limit) {
+  auto platen_spec = [](Real velocity, Real stop_fraction, Real strain_limit, const std::string& loading) {
     PlatenTestSpec s;
+    s.loading.mode = parse_loading(loading);
     s.platen_velocity = velocity;
     s.stop_fraction = stop_fraction;
     s.strain_limit = strain_limit;
@@ -316,23 +317,27 @@ PYBIND11_MODULE(bpm2d, m) {
   };
   m.def(
       "run_ucs",
-      [platen_spec](Simulation& sim, Real velocity, Real stop_fraction, Real strain_limit) {
+      [platen_spec](Simulation& sim, Real velocity, Real stop_fraction, Real strain_limit, const std::string& loading) {
+        const PlatenTestSpec spec = platen_spec(velocity, stop_fraction, strain_limit, loading);
         py::gil_scoped_release release;
-        const LabResult r = run_ucs(sim, platen_spec(velocity, stop_fraction, strain_limit));
+        const LabResult r = run_ucs(sim, spec);
         py::gil_scoped_acquire acquire;
         return lab_result_dict(r);
       },
       py::arg("sim"), py::arg("velocity") = 0.016, py::arg("stop_fraction") = 0.8, py::arg("strain_limit") = 0.05,
+      py::arg("loading") = "quasi_static",
       "UCS test of the specimen in sim: a dict of its figures and its history (numpy arrays)");
   m.def(
       "run_brazilian",
-      [platen_spec](Simulation& sim, Real velocity, Real stop_fraction, Real strain_limit) {
+      [platen_spec](Simulation& sim, Real velocity, Real stop_fraction, Real strain_limit, const std::string& loading) {
+        const PlatenTestSpec spec = platen_spec(velocity, stop_fraction, strain_limit, loading);
         py::gil_scoped_release release;
-        const LabResult r = run_brazilian(sim, platen_spec(velocity, stop_fraction, strain_limit));
+        const LabResult r = run_brazilian(sim, spec);
         py::gil_scoped_acquire acquire;
         return lab_result_dict(r);
       },
-      py::arg("sim"), py::arg("velocity") = 0.016, py::arg("stop_fraction") = 0.8, py::arg("strain_limit") = 0.05);
+      py::arg("sim"), py::arg("velocity") = 0.016, py::arg("stop_fraction") = 0.8, py::arg("strain_limit") = 0.05,
+      py::arg("loading") = "quasi_static");
   m.def(
       "run_direct_shear",
       [](Simulation& sim, Real velocity, Real normal_stress) {
@@ -360,8 +365,9 @@ PYBIND11_MODULE(bpm2d, m) {
   auto shortcut = [](const std::string& test) {
     return [test](double width, double height, double diameter, double particle_size, double velocity,
                   long seed, int threads, double timestep_factor, double normal_stress, const std::string& out,
-                  bool pictures) {
+                  bool pictures, bool constant_rate) {
       cli::ShortcutOptions o;
+      o.constant_rate = constant_rate;
       if (test == "direct_shear") o.width_mm = 75, o.height_mm = 100, o.particle_size_mm = 0.47;
       if (width > 0) o.width_mm = width;
       if (height > 0) o.height_mm = height;
@@ -380,5 +386,6 @@ PYBIND11_MODULE(bpm2d, m) {
     m.def(std::string(test) == "direct_shear" ? "shear" : test, shortcut(test), py::arg("width") = 0,
           py::arg("height") = 0, py::arg("diameter") = 54, py::arg("particle_size") = 0, py::arg("velocity") = 0.016,
           py::arg("seed") = 1, py::arg("threads") = 0, py::arg("timestep_factor") = 0.8,
-          py::arg("normal_stress") = 8, py::arg("out") = "", py::arg("pictures") = false, shortcut_doc);
+          py::arg("normal_stress") = 8, py::arg("out") = "", py::arg("pictures") = false,
+          py::arg("constant_rate") = false, shortcut_doc);
 }

@@ -3,6 +3,7 @@ target_sources(bpm_engine PRIVATE
   genesis.cpp
   lab_result.cpp
   lab_tests.cpp
+  loading_control.cpp
   measure.cpp
   shape.cpp
   vessel_packing.cpp)

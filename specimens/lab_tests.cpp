@@ -167,18 +167,20 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
   r.test = kind == PlatenKind::kUcs ? "ucs" : "brazilian";
   r.history = History({"step", "time", "axial_strain", "lateral_strain", "stress", "force_top",
                        "force_bottom", "kinetic_energy", "intact_bonds", "cracks_tensile",
-                       "cracks_shear"});
+                       "cracks_shear", "platen_velocity"});
   start_energy(sim, s.track_energy, r.history);
   const Index bonds0 = sim.intact_bonds();
   const std::int64_t step0 = sim.step_count();
   const double time0 = sim.time();
   CrackCounter cracks;
-  double peak = 0, peak_strain = 0;
+  LoadingControl control(s.loading, s.platen_velocity);
+  double peak = 0, peak_strain = 0, fast_end_strain = NAN;
   std::size_t peak_row = 0;
   const double stress_scale = kind == PlatenKind::kUcs ? 1 / (width * t)
                                                        : 2 / (std::numbers::pi * width * t);
   {
-    std::vector<double> row = {double(step0), time0, 0, 0, 0, 0, 0, kinetic_energy(sim), double(bonds0), 0, 0};
+    std::vector<double> row = {double(step0), time0, 0, 0, 0, 0, 0, kinetic_energy(sim), double(bonds0), 0, 0,
+                               s.platen_velocity};
     append_energy(sim, s.track_energy, row);
     r.history.add(row);
   }
@@ -191,10 +193,20 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
     const double stress = 0.5 * (ft + fb) * stress_scale;
     const double lateral = (mean_x(right) - mean_x(left) - lateral0) / lateral0;
     cracks.update(sim);
+    const double kinetic = kinetic_energy(sim);
     std::vector<double> row = {double(sim.step_count()), sim.time(), strain, lateral, stress, ft, fb,
-                               kinetic_energy(sim), double(sim.intact_bonds()), cracks.tensile, cracks.shear};
+                               kinetic, double(sim.intact_bonds()), cracks.tensile, cracks.shear,
+                               control.velocity()};
     append_energy(sim, s.track_energy, row);
     r.history.add(row);
+    // Loading control: the platen speed for the next samples (docs/physics.md "Loading control").
+    const bool was_fast = control.fast_phase();
+    const double broken = bonds0 > 0 ? double(bonds0 - sim.intact_bonds()) / bonds0 : 0;
+    if (control.update({broken, kinetic, 0.25 * (ft + fb) * (height - sep)})) {
+      sim.set_wall_velocity(bottom, 0, control.velocity());
+      sim.set_wall_velocity(top, 0, -control.velocity());
+    }
+    if (was_fast && !control.fast_phase()) fast_end_strain = strain;
     if (stress > peak) {
       peak = stress;
       peak_strain = strain;
@@ -242,6 +254,9 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
                  {"diameter_m", width}};
   }
   add_common_summary(r, sim, bonds0, sim.step_count() - step0, sim.time() - time0, wall_s, cracks);
+  r.summary.push_back({"loading_quasi_static", s.loading.mode == Loading::kQuasiStatic ? 1.0 : 0.0});
+  // Where the platens came back to the test's rate (absent at constant rate).
+  if (std::isfinite(fast_end_strain)) r.summary.push_back({"fast_phase_end_strain", fast_end_strain});
   return r;
 }
 

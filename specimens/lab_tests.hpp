@@ -5,6 +5,7 @@
 
 #include "engine/simulation.hpp"
 #include "lab_result.hpp"
+#include "loading_control.hpp"
 
 namespace bpm {
 
@@ -17,6 +18,7 @@ struct PlatenTestSpec {
   std::int64_t history_interval = 100;  // steps between samples
   std::int64_t max_steps = 100'000'000;
   bool track_energy = true;  // energy columns and closure in the history (docs/physics.md "Energy")
+  LoadingSpec loading;       // quasi-static control (loading_control.hpp); mode kConstant: v throughout
 };
 
 // UCS: frictionless platens wider than the specimen close at v each;

@@ -12,6 +12,7 @@ add_executable(bpm_tests
   hertz_contact_test.cpp
   io_test.cpp
   lab_tests_test.cpp
+  loading_control_test.cpp
   parallel_bond_test.cpp
   strength_draw_test.cpp
   timestep_test.cpp)

@@ -94,8 +94,11 @@ BPM_C_API bpm_status bpm_set_external_forces(bpm_sim* sim, size_t n, const int64
                                              const double* fy, const double* torque /* may be NULL */);
 
 /* Lab tests on the specimen in sim (docs/physics.md "Lab tests"): "ucs", "brazilian" or
- * "direct_shear", platens at velocity (m/s each; 0: the paper's 0.016). The result's
- * figures are the fields of summary.json (peak_stress_pa, youngs_modulus_pa, ...). */
+ * "direct_shear", platens at velocity (m/s each; 0: the paper's 0.016). "ucs" and
+ * "brazilian" load quasi-statically (faster while elastic, velocity from the first cracks:
+ * docs/physics.md "Loading control"); "ucs_constant" and "brazilian_constant" keep velocity
+ * from the first step, as the paper. The result's figures are the fields of summary.json
+ * (peak_stress_pa, youngs_modulus_pa, ...). */
 BPM_C_API bpm_status bpm_run_test(bpm_sim* sim, const char* test, double velocity, bpm_result** out);
 BPM_C_API bpm_status bpm_result_value(const bpm_result* r, const char* key, double* value);
 BPM_C_API size_t bpm_result_size(const bpm_result* r);

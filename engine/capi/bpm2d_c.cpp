@@ -287,16 +287,17 @@ bpm_status bpm_run_test(bpm_sim* sim, const char* test, double velocity, bpm_res
   return guarded("bpm_run_test", [&] {
     const std::string t = test;
     bpm::LabResult r;
-    if (t == "ucs" || t == "brazilian") {
+    if (t == "ucs" || t == "brazilian" || t == "ucs_constant" || t == "brazilian_constant") {
       bpm::PlatenTestSpec spec;
       if (velocity > 0) spec.platen_velocity = static_cast<bpm::Real>(velocity);
-      r = t == "ucs" ? bpm::run_ucs(sim->sim, spec) : bpm::run_brazilian(sim->sim, spec);
+      if (t.ends_with("_constant")) spec.loading.mode = bpm::Loading::kConstant;
+      r = t.starts_with("ucs") ? bpm::run_ucs(sim->sim, spec) : bpm::run_brazilian(sim->sim, spec);
     } else if (t == "direct_shear") {
       bpm::ShearTestSpec spec;
       if (velocity > 0) spec.platen_velocity = static_cast<bpm::Real>(velocity);
       r = bpm::run_direct_shear(sim->sim, spec);
     } else {
-      bpm::fail_value("test", "\"" + t + "\"", "is not a lab test bpm2d has", "use \"ucs\", \"brazilian\" or \"direct_shear\"");
+      bpm::fail_value("test", "\"" + t + "\"", "is not a lab test bpm2d has", "use \"ucs\", \"brazilian\", \"ucs_constant\", \"brazilian_constant\" or \"direct_shear\"");
     }
     *out = new bpm_result{r.summary};
     return BPM_OK;

@@ -113,3 +113,15 @@ def test_bad_input_raises_with_the_field_named():
         bpm2d.Material(no_such=1)
     with pytest.raises(ValueError, match="not a setting"):
         bpm2d.Simulation(steps=3)
+    with pytest.raises(ValueError, match="loading"):
+        sim = bpm2d.Simulation(threads=1, seed=3)
+        sim.build_specimen(width=0.003, height=0.006)
+        bpm2d.run_ucs(sim, loading="fast")
+
+
+def test_constant_rate_keeps_the_platens_at_the_test_velocity(tmp_path):
+    fast = bpm2d.ucs(width=3, height=6, seed=2, threads=1, out=str(tmp_path / "q"))
+    paper = bpm2d.ucs(width=3, height=6, seed=2, threads=1, out=str(tmp_path / "c"), constant_rate=True)
+    assert fast["loading_quasi_static"] == 1 and paper["loading_quasi_static"] == 0
+    assert "fast_phase_end_strain" not in paper
+    assert fast["steps"] < paper["steps"]

@@ -37,6 +37,7 @@ struct StudyOptions {
   double velocity = 0.016;  // m/s, the paper's
   double timestep_factor = 0.8;
   bool no_report = false;
+  bool constant_rate = false;  // UCS and Brazilian cases without quasi-static loading control
 };
 
 // One run of the study: its group, the command line after `bpm2d`, and a cost
@@ -74,6 +75,7 @@ Case make_case(const StudyOptions& o, const std::string& group, const std::strin
   c.args = {test, "--particle-size", mm(size), "--seed", std::to_string(seed), "--velocity", mm(o.velocity),
             "--timestep-factor", mm(o.timestep_factor), "--threads", std::to_string(o.threads_per_job),
             "--quiet", "--no-pictures"};
+  if (o.constant_rate && test != "shear") c.args.push_back("--constant-rate");
   if (test == "brazilian") {
     c.args.insert(c.args.end(), {"--diameter", mm(d)});
     c.cost = d * d * d / (size * size * size);
@@ -171,7 +173,8 @@ void write_manifest(const StudyOptions& o, const std::vector<Case>& cases, const
   f << "{\n  \"study\": \"" << o.study << "\",\n  \"engine_version\": \"" << kVersion << "\",\n  \"git_sha\": \""
     << bpm::git_sha() << "\",\n  \"quick\": " << (o.quick ? "true" : "false") << ",\n  \"seeds\": " << o.seeds
     << ",\n  \"jobs\": " << o.jobs << ",\n  \"threads_per_job\": " << o.threads_per_job
-    << ",\n  \"velocity_m_s\": " << o.velocity << ",\n  \"timestep_factor\": " << o.timestep_factor
+    << ",\n  \"velocity_m_s\": " << o.velocity << ",\n  \"loading\": \""
+    << (o.constant_rate ? "constant" : "quasi_static") << "\"" << ",\n  \"timestep_factor\": " << o.timestep_factor
     << ",\n  \"wall_time_s\": " << wall_s << ",\n  \"cases\": [\n";
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const Case& c = cases[k];
@@ -266,6 +269,9 @@ void add_study_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--timestep-factor", o->timestep_factor, "safety factor on the stable step (0.8)")
       ->check(CLI::Range(1e-3, 1.0));
   cmd->add_flag("--no-report", o->no_report, "run the cases only");
+  cmd->add_flag("--constant-rate", o->constant_rate,
+                "UCS and Brazilian platens at --velocity throughout (the paper's protocol; default: "
+                "quasi-static loading control)");
   cmd->callback([o, &exit_code] { exit_code = run_study(*o); });
 }
 

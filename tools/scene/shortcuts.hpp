@@ -15,6 +15,7 @@ struct ShortcutOptions {
   double normal_stress_mpa = 8;
   int threads = 0;
   long seed = 1;
+  bool constant_rate = false;  // UCS and Brazilian: no quasi-static loading control
 };
 
 // The shortcut's scene as TOML text (stored in run.h5 like any scene file);

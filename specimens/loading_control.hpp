@@ -1,0 +1,56 @@
+// Quasi-static loading control of the platen tests (docs/physics.md "Lab tests and what
+// they measure", "Loading control"). A test's step count is set by its loading rate;
+// while the specimen answers elastically (no cracking yet, little kinetic energy) the
+// rate does not change what a test measures, so the platens may move faster there and
+// return to the test's own rate, for good, once cracking starts: the peak is crossed at
+// the rate the user asked for. bench --accuracy rows (quasi_static*) measure what it
+// costs in UCS and E against the slow reference; `loading = "constant"` (CLI
+// --constant-rate) keeps the test's rate from the first step.
+#pragma once
+#include <string>
+
+#include "kernels/config.hpp"
+
+namespace bpm {
+
+enum class Loading { kConstant, kQuasiStatic };
+
+// "constant" or "quasi_static"; throws bpm::Error naming the field otherwise.
+Loading parse_loading(const std::string& name);
+const char* loading_name(Loading l);
+
+struct LoadingSpec {
+  Loading mode = Loading::kQuasiStatic;
+  Real max_speedup = 8;             // fastest platen speed, in multiples of the test's rate
+  Real kinetic_ratio_limit = 1e-3;  // kinetic / elastic energy above which the platens slow down
+  Real crack_onset = 1e-3;          // fraction of the initial bonds broken that ends the fast phase
+};
+
+// One sample of the test as the controller sees it.
+struct LoadingSample {
+  double broken_fraction = 0;  // of the bonds intact at the start of the test
+  double kinetic = 0;          // J, of the discs
+  double elastic = 0;          // J, work of the platens if the response were linear: F * closure / 2
+};
+
+class LoadingControl {
+ public:
+  LoadingControl(const LoadingSpec& spec, Real test_velocity);
+  Real velocity() const { return velocity_; }
+  bool fast_phase() const { return !done_; }
+  // Sample at which the fast phase ended (-1: not yet).
+  long ended_at_sample() const { return ended_at_; }
+  // Called after every sample; returns true when the platen speed changed.
+  bool update(const LoadingSample& s);
+
+ private:
+  LoadingSpec spec_;
+  Real test_velocity_, velocity_;
+  bool done_;
+  long samples_ = 0, ended_at_ = -1;
+};
+
+// Throws bpm::Error naming the field when a value is out of range.
+void validate_loading(const LoadingSpec& s);
+
+}  // namespace bpm

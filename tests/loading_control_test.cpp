@@ -1,0 +1,104 @@
+// Quasi-static loading control (docs/physics.md "Loading control"): the controller's rule
+// on hand-made samples, and on a real UCS: the same peak as the constant rate, in fewer
+// steps, with the peak crossed at the test's rate.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "engine/error.hpp"
+#include "helpers.hpp"
+#include "specimens/genesis.hpp"
+#include "specimens/lab_tests.hpp"
+#include "specimens/loading_control.hpp"
+
+using namespace bpm;
+
+TEST_CASE("loading control doubles while quiet, halves when not, and returns for good at cracking",
+          "[loading]") {
+  const Real v = 0.016;
+  LoadingControl c(LoadingSpec{.max_speedup = 8, .kinetic_ratio_limit = 1e-3, .crack_onset = 1e-3}, v);
+  CHECK(c.velocity() == v);
+  // Nothing stored yet: the ratio is undefined, the test's rate holds.
+  CHECK_FALSE(c.update({.broken_fraction = 0, .kinetic = 0, .elastic = 0}));
+  CHECK(c.velocity() == v);
+  // Kinetic energy a ten-thousandth of the stored: quiet, so 2x, 4x, 8x, then capped.
+  const LoadingSample quiet{.broken_fraction = 0, .kinetic = 1e-4, .elastic = 1};
+  for (Real expect : {2 * v, 4 * v, 8 * v, 8 * v}) {
+    c.update(quiet);
+    CHECK(c.velocity() == Approx(expect));
+  }
+  // Kinetic energy past the bound: halve, never below the test's rate.
+  const LoadingSample loud{.broken_fraction = 0, .kinetic = 2e-3, .elastic = 1};
+  c.update(loud);
+  CHECK(c.velocity() == Approx(4 * v));
+  c.update(quiet);
+  CHECK(c.velocity() == Approx(8 * v));
+  for (int k = 0; k < 6; ++k) c.update(loud);
+  CHECK(c.velocity() == Approx(v));
+  c.update(quiet);
+  c.update(quiet);
+  REQUIRE(c.fast_phase());
+  // Below the onset nothing changes; at it the test's rate, for good.
+  c.update({.broken_fraction = 0.5e-3, .kinetic = 1e-4, .elastic = 1});
+  CHECK(c.velocity() == Approx(8 * v));
+  CHECK(c.update({.broken_fraction = 1e-3, .kinetic = 1e-4, .elastic = 1}));
+  CHECK(c.velocity() == v);
+  CHECK_FALSE(c.fast_phase());
+  CHECK(c.ended_at_sample() == 17);  // the 17th sample
+  for (int k = 0; k < 5; ++k) CHECK_FALSE(c.update(quiet));
+  CHECK(c.velocity() == v);
+}
+
+TEST_CASE("loading control: onset 0 ends at the first broken bond; constant never speeds up", "[loading]") {
+  LoadingControl first(LoadingSpec{.crack_onset = 0}, 1.0);
+  first.update({.broken_fraction = 0, .kinetic = 0, .elastic = 1});
+  CHECK(first.velocity() == 2.0);
+  first.update({.broken_fraction = 1e-9, .kinetic = 0, .elastic = 1});
+  CHECK(first.velocity() == 1.0);
+  CHECK_FALSE(first.fast_phase());
+  LoadingControl constant(LoadingSpec{.mode = Loading::kConstant}, 1.0);
+  for (int k = 0; k < 4; ++k) CHECK_FALSE(constant.update({.broken_fraction = 0, .kinetic = 0, .elastic = 1}));
+  CHECK(constant.velocity() == 1.0);
+}
+
+TEST_CASE("loading control refuses out-of-range settings, naming the field", "[loading][errors]") {
+  CHECK_THROWS_WITH(LoadingControl(LoadingSpec{.max_speedup = 0.5}, 1.0), Catch::Contains("max_speedup"));
+  CHECK_THROWS_WITH(LoadingControl(LoadingSpec{.kinetic_ratio_limit = 0}, 1.0),
+                    Catch::Contains("kinetic_ratio_limit"));
+  CHECK_THROWS_WITH(LoadingControl(LoadingSpec{.crack_onset = NAN}, 1.0), Catch::Contains("crack_onset"));
+  CHECK_THROWS_WITH(parse_loading("fast"), Catch::Contains("loading"));
+  CHECK(parse_loading("constant") == Loading::kConstant);
+  CHECK(parse_loading("quasi_static") == Loading::kQuasiStatic);
+}
+
+TEST_CASE("quasi-static UCS: the constant-rate peak in fewer steps, crossed at the test's rate", "[loading][lab]") {
+  const Simulation start = bpm::test::genesis_specimen(Shape::rectangle(0.006, 0.012), 3, 2, table1_concrete(),
+                                                       0.27e-3);
+  Simulation constant_sim = start, quasi_sim = start;
+  PlatenTestSpec spec;
+  spec.loading.mode = Loading::kConstant;
+  const LabResult constant = run_ucs(constant_sim, spec);
+  spec.loading = LoadingSpec{};
+  const LabResult quasi = run_ucs(quasi_sim, spec);
+  REQUIRE(constant.completed);
+  REQUIRE(quasi.completed);
+  CHECK(quasi.value("loading_quasi_static") == 1);
+  CHECK(constant.value("loading_quasi_static") == 0);
+  // The elastic phase ran faster: fewer steps for the whole test.
+  CHECK(quasi.value("steps") < 0.9 * constant.value("steps"));
+  // Same material answer (the accuracy bench bounds it at 1% on larger specimens).
+  CHECK(quasi.value("peak_stress_pa") == Approx(constant.value("peak_stress_pa")).epsilon(0.03));
+  CHECK(quasi.value("youngs_modulus_pa") == Approx(constant.value("youngs_modulus_pa")).epsilon(0.03));
+  // The platens were back at the test's rate before the peak.
+  const double end = quasi.value("fast_phase_end_strain");
+  CHECK(end > 0);
+  CHECK(end < quasi.value("strain_at_peak"));
+  const auto& v = quasi.history.column("platen_velocity");
+  const auto& strain = quasi.history.column("axial_strain");
+  double fastest = 0;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    fastest = std::max(fastest, v[k]);
+    if (strain[k] >= quasi.value("strain_at_peak")) CHECK(v[k] == Approx(0.016));
+  }
+  CHECK(fastest > 0.016);
+  CHECK(fastest <= 8 * 0.016 + 1e-12);
+}
