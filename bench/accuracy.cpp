@@ -45,9 +45,10 @@ std::vector<Variant> variants() {
   v.push_back({.name = "density_scaling_velocity_0.064", .velocity = 0.064, .density_scaling = true});
   // Quasi-static loading control (specimens/loading_control.hpp) at the default rate:
   // its defaults, the fast phase ended by the first broken bond, and a higher speed-up.
-  v.push_back({.name = "quasi_static", .loading = LoadingSpec{}});
-  v.push_back({.name = "quasi_static_first_crack", .loading = LoadingSpec{.crack_onset = 0}});
-  v.push_back({.name = "quasi_static_x16", .loading = LoadingSpec{.max_speedup = 16}});
+  const Loading q = Loading::kQuasiStatic;
+  v.push_back({.name = "quasi_static", .loading = LoadingSpec{.mode = q}});
+  v.push_back({.name = "quasi_static_first_crack", .loading = LoadingSpec{.mode = q, .crack_onset = 0}});
+  v.push_back({.name = "quasi_static_x16", .loading = LoadingSpec{.mode = q, .max_speedup = 16}});
   return v;
 }
 

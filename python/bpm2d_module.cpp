@@ -38,7 +38,7 @@ py::array typed_view(const ColumnData& d, py::handle owner, bool writable) {
   py::array_t<T> a({static_cast<py::ssize_t>(d.size)}, {static_cast<py::ssize_t>(sizeof(T))},
                    static_cast<const T*>(d.data), owner);
   if (!writable) a.attr("setflags")(py::arg("write") = false);
-  return std::move(a);
+  return a;  // implicitly moved (C++20)
 }
 
 // A numpy array over a column's storage: no copy; it keeps the Simulation alive.
@@ -325,7 +325,7 @@ PYBIND11_MODULE(bpm2d, m) {
         return lab_result_dict(r);
       },
       py::arg("sim"), py::arg("velocity") = 0.016, py::arg("stop_fraction") = 0.8, py::arg("strain_limit") = 0.05,
-      py::arg("loading") = "quasi_static",
+      py::arg("loading") = "auto",
       "UCS test of the specimen in sim: a dict of its figures and its history (numpy arrays)");
   m.def(
       "run_brazilian",
@@ -337,7 +337,7 @@ PYBIND11_MODULE(bpm2d, m) {
         return lab_result_dict(r);
       },
       py::arg("sim"), py::arg("velocity") = 0.016, py::arg("stop_fraction") = 0.8, py::arg("strain_limit") = 0.05,
-      py::arg("loading") = "quasi_static");
+      py::arg("loading") = "auto");
   m.def(
       "run_direct_shear",
       [](Simulation& sim, Real velocity, Real normal_stress) {
@@ -365,9 +365,9 @@ PYBIND11_MODULE(bpm2d, m) {
   auto shortcut = [](const std::string& test) {
     return [test](double width, double height, double diameter, double particle_size, double velocity,
                   long seed, int threads, double timestep_factor, double normal_stress, const std::string& out,
-                  bool pictures, bool constant_rate) {
+                  bool pictures, const std::string& loading) {
       cli::ShortcutOptions o;
-      o.constant_rate = constant_rate;
+      if (test != "direct_shear") o.loading = loading_name(parse_loading(loading));
       if (test == "direct_shear") o.width_mm = 75, o.height_mm = 100, o.particle_size_mm = 0.47;
       if (width > 0) o.width_mm = width;
       if (height > 0) o.height_mm = height;
@@ -387,5 +387,5 @@ PYBIND11_MODULE(bpm2d, m) {
           py::arg("height") = 0, py::arg("diameter") = 54, py::arg("particle_size") = 0, py::arg("velocity") = 0.016,
           py::arg("seed") = 1, py::arg("threads") = 0, py::arg("timestep_factor") = 0.8,
           py::arg("normal_stress") = 8, py::arg("out") = "", py::arg("pictures") = false,
-          py::arg("constant_rate") = false, shortcut_doc);
+          py::arg("loading") = "auto", shortcut_doc);
 }

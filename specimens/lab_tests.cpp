@@ -173,7 +173,9 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
   const std::int64_t step0 = sim.step_count();
   const double time0 = sim.time();
   CrackCounter cracks;
-  LoadingControl control(s.loading, s.platen_velocity);
+  LoadingSpec loading = s.loading;
+  loading.mode = resolve_loading(loading, sim.n_particles());
+  LoadingControl control(loading, s.platen_velocity);
   double peak = 0, peak_strain = 0, fast_end_strain = NAN;
   std::size_t peak_row = 0;
   const double stress_scale = kind == PlatenKind::kUcs ? 1 / (width * t)
@@ -254,7 +256,7 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
                  {"diameter_m", width}};
   }
   add_common_summary(r, sim, bonds0, sim.step_count() - step0, sim.time() - time0, wall_s, cracks);
-  r.summary.push_back({"loading_quasi_static", s.loading.mode == Loading::kQuasiStatic ? 1.0 : 0.0});
+  r.summary.push_back({"loading_quasi_static", loading.mode == Loading::kQuasiStatic ? 1.0 : 0.0});
   // Where the platens came back to the test's rate (absent at constant rate).
   if (std::isfinite(fast_end_strain)) r.summary.push_back({"fast_phase_end_strain", fast_end_strain});
   return r;

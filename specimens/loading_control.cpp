@@ -8,13 +8,27 @@
 namespace bpm {
 
 Loading parse_loading(const std::string& name) {
+  if (name == "auto") return Loading::kAuto;
   if (name == "constant") return Loading::kConstant;
   if (name == "quasi_static") return Loading::kQuasiStatic;
   fail_value("loading", "\"" + name + "\"", "is not a loading control",
-             "use \"quasi_static\" (fast while elastic, the test's rate from the first crack) or \"constant\"");
+             "use \"auto\", \"quasi_static\" (fast while elastic, the test's rate from the first cracks) or "
+             "\"constant\"");
 }
 
-const char* loading_name(Loading l) { return l == Loading::kConstant ? "constant" : "quasi_static"; }
+const char* loading_name(Loading l) {
+  switch (l) {
+    case Loading::kAuto: return "auto";
+    case Loading::kConstant: return "constant";
+    case Loading::kQuasiStatic: return "quasi_static";
+  }
+  return "?";
+}
+
+Loading resolve_loading(const LoadingSpec& s, Index n_discs) {
+  if (s.mode != Loading::kAuto) return s.mode;
+  return n_discs >= s.auto_min_discs ? Loading::kQuasiStatic : Loading::kConstant;
+}
 
 void validate_loading(const LoadingSpec& s) {
   if (!(s.max_speedup >= 1 && s.max_speedup <= 64))
@@ -23,11 +37,14 @@ void validate_loading(const LoadingSpec& s) {
     fail_value("kinetic_ratio_limit", s.kinetic_ratio_limit, "must be in (0, 1)", "use 1e-3");
   if (!(s.crack_onset >= 0 && s.crack_onset < 1))
     fail_value("crack_onset", s.crack_onset, "must be in [0, 1)", "use 1e-3 (0: the first broken bond)");
+  if (s.auto_min_discs < 0) fail_value("auto_min_discs", s.auto_min_discs, "must be >= 0", "use 1500");
 }
 
 LoadingControl::LoadingControl(const LoadingSpec& spec, Real test_velocity)
-    : spec_(spec), test_velocity_(test_velocity), velocity_(test_velocity), done_(spec.mode == Loading::kConstant) {
+    : spec_(spec), test_velocity_(test_velocity), velocity_(test_velocity), done_(spec.mode != Loading::kQuasiStatic) {
   validate_loading(spec);
+  if (spec.mode == Loading::kAuto)
+    fail_value("loading", "\"auto\"", "reached the controller unresolved", "resolve it with resolve_loading first");
 }
 
 bool LoadingControl::update(const LoadingSample& s) {

@@ -13,18 +13,26 @@
 
 namespace bpm {
 
-enum class Loading { kConstant, kQuasiStatic };
+// kAuto: quasi-static on specimens of at least auto_min_discs discs, where the accuracy
+// rows show it within 1% of the slow reference (bench/results/accuracy_loading/), and
+// constant below, where a specimen's peak is chaotic at the level of a few percent
+// whatever the protocol and the test is cheap anyway.
+enum class Loading { kAuto, kConstant, kQuasiStatic };
 
-// "constant" or "quasi_static"; throws bpm::Error naming the field otherwise.
+// "auto", "constant" or "quasi_static"; throws bpm::Error naming the field otherwise.
 Loading parse_loading(const std::string& name);
 const char* loading_name(Loading l);
 
 struct LoadingSpec {
-  Loading mode = Loading::kQuasiStatic;
+  Loading mode = Loading::kAuto;
   Real max_speedup = 8;             // fastest platen speed, in multiples of the test's rate
   Real kinetic_ratio_limit = 1e-3;  // kinetic / elastic energy above which the platens slow down
   Real crack_onset = 1e-3;          // fraction of the initial bonds broken that ends the fast phase
+  Index auto_min_discs = 1500;      // kAuto: quasi-static from this many discs on
 };
+
+// The mode a test of n_discs runs: kAuto resolved, the others as they are.
+Loading resolve_loading(const LoadingSpec& s, Index n_discs);
 
 // One sample of the test as the controller sees it.
 struct LoadingSample {

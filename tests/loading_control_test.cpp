@@ -15,7 +15,7 @@ using namespace bpm;
 TEST_CASE("loading control doubles while quiet, halves when not, and returns for good at cracking",
           "[loading]") {
   const Real v = 0.016;
-  LoadingControl c(LoadingSpec{.max_speedup = 8, .kinetic_ratio_limit = 1e-3, .crack_onset = 1e-3}, v);
+  LoadingControl c(LoadingSpec{.mode = Loading::kQuasiStatic, .max_speedup = 8, .kinetic_ratio_limit = 1e-3, .crack_onset = 1e-3}, v);
   CHECK(c.velocity() == v);
   // Nothing stored yet: the ratio is undefined, the test's rate holds.
   CHECK_FALSE(c.update({.broken_fraction = 0, .kinetic = 0, .elastic = 0}));
@@ -49,13 +49,14 @@ TEST_CASE("loading control doubles while quiet, halves when not, and returns for
 }
 
 TEST_CASE("loading control: onset 0 ends at the first broken bond; constant never speeds up", "[loading]") {
-  LoadingControl first(LoadingSpec{.crack_onset = 0}, 1.0);
+  LoadingControl first(LoadingSpec{.mode = Loading::kQuasiStatic, .crack_onset = 0}, 1.0);
   first.update({.broken_fraction = 0, .kinetic = 0, .elastic = 1});
   CHECK(first.velocity() == 2.0);
   first.update({.broken_fraction = 1e-9, .kinetic = 0, .elastic = 1});
   CHECK(first.velocity() == 1.0);
   CHECK_FALSE(first.fast_phase());
   LoadingControl constant(LoadingSpec{.mode = Loading::kConstant}, 1.0);
+  CHECK_FALSE(constant.fast_phase());
   for (int k = 0; k < 4; ++k) CHECK_FALSE(constant.update({.broken_fraction = 0, .kinetic = 0, .elastic = 1}));
   CHECK(constant.velocity() == 1.0);
 }
@@ -68,6 +69,16 @@ TEST_CASE("loading control refuses out-of-range settings, naming the field", "[l
   CHECK_THROWS_WITH(parse_loading("fast"), Catch::Contains("loading"));
   CHECK(parse_loading("constant") == Loading::kConstant);
   CHECK(parse_loading("quasi_static") == Loading::kQuasiStatic);
+  CHECK(parse_loading("auto") == Loading::kAuto);
+  CHECK_THROWS_WITH(LoadingControl(LoadingSpec{.mode = Loading::kAuto}, 1.0), Catch::Contains("resolve_loading"));
+}
+
+TEST_CASE("auto loading: quasi-static from auto_min_discs on, constant below", "[loading]") {
+  const LoadingSpec s{.auto_min_discs = 1500};
+  CHECK(resolve_loading(s, 1499) == Loading::kConstant);
+  CHECK(resolve_loading(s, 1500) == Loading::kQuasiStatic);
+  CHECK(resolve_loading(LoadingSpec{.mode = Loading::kConstant}, 100000) == Loading::kConstant);
+  CHECK(resolve_loading(LoadingSpec{.mode = Loading::kQuasiStatic}, 10) == Loading::kQuasiStatic);
 }
 
 TEST_CASE("quasi-static UCS: the constant-rate peak in fewer steps, crossed at the test's rate", "[loading][lab]") {
@@ -77,7 +88,7 @@ TEST_CASE("quasi-static UCS: the constant-rate peak in fewer steps, crossed at t
   PlatenTestSpec spec;
   spec.loading.mode = Loading::kConstant;
   const LabResult constant = run_ucs(constant_sim, spec);
-  spec.loading = LoadingSpec{};
+  spec.loading = LoadingSpec{.mode = Loading::kQuasiStatic};
   const LabResult quasi = run_ucs(quasi_sim, spec);
   REQUIRE(constant.completed);
   REQUIRE(quasi.completed);

@@ -119,9 +119,12 @@ def test_bad_input_raises_with_the_field_named():
         bpm2d.run_ucs(sim, loading="fast")
 
 
-def test_constant_rate_keeps_the_platens_at_the_test_velocity(tmp_path):
-    fast = bpm2d.ucs(width=3, height=6, seed=2, threads=1, out=str(tmp_path / "q"))
-    paper = bpm2d.ucs(width=3, height=6, seed=2, threads=1, out=str(tmp_path / "c"), constant_rate=True)
+def test_loading_modes_from_python(tmp_path):
+    fast = bpm2d.ucs(width=3, height=6, seed=2, threads=1, out=str(tmp_path / "q"), loading="quasi_static")
+    paper = bpm2d.ucs(width=3, height=6, seed=2, threads=1, out=str(tmp_path / "c"), loading="constant")
+    auto = bpm2d.ucs(width=3, height=6, seed=2, threads=1, out=str(tmp_path / "a"))
     assert fast["loading_quasi_static"] == 1 and paper["loading_quasi_static"] == 0
     assert "fast_phase_end_strain" not in paper
     assert fast["steps"] < paper["steps"]
+    # 40 discs, under auto's 1500: the paper's constant rate, the same run bit for bit.
+    assert auto["loading_quasi_static"] == 0 and auto["peak_stress_pa"] == paper["peak_stress_pa"]

@@ -35,10 +35,14 @@ CLI::App* add_shortcut(CLI::App& app, const std::string& name, const std::string
   cmd->add_option("--seed", o->seed, "random seed")->check(CLI::NonNegativeNumber);
   cmd->add_option("--timestep-factor", o->timestep_factor, "safety factor on the stable step (0.8)")
       ->check(CLI::Range(1e-3, 1.0));
-  if (test != "direct_shear")
+  if (test != "direct_shear") {
     cmd->add_flag("--constant-rate", o->constant_rate,
-                  "platens at --velocity from the first step (default: faster while the specimen is "
-                  "elastic, --velocity from the first cracks on)");
+                  "platens at --velocity from the first step, as the paper (same as --loading constant)");
+    cmd->add_option("--loading", o->loading,
+                    "auto (default: quasi_static from 1500 discs on, constant below), quasi_static (faster "
+                    "while the specimen is elastic, --velocity from the first cracks on) or constant")
+        ->check(CLI::IsMember({"auto", "quasi_static", "constant"}));
+  }
   add_output_flags(cmd, *r);
   cmd->callback([o, r, test, &exit_code] {
     if (r->threads >= 0) o->threads = r->threads;

@@ -174,7 +174,7 @@ void write_manifest(const StudyOptions& o, const std::vector<Case>& cases, const
     << bpm::git_sha() << "\",\n  \"quick\": " << (o.quick ? "true" : "false") << ",\n  \"seeds\": " << o.seeds
     << ",\n  \"jobs\": " << o.jobs << ",\n  \"threads_per_job\": " << o.threads_per_job
     << ",\n  \"velocity_m_s\": " << o.velocity << ",\n  \"loading\": \""
-    << (o.constant_rate ? "constant" : "quasi_static") << "\"" << ",\n  \"timestep_factor\": " << o.timestep_factor
+    << (o.constant_rate ? "constant" : "auto") << "\"" << ",\n  \"timestep_factor\": " << o.timestep_factor
     << ",\n  \"wall_time_s\": " << wall_s << ",\n  \"cases\": [\n";
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const Case& c = cases[k];
@@ -271,7 +271,7 @@ void add_study_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--no-report", o->no_report, "run the cases only");
   cmd->add_flag("--constant-rate", o->constant_rate,
                 "UCS and Brazilian platens at --velocity throughout (the paper's protocol; default: "
-                "quasi-static loading control)");
+                "auto, quasi-static loading control from 1500 discs on)");
   cmd->callback([o, &exit_code] { exit_code = run_study(*o); });
 }
 

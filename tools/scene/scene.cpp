@@ -104,10 +104,11 @@ void read_test(TableReader t, Scene& s) {
     p.history_interval = t.integer("history_every", p.history_interval, 1, 1000000000);
     p.max_steps = t.integer("max_steps", p.max_steps, 1, INT64_MAX);
     LoadingSpec& l = p.loading;
-    l.mode = parse_loading(t.text("loading", loading_name(l.mode), {"quasi_static", "constant"}));
+    l.mode = parse_loading(t.text("loading", loading_name(l.mode), {"auto", "quasi_static", "constant"}));
     l.max_speedup = t.quantity("max_speedup", Kind::kNone, l.max_speedup, 1, 64);
     l.kinetic_ratio_limit = t.quantity("kinetic_ratio_limit", Kind::kNone, l.kinetic_ratio_limit, 0, 1, true);
     l.crack_onset = t.quantity("crack_onset", Kind::kNone, l.crack_onset, 0, 1);
+    l.auto_min_discs = t.integer("auto_min_discs", l.auto_min_discs, 0, 1000000000);
   } else if (s.test == "direct_shear") {
     ShearTestSpec& h = s.shear;
     h.platen_velocity = t.quantity("platen_velocity", Kind::kVelocity, h.platen_velocity, 0, 100, true);

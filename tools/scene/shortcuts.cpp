@@ -16,7 +16,7 @@ std::string shortcut_scene(const ShortcutOptions& o, const std::string& test) {
     << (o.size_meaning == "mean-diameter" ? "mean_diameter" : "rmin") << "\"\n";
   s << "\n[test]\nkind = \"" << test << "\"\nplaten_velocity = \"" << o.velocity << " m/s\"\n";
   if (test == "direct_shear") s << "normal_stress = \"" << o.normal_stress_mpa << " MPa\"\n";
-  else s << "loading = \"" << (o.constant_rate ? "constant" : "quasi_static") << "\"\n";
+  else s << "loading = \"" << (o.constant_rate ? "constant" : o.loading) << "\"\n";
   s << "\n[run]\nthreads = " << o.threads << "\nseed = " << o.seed << "\ntimestep_factor = " << o.timestep_factor << "\n";
   return s.str();
 }

@@ -15,7 +15,8 @@ struct ShortcutOptions {
   double normal_stress_mpa = 8;
   int threads = 0;
   long seed = 1;
-  bool constant_rate = false;  // UCS and Brazilian: no quasi-static loading control
+  std::string loading = "auto";  // UCS and Brazilian: auto, quasi_static or constant (docs/physics.md)
+  bool constant_rate = false;     // --constant-rate: loading = constant, the paper's protocol
 };
 
 // The shortcut's scene as TOML text (stored in run.h5 like any scene file);

@@ -1,0 +1,100 @@
+#!/usr/bin/env python3
+"""Is quasi-static loading a legitimate default? The verdict from accuracy rows.
+
+    /usr/bin/python3 bench/loading_report.py [folder ...]
+
+Reads accuracy.jsonl in each folder (default bench/results/accuracy_loading and
+bench/results/ucs_54x108), groups the rows by specimen (width x height, seed), takes each
+group's "reference" (time-step factor 0.2, 0.004 m/s, constant rate) as converged, and
+writes accuracy_loading.md into the first folder: the UCS and E error and the step count
+of every loading case of every specimen, and whether each case stays within 1% of the
+reference on every specimen (the rule for making it the default, issue #12).
+"""
+import json
+import os
+import sys
+
+LIMIT = 0.01
+CASES = ["factor_0.8", "quasi_static", "quasi_static_first_crack", "quasi_static_x16"]
+LABEL = {
+    "factor_0.8": "constant 0.016 m/s (the paper's protocol)",
+    "quasi_static": "quasi-static, defaults (x8, onset 0.1% broken)",
+    "quasi_static_first_crack": "quasi-static, back at the first broken bond",
+    "quasi_static_x16": "quasi-static, x16",
+}
+
+
+def load(folders):
+    groups = {}
+    for folder in folders:
+        path = os.path.join(folder, "accuracy.jsonl")
+        if not os.path.exists(path):
+            continue
+        with open(path) as f:
+            for line in f:
+                r = json.loads(line)
+                if "width_mm" not in r or r.get("real") != "double":
+                    continue
+                key = (r["width_mm"], r["height_mm"], r["seed"])
+                groups.setdefault(key, {})[r["case"]] = r  # the newest of each
+    return groups
+
+
+def main():
+    folders = sys.argv[1:] or ["bench/results/accuracy_loading", "bench/results/ucs_54x108"]
+    groups = load(folders)
+    md = ["# Quasi-static loading against the slow reference, over sizes and seeds", "",
+          "`bash bench/run_loading_accuracy.sh` (one thread per run), then "
+          "`/usr/bin/python3 bench/loading_report.py`. Each specimen (Table-1 concrete, Rmin 0.27 mm, "
+          "one genesis per seed, saved and reloaded for every case) is tested with the slow reference "
+          "(factor 0.2, 0.004 m/s, constant rate) and with each loading case at the default "
+          "factor 0.8 and 0.016 m/s. Errors are against that specimen's own reference.", "",
+          "| specimen (mm) | seed | discs | case | steps | steps vs constant | UCS (MPa) | UCS error | E error |",
+          "|---|---|---|---|---|---|---|---|---|"]
+    worst = {c: [0.0, 0.0, 0] for c in CASES}  # |UCS err|, |E err|, specimens
+    saving = {c: [] for c in CASES}
+    for key in sorted(groups):
+        g = groups[key]
+        ref = g.get("reference")
+        if not ref or not ref.get("completed"):
+            continue
+        base = g.get("factor_0.8")
+        for case in CASES:
+            r = g.get(case)
+            if not r:
+                continue
+            if not r.get("completed"):
+                md.append("| %gx%g | %d | %d | %s | %d | | stopped: %s | | |" % (
+                    key[0], key[1], key[2], r["n"], case, r["steps"], r.get("failure", "")[:80]))
+                worst[case][0] = float("inf")
+                continue
+            eu = (r["ucs_pa"] - ref["ucs_pa"]) / ref["ucs_pa"]
+            ee = (r["youngs_modulus_pa"] - ref["youngs_modulus_pa"]) / ref["youngs_modulus_pa"]
+            ratio = r["steps"] / base["steps"] if base else float("nan")
+            if base:
+                saving[case].append(ratio)
+            w = worst[case]
+            w[0], w[1], w[2] = max(w[0], abs(eu)), max(w[1], abs(ee)), w[2] + 1
+            md.append("| %gx%g | %d | %d | %s | %d | %.2f | %.2f | %+.2f%% | %+.2f%% |" % (
+                key[0], key[1], key[2], r["n"], case, r["steps"], ratio, r["ucs_pa"] / 1e6, 100 * eu, 100 * ee))
+    sizes = sorted({(k[0], k[1]) for k in groups if "reference" in groups[k]})
+    seeds = sorted({k[2] for k in groups if "reference" in groups[k]})
+    md += ["", "Specimens: %s mm; seeds %s." % (", ".join("%gx%g" % s for s in sizes), ", ".join(map(str, seeds))), "",
+           "| case | specimens | worst UCS error | worst E error | steps vs constant (mean) | within 1% everywhere |",
+           "|---|---|---|---|---|---|"]
+    for case in CASES:
+        w = worst[case]
+        if not w[2]:
+            continue
+        mean = sum(saving[case]) / len(saving[case]) if saving[case] else float("nan")
+        ok = w[0] <= LIMIT and w[1] <= LIMIT
+        md.append("| %s | %d | %.2f%% | %.2f%% | %.2f | %s |" % (
+            LABEL[case], w[2], 100 * w[0], 100 * w[1], mean, "yes" if ok else "no"))
+    md.append("")
+    with open(os.path.join(folders[0], "accuracy_loading.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
+    print("\n".join(md))
+
+
+if __name__ == "__main__":
+    main()
