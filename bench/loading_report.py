@@ -15,6 +15,7 @@ import os
 import sys
 
 LIMIT = 0.01
+AUTO_MIN_DISCS = 1500  # LoadingSpec::auto_min_discs
 CASES = ["factor_0.8", "quasi_static", "quasi_static_first_crack", "quasi_static_x16"]
 LABEL = {
     "factor_0.8": "constant 0.016 m/s (the paper's protocol)",
@@ -51,8 +52,6 @@ def main():
           "factor 0.8 and 0.016 m/s. Errors are against that specimen's own reference.", "",
           "| specimen (mm) | seed | discs | case | steps | steps vs constant | UCS (MPa) | UCS error | E error |",
           "|---|---|---|---|---|---|---|---|---|"]
-    worst = {c: [0.0, 0.0, 0] for c in CASES}  # |UCS err|, |E err|, specimens
-    saving = {c: [] for c in CASES}
     for key in sorted(groups):
         g = groups[key]
         ref = g.get("reference")
@@ -66,30 +65,44 @@ def main():
             if not r.get("completed"):
                 md.append("| %gx%g | %d | %d | %s | %d | | stopped: %s | | |" % (
                     key[0], key[1], key[2], r["n"], case, r["steps"], r.get("failure", "")[:80]))
-                worst[case][0] = float("inf")
                 continue
             eu = (r["ucs_pa"] - ref["ucs_pa"]) / ref["ucs_pa"]
             ee = (r["youngs_modulus_pa"] - ref["youngs_modulus_pa"]) / ref["youngs_modulus_pa"]
             ratio = r["steps"] / base["steps"] if base else float("nan")
-            if base:
-                saving[case].append(ratio)
-            w = worst[case]
-            w[0], w[1], w[2] = max(w[0], abs(eu)), max(w[1], abs(ee)), w[2] + 1
             md.append("| %gx%g | %d | %d | %s | %d | %.2f | %.2f | %+.2f%% | %+.2f%% |" % (
                 key[0], key[1], key[2], r["n"], case, r["steps"], ratio, r["ucs_pa"] / 1e6, 100 * eu, 100 * ee))
     sizes = sorted({(k[0], k[1]) for k in groups if "reference" in groups[k]})
     seeds = sorted({k[2] for k in groups if "reference" in groups[k]})
-    md += ["", "Specimens: %s mm; seeds %s." % (", ".join("%gx%g" % s for s in sizes), ", ".join(map(str, seeds))), "",
-           "| case | specimens | worst UCS error | worst E error | steps vs constant (mean) | within 1% everywhere |",
-           "|---|---|---|---|---|---|"]
-    for case in CASES:
-        w = worst[case]
-        if not w[2]:
-            continue
-        mean = sum(saving[case]) / len(saving[case]) if saving[case] else float("nan")
-        ok = w[0] <= LIMIT and w[1] <= LIMIT
-        md.append("| %s | %d | %.2f%% | %.2f%% | %.2f | %s |" % (
-            LABEL[case], w[2], 100 * w[0], 100 * w[1], mean, "yes" if ok else "no"))
+    md += ["", "Specimens: %s mm; seeds %s." % (", ".join("%gx%g" % s for s in sizes), ", ".join(map(str, seeds)))]
+
+    def verdict(title, keep):
+        md.extend(["", title, "",
+                   "| case | specimens | worst UCS error | worst E error | steps vs constant (mean) | within 1% everywhere |",
+                   "|---|---|---|---|---|---|"])
+        for case in CASES:
+            errs, ratios = [], []
+            for key, g in groups.items():
+                ref, r, base = g.get("reference"), g.get(case), g.get("factor_0.8")
+                if not (ref and r and ref.get("completed") and keep(key, ref)):
+                    continue
+                if not r.get("completed"):
+                    errs.append((float("inf"), float("inf")))
+                    continue
+                errs.append((abs(r["ucs_pa"] / ref["ucs_pa"] - 1), abs(r["youngs_modulus_pa"] / ref["youngs_modulus_pa"] - 1)))
+                if base:
+                    ratios.append(r["steps"] / base["steps"])
+            if not errs:
+                continue
+            wu, we = max(e[0] for e in errs), max(e[1] for e in errs)
+            mean = sum(ratios) / len(ratios) if ratios else float("nan")
+            md.append("| %s | %d | %.2f%% | %.2f%% | %.2f | %s |" % (
+                LABEL[case], len(errs), 100 * wu, 100 * we, mean, "yes" if wu <= LIMIT and we <= LIMIT else "no"))
+
+    verdict("All specimens:", lambda key, ref: True)
+    verdict("Specimens of at least %d discs (where `loading = \"auto\"` runs quasi-static):" % AUTO_MIN_DISCS,
+            lambda key, ref: ref["n"] >= AUTO_MIN_DISCS)
+    verdict("Specimens under %d discs (where `auto` keeps the constant rate):" % AUTO_MIN_DISCS,
+            lambda key, ref: ref["n"] < AUTO_MIN_DISCS)
     md.append("")
     with open(os.path.join(folders[0], "accuracy_loading.md"), "w") as f:
         f.write("\n".join(md) + "\n")

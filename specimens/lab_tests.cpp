@@ -174,7 +174,7 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
   const double time0 = sim.time();
   CrackCounter cracks;
   LoadingSpec loading = s.loading;
-  loading.mode = resolve_loading(loading, sim.n_particles());
+  loading.mode = resolve_loading(loading, sim.n_particles(), /*proven=*/kind == PlatenKind::kUcs);
   LoadingControl control(loading, s.platen_velocity);
   double peak = 0, peak_strain = 0, fast_end_strain = NAN;
   std::size_t peak_row = 0;

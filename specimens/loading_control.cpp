@@ -25,9 +25,9 @@ const char* loading_name(Loading l) {
   return "?";
 }
 
-Loading resolve_loading(const LoadingSpec& s, Index n_discs) {
+Loading resolve_loading(const LoadingSpec& s, Index n_discs, bool proven) {
   if (s.mode != Loading::kAuto) return s.mode;
-  return n_discs >= s.auto_min_discs ? Loading::kQuasiStatic : Loading::kConstant;
+  return proven && n_discs >= s.auto_min_discs ? Loading::kQuasiStatic : Loading::kConstant;
 }
 
 void validate_loading(const LoadingSpec& s) {

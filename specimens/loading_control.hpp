@@ -31,8 +31,10 @@ struct LoadingSpec {
   Index auto_min_discs = 1500;      // kAuto: quasi-static from this many discs on
 };
 
-// The mode a test of n_discs runs: kAuto resolved, the others as they are.
-Loading resolve_loading(const LoadingSpec& s, Index n_discs);
+// The mode a test of n_discs runs: kAuto resolved, the others as they are. The accuracy
+// rows cover the UCS only, so auto is quasi-static only where `proven` (the UCS); the
+// Brazilian test runs quasi-static when asked for by name.
+Loading resolve_loading(const LoadingSpec& s, Index n_discs, bool proven = true);
 
 // One sample of the test as the controller sees it.
 struct LoadingSample {

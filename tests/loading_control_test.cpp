@@ -77,6 +77,8 @@ TEST_CASE("auto loading: quasi-static from auto_min_discs on, constant below", "
   const LoadingSpec s{.auto_min_discs = 1500};
   CHECK(resolve_loading(s, 1499) == Loading::kConstant);
   CHECK(resolve_loading(s, 1500) == Loading::kQuasiStatic);
+  CHECK(resolve_loading(s, 1500, /*proven=*/false) == Loading::kConstant);
+  CHECK(resolve_loading(LoadingSpec{.mode = Loading::kQuasiStatic}, 1500, false) == Loading::kQuasiStatic);
   CHECK(resolve_loading(LoadingSpec{.mode = Loading::kConstant}, 100000) == Loading::kConstant);
   CHECK(resolve_loading(LoadingSpec{.mode = Loading::kQuasiStatic}, 10) == Loading::kQuasiStatic);
 }
