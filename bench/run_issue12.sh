@@ -1,0 +1,24 @@
+#!/bin/bash
+# Every measurement of issue #12 in one go, on a quiet 2-core machine (about 25 min, the
+# study excluded; --study adds `bpm2d study paper --seeds 3`, about 15 min more).
+# Results: bench/results/issue12/*/latest.md + results.jsonl, memory.md, lammps.md,
+# and the 54x108 time-to-solution rows in bench/results/ucs_54x108/accuracy.jsonl.
+set -euo pipefail
+bench=${BENCH:-build/bin/bpm2d-bench}
+out=bench/results/issue12
+mkdir -p $out
+echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)" | tee $out/load.txt
+# Targets 2 and 4: 15,000-disc lattices and the 40-disc specimen, 1 and 2 threads.
+$bench --cases contacts,bonded --sizes 3x6,54x108 --threads 1,2 --repeats 5 --results $out/throughput
+# Target 3: a million discs (432x864 mm), fewer steps (setup is a minute), against 54x108 above.
+$bench --cases contacts,bonded --sizes 432x864 --threads 2 --steps 600 --repeats 3 --results $out/million
+# Target 5: a busy process on the last core.
+$bench --busy-core --cases contacts,bonded --sizes 54x108 --threads 1,2 --repeats 3 --results $out/busy
+# Target 3: bytes per disc, lattices and the real Table-1 specimen.
+$bench --memory --cases contacts,bonded --sizes 54x108 --specimen bench/results/ucs_54x108/specimen.h5 \
+  --results $out/memory
+# Target 1: LAMMPS on the same packing (apt-get install -y lammps).
+if command -v lmp > /dev/null; then bash bench/lammps/compare.sh $bench $out; fi
+# Target 6: time to solution, then (--study) the paper study.
+bash bench/time_to_solution.sh "$@"
+echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)" | tee -a $out/load.txt
