@@ -59,6 +59,19 @@ height = "6 mm"
 [test]
 kind = "triaxial"
 T
+# Issue #16 item 1: an integer beyond 2^53 for a float key aborted (bad_optional_access).
+expect huge_integer "$dir/huge_integer.toml:5: [specimen] porosity = 10000000000000000: is out of range" <<'T'
+[specimen]
+shape = "rectangle"
+width = "3 mm"
+height = "6 mm"
+porosity = 10000000000000000
+T
+expect huge_outline "[specimen] outline = [90000000000000000.000000, 0.000000]: is out of range" <<'T'
+[specimen]
+shape = "polygon"
+outline = [[0, 0], [90000000000000001, 0], [0, 1]]
+T
 expect syntax "$dir/syntax.toml:2:" <<'T'
 [specimen]
 shape = = "rectangle"
@@ -95,5 +108,5 @@ msg=$("$bin" run "$dir/packing.toml" --out "$dir/o" --quiet 2>&1); rc=$?
 if [[ $rc -ne 2 ]] || ! grep -qF "pack.csv:3: radius" <<<"$msg"; then echo "FAIL packing radius: rc=$rc $msg"; fails=$((fails + 1)); else echo "ok   packing radius: $msg"; fi
 msg=$("$bin" ucs --width -3 2>&1); rc=$?
 if [[ $rc -ne 2 ]]; then echo "FAIL bad flag: rc=$rc $msg"; fails=$((fails + 1)); else echo "ok   bad flag: $msg"; fi
-echo "$((15 - fails)) passed, $fails failed"
+echo "$((17 - fails)) passed, $fails failed"
 [[ $fails -eq 0 ]]

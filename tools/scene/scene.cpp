@@ -1,3 +1,4 @@
+#include <cmath>
 #include "scene.hpp"
 
 #include <fstream>
@@ -57,7 +58,12 @@ void read_specimen(TableReader t, Scene& s) {
       const toml::array* p = v.as_array();
       if (!p || p->size() != 2 || !(*p)[0].is_number() || !(*p)[1].is_number())
         t.fail("outline", "[...]", "has an entry that is not [x, y]", "give pairs of numbers in m");
-      s.outline.emplace_back((*p)[0].value<double>().value(), (*p)[1].value<double>().value());
+      const double x = toml_number((*p)[0]), y = toml_number((*p)[1]);
+      // The same bound as a rectangle's sides: beyond it the cell grid cannot be made.
+      if (!(std::abs(x) <= 100 && std::abs(y) <= 100))
+        t.fail("outline", "[" + std::to_string(x) + ", " + std::to_string(y) + "]", "is out of range",
+               "give vertices within 100 m of the origin, in m");
+      s.outline.emplace_back(x, y);
     }
   } else {
     s.packing_file = t.required_text("packing_file");

@@ -49,13 +49,21 @@ std::string show(const toml::node& n) {
 }
 }  // namespace
 
+// A TOML integer or float as a double. toml++'s value<double>() is empty for an integer
+// that a double cannot hold exactly (above 2^53): the nearest double is what a
+// range check needs (issue #16 item 1: such input aborted with bad_optional_access).
+double toml_number(const toml::node& n) {
+  if (n.is_integer()) return static_cast<double>(n.as_integer()->get());
+  return n.as_floating_point()->get();
+}
+
 double TableReader::quantity(const std::string& key, Kind kind, double fallback, double lo,
                              double hi, bool lo_open) {
   const toml::node* n = node(key);
   if (!n) return fallback;
   double v = 0;
   if (n->is_integer() || n->is_floating_point()) {
-    v = n->value<double>().value();
+    v = toml_number(*n);
   } else if (n->is_string() && kind != Kind::kNone) {
     std::string why;
     const auto q = parse_quantity(n->as_string()->get(), kind, why);

@@ -12,6 +12,9 @@
 
 namespace bpm::scene {
 
+// A TOML integer or float (is_number()) as a double, the nearest one above 2^53.
+double toml_number(const toml::node& n);
+
 class TableReader {
  public:
   TableReader(const toml::table* table, std::string name, std::string file);
