@@ -72,6 +72,13 @@ expect huge_outline "[specimen] outline = [90000000000000000.000000, 0.000000]: 
 shape = "polygon"
 outline = [[0, 0], [90000000000000001, 0], [0, 1]]
 T
+expect tiny_particles "gives about" <<'T'
+[specimen]
+shape = "rectangle"
+width = "25 mm"
+height = "50 mm"
+particle_size = "0.01 um"
+T
 expect syntax "$dir/syntax.toml:2:" <<'T'
 [specimen]
 shape = = "rectangle"
@@ -108,5 +115,5 @@ msg=$("$bin" run "$dir/packing.toml" --out "$dir/o" --quiet 2>&1); rc=$?
 if [[ $rc -ne 2 ]] || ! grep -qF "pack.csv:3: radius" <<<"$msg"; then echo "FAIL packing radius: rc=$rc $msg"; fails=$((fails + 1)); else echo "ok   packing radius: $msg"; fi
 msg=$("$bin" ucs --width -3 2>&1); rc=$?
 if [[ $rc -ne 2 ]]; then echo "FAIL bad flag: rc=$rc $msg"; fails=$((fails + 1)); else echo "ok   bad flag: $msg"; fi
-echo "$((17 - fails)) passed, $fails failed"
+echo "$((18 - fails)) passed, $fails failed"
 [[ $fails -eq 0 ]]

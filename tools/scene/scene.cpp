@@ -1,5 +1,8 @@
-#include <cmath>
 #include "scene.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
 
 #include <fstream>
 #include <sstream>
@@ -197,6 +200,23 @@ Shape Scene::target_shape() const {
   throw Error("specimen shape = \"file\" has no target shape; the packing file is the specimen");
 }
 
+// A specimen that cannot fit in this machine's memory is refused before genesis starts,
+// with what its particle size implies (issue #16 item 1: "0.01 um" ended in bad_alloc).
+void refuse_absurd_size(const Scene& s, double area) {
+  const GenesisSpec& g = s.genesis;
+  const double r_mean = 0.5 * g.rmin * (1 + g.size_ratio);
+  const double discs = area * (1 - g.porosity) / (M_PI * r_mean * r_mean);
+  constexpr double kBytesPerDisc = 600;  // stores plus the neighbour search (bench --memory)
+  const double ram = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+  if (discs * kBytesPerDisc > ram) {
+    std::ostringstream os;
+    os << s.file << ": [specimen] particle_size = " << s.particle_size << " m gives about " << discs
+       << " discs (" << discs * kBytesPerDisc / 1e9 << " GB at ~600 B per disc; this machine has "
+       << ram / 1e9 << " GB); give a larger particle_size or a smaller specimen";
+    throw Error(os.str());
+  }
+}
+
 Scene parse_scene(const std::string& text, const std::string& name) {
   Scene s;
   s.file = name;
@@ -221,7 +241,10 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   top.finish();
   if (s.test == "direct_shear" && s.shape != "notched_shear_box")
     throw Error(name + ": [test] kind = \"direct_shear\" needs [specimen] shape = \"notched_shear_box\"");
-  if (s.shape != "file") s.target_shape();  // validates the geometry now
+  if (s.shape != "file") {
+    const Shape shape = s.target_shape();  // validates the geometry now
+    refuse_absurd_size(s, shape.area());
+  }
   validate_material(s.material);
   validate_settings(s.settings);
   return s;
