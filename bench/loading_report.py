@@ -50,8 +50,11 @@ def main():
           "one genesis per seed, saved and reloaded for every case) is tested with the slow reference "
           "(factor 0.2, 0.004 m/s, constant rate) and with each loading case at the default "
           "factor 0.8 and 0.016 m/s. Errors are against that specimen's own reference.", "",
-          "| specimen (mm) | seed | discs | case | steps | steps vs constant | UCS (MPa) | UCS error | E error |",
-          "|---|---|---|---|---|---|---|---|---|"]
+          "The last column isolates the controller: the UCS of each case against the same specimen "
+          "loaded at the constant 0.016 m/s (the paper's protocol, the user's rate) rather than against "
+          "the slow reference.", "",
+          "| specimen (mm) | seed | discs | case | steps | steps vs constant | UCS (MPa) | UCS error | E error | UCS vs constant |",
+          "|---|---|---|---|---|---|---|---|---|---|"]
     for key in sorted(groups):
         g = groups[key]
         ref = g.get("reference")
@@ -63,24 +66,25 @@ def main():
             if not r:
                 continue
             if not r.get("completed"):
-                md.append("| %gx%g | %d | %d | %s | %d | | stopped: %s | | |" % (
+                md.append("| %gx%g | %d | %d | %s | %d | | stopped: %s | | | |" % (
                     key[0], key[1], key[2], r["n"], case, r["steps"], r.get("failure", "")[:80]))
                 continue
             eu = (r["ucs_pa"] - ref["ucs_pa"]) / ref["ucs_pa"]
             ee = (r["youngs_modulus_pa"] - ref["youngs_modulus_pa"]) / ref["youngs_modulus_pa"]
             ratio = r["steps"] / base["steps"] if base else float("nan")
-            md.append("| %gx%g | %d | %d | %s | %d | %.2f | %.2f | %+.2f%% | %+.2f%% |" % (
-                key[0], key[1], key[2], r["n"], case, r["steps"], ratio, r["ucs_pa"] / 1e6, 100 * eu, 100 * ee))
+            vs = 100 * (r["ucs_pa"] / base["ucs_pa"] - 1) if base and base.get("completed") else float("nan")
+            md.append("| %gx%g | %d | %d | %s | %d | %.2f | %.2f | %+.2f%% | %+.2f%% | %+.2f%% |" % (
+                key[0], key[1], key[2], r["n"], case, r["steps"], ratio, r["ucs_pa"] / 1e6, 100 * eu, 100 * ee, vs))
     sizes = sorted({(k[0], k[1]) for k in groups if "reference" in groups[k]})
     seeds = sorted({k[2] for k in groups if "reference" in groups[k]})
     md += ["", "Specimens: %s mm; seeds %s." % (", ".join("%gx%g" % s for s in sizes), ", ".join(map(str, seeds)))]
 
     def verdict(title, keep):
         md.extend(["", title, "",
-                   "| case | specimens | worst UCS error | worst E error | steps vs constant (mean) | within 1% everywhere |",
-                   "|---|---|---|---|---|---|"])
+                   "| case | specimens | worst UCS error | worst E error | steps vs constant (mean) | within 1% everywhere | worst UCS vs constant |",
+                   "|---|---|---|---|---|---|---|"])
         for case in CASES:
-            errs, ratios = [], []
+            errs, ratios, vs = [], [], []
             for key, g in groups.items():
                 ref, r, base = g.get("reference"), g.get(case), g.get("factor_0.8")
                 if not (ref and r and ref.get("completed") and keep(key, ref)):
@@ -91,12 +95,14 @@ def main():
                 errs.append((abs(r["ucs_pa"] / ref["ucs_pa"] - 1), abs(r["youngs_modulus_pa"] / ref["youngs_modulus_pa"] - 1)))
                 if base:
                     ratios.append(r["steps"] / base["steps"])
+                    vs.append(abs(r["ucs_pa"] / base["ucs_pa"] - 1))
             if not errs:
                 continue
             wu, we = max(e[0] for e in errs), max(e[1] for e in errs)
             mean = sum(ratios) / len(ratios) if ratios else float("nan")
-            md.append("| %s | %d | %.2f%% | %.2f%% | %.2f | %s |" % (
-                LABEL[case], len(errs), 100 * wu, 100 * we, mean, "yes" if wu <= LIMIT and we <= LIMIT else "no"))
+            md.append("| %s | %d | %.2f%% | %.2f%% | %.2f | %s | %.2f%% |" % (
+                LABEL[case], len(errs), 100 * wu, 100 * we, mean, "yes" if wu <= LIMIT and we <= LIMIT else "no",
+                100 * max(vs) if vs else float("nan")))
 
     verdict("All specimens:", lambda key, ref: True)
     verdict("Specimens of at least %d discs (where `loading = \"auto\"` runs quasi-static):" % AUTO_MIN_DISCS,

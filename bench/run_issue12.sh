@@ -11,6 +11,12 @@ rm -f $out/profile.txt
 echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)" | tee $out/load.txt
 # Targets 2 and 4: 15,000-disc lattices and the 40-disc specimen, 1 and 2 threads.
 $bench --cases contacts,bonded --sizes 3x6,54x108 --threads 1,2 --repeats 5 --results $out/throughput
+# Before and after in one invocation, when the issue's baseline build is given (BASE=12a6c62's bpm2d-bench).
+if [ -n "${BASE:-}" ]; then
+  /usr/bin/python3 bench/ab_compare.py $BASE $bench --label-before 12a6c62 --label-after "$(git rev-parse --short HEAD)" \
+    --rounds 3 --out $out/before_after.md -- \
+    --cases contacts,bonded --sizes 3x6,54x108 --threads 1,2 --repeats 3
+fi
 # Target 3: a million discs (432x864 mm), fewer steps (setup is a minute), against 54x108 above.
 $bench --cases contacts,bonded --sizes 432x864 --threads 2 --steps 600 --repeats 3 --results $out/million
 # Target 5: a busy process on the last core.
