@@ -15,7 +15,7 @@ import os
 import sys
 
 LIMIT = 0.01
-AUTO_MIN_DISCS = 1500  # LoadingSpec::auto_min_discs
+AUTO_MIN_DISCS = 3000  # LoadingSpec::auto_min_discs
 CASES = ["factor_0.8", "quasi_static", "quasi_static_first_crack", "quasi_static_x16"]
 LABEL = {
     "factor_0.8": "constant 0.016 m/s (the paper's protocol)",

@@ -37,7 +37,7 @@ void validate_loading(const LoadingSpec& s) {
     fail_value("kinetic_ratio_limit", s.kinetic_ratio_limit, "must be in (0, 1)", "use 1e-3");
   if (!(s.crack_onset >= 0 && s.crack_onset < 1))
     fail_value("crack_onset", s.crack_onset, "must be in [0, 1)", "use 1e-3 (0: the first broken bond)");
-  if (s.auto_min_discs < 0) fail_value("auto_min_discs", s.auto_min_discs, "must be >= 0", "use 1500");
+  if (s.auto_min_discs < 0) fail_value("auto_min_discs", s.auto_min_discs, "must be >= 0", "use 3000");
 }
 
 LoadingControl::LoadingControl(const LoadingSpec& spec, Real test_velocity)

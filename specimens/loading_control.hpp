@@ -28,7 +28,7 @@ struct LoadingSpec {
   Real max_speedup = 8;             // fastest platen speed, in multiples of the test's rate
   Real kinetic_ratio_limit = 1e-3;  // kinetic / elastic energy above which the platens slow down
   Real crack_onset = 1e-3;          // fraction of the initial bonds broken that ends the fast phase
-  Index auto_min_discs = 1500;      // kAuto: quasi-static from this many discs on
+  Index auto_min_discs = 3000;      // kAuto: quasi-static from this many discs on (25 x 50 mm: 3,115)
 };
 
 // The mode a test of n_discs runs: kAuto resolved, the others as they are. The accuracy

@@ -74,10 +74,10 @@ TEST_CASE("loading control refuses out-of-range settings, naming the field", "[l
 }
 
 TEST_CASE("auto loading: quasi-static from auto_min_discs on, constant below", "[loading]") {
-  const LoadingSpec s{.auto_min_discs = 1500};
-  CHECK(resolve_loading(s, 1499) == Loading::kConstant);
-  CHECK(resolve_loading(s, 1500) == Loading::kQuasiStatic);
-  CHECK(resolve_loading(s, 1500, /*proven=*/false) == Loading::kConstant);
+  const LoadingSpec s{.auto_min_discs = 3000};
+  CHECK(resolve_loading(s, 2999) == Loading::kConstant);
+  CHECK(resolve_loading(s, 3000) == Loading::kQuasiStatic);
+  CHECK(resolve_loading(s, 3000, /*proven=*/false) == Loading::kConstant);
   CHECK(resolve_loading(LoadingSpec{.mode = Loading::kQuasiStatic}, 1500, false) == Loading::kQuasiStatic);
   CHECK(resolve_loading(LoadingSpec{.mode = Loading::kConstant}, 100000) == Loading::kConstant);
   CHECK(resolve_loading(LoadingSpec{.mode = Loading::kQuasiStatic}, 10) == Loading::kQuasiStatic);

@@ -126,5 +126,5 @@ def test_loading_modes_from_python(tmp_path):
     assert fast["loading_quasi_static"] == 1 and paper["loading_quasi_static"] == 0
     assert "fast_phase_end_strain" not in paper
     assert fast["steps"] < paper["steps"]
-    # 40 discs, under auto's 1500: the paper's constant rate, the same run bit for bit.
+    # 40 discs, under auto's 3000: the paper's constant rate, the same run bit for bit.
     assert auto["loading_quasi_static"] == 0 and auto["peak_stress_pa"] == paper["peak_stress_pa"]

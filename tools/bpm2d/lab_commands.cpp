@@ -39,7 +39,7 @@ CLI::App* add_shortcut(CLI::App& app, const std::string& name, const std::string
     cmd->add_flag("--constant-rate", o->constant_rate,
                   "platens at --velocity from the first step, as the paper (same as --loading constant)");
     cmd->add_option("--loading", o->loading,
-                    "auto (default: a UCS of 1500 discs or more quasi_static, constant otherwise), quasi_static (faster "
+                    "auto (default: a UCS of 3000 discs or more quasi_static, constant otherwise), quasi_static (faster "
                     "while the specimen is elastic, --velocity from the first cracks on) or constant")
         ->check(CLI::IsMember({"auto", "quasi_static", "constant"}));
   }

@@ -271,7 +271,7 @@ void add_study_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--no-report", o->no_report, "run the cases only");
   cmd->add_flag("--constant-rate", o->constant_rate,
                 "UCS and Brazilian platens at --velocity throughout (the paper's protocol; default: "
-                "auto, quasi-static loading control from 1500 discs on)");
+                "auto, quasi-static loading control from 3000 discs on)");
   cmd->callback([o, &exit_code] { exit_code = run_study(*o); });
 }
 
