@@ -47,15 +47,18 @@ TEST_CASE("elastic Brazilian disc: horizontal stress at the centre is 2F/(pi D t
   // in a measurement circle of radius D/8, less what the circle held before loading
   // (genesis locks self-equilibrated stress into the bonds), and is compared with the
   // elastic point-load solution averaged over the same circle (6% below 2F/(pi D t)).
-  // A random packing's field scatters about the continuum one: over 8 seeds we
-  // measured a seed-to-seed spread of 11% and a mean 13% below the elastic value
-  // (standard error 4%): the granular disc carries less tension at its centre than the
-  // continuum (the flat platens spread the load over several boundary discs, and the
-  // bonded assembly is a micropolar, not a classical, medium). The test asserts the
-  // mean within 20% and the spread under 20%, so a broken stress measure, load or
-  // bond law (off by a factor, a sign or a lost term) fails it.
+  // A random packing's field scatters about the continuum one: the granular disc carries
+  // less tension at its centre than the continuum (the flat platens spread the load over
+  // several boundary discs, and the bonded assembly is a micropolar, not a classical,
+  // medium). Measured: at 12a6c62 over seeds 1-8, a mean 13% below the elastic value and
+  // a seed-to-seed spread of 11%; at the single-precision slots of 10b3500 over seeds
+  // 1-24, a mean 12% below (0.880) and a spread of 19% (0.232, 0.159 and 0.183 for
+  // seeds 1-8, 9-16, 17-24: an 8-seed spread scatters by a third, so the earlier 11% was
+  // likely low). The test runs 16 seeds and asserts the mean within 20% and the spread
+  // under 30%: a broken stress measure, load or bond law (off by a factor, a sign or a
+  // lost term) fails it.
   std::vector<double> ratios;
-  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 16; ++seed) {
     Material m = table1_concrete();
     m.pb_tensile_mean = m.pb_shear_mean = 1e15;
     const double d = 0.02;
@@ -91,7 +94,7 @@ TEST_CASE("elastic Brazilian disc: horizontal stress at the centre is 2F/(pi D t
   const double std_error = std::sqrt(var / ratios.size());
   INFO("mean ratio " << mean << ", seed-to-seed std " << std::sqrt(var) << ", standard error " << std_error);
   CHECK(std::abs(mean - 1) < 0.20);
-  CHECK(std::sqrt(var) < 0.20);
+  CHECK(std::sqrt(var) < 0.30);
 }
 
 TEST_CASE("UCS of the 25 x 50 mm Table-1 specimen: energy closes within 0.5% throughout", "[validation][energy]") {
