@@ -161,28 +161,7 @@ BPM_HD inline void integrate_body(const ParticleView& p, const StepConstants& k,
 // The gather of discs [begin, end): scalar (a disc has a handful of slots).
 BPM_SCALAR_LOOPS inline void gather_forces_block(const ParticleView& p, const ContactView& c, const WallContactView& wc,
                                                  const GatherView& g, Index begin, Index end) {
-  for (Index q = begin; q < end; ++q) {
-    Real fx = Real(0), fy = Real(0), t = Real(0);
-    for (Index m = g.i_offset[q]; m < g.i_offset[q + 1]; ++m) {
-      fx -= c.fx[m];
-      fy -= c.fy[m];
-      t += c.ti[m];
-    }
-    for (Index m = g.j_offset[q]; m < g.j_offset[q + 1]; ++m) {
-      const Index e = g.j_list[m];
-      fx += c.fx[e];
-      fy += c.fy[e];
-      t += c.tj[e];
-    }
-    for (Index m = g.wall_offset[q]; m < g.wall_offset[q + 1]; ++m) {
-      fx += wc.fx[m];
-      fy += wc.fy[m];
-      t += wc.t[m];
-    }
-    p.fx[q] = fx;
-    p.fy[q] = fy;
-    p.torque[q] = t;
-  }
+  for (Index q = begin; q < end; ++q) gather_forces_body(p, c, wc, g, q);
 }
 
 // Discs [begin, end) of one chunk: the gather, then the update (vectorised).
