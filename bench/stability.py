@@ -195,7 +195,7 @@ def run_case(bpm2d, work, name, kind, params, expect):
         f.write(text)
     out_dir = os.path.join(folder, "out")
     t0 = time.time()
-    proc = subprocess.run([bpm2d, "run", scene_path, "--out", out_dir, "--quiet"],
+    proc = subprocess.run([bpm2d, "run", scene_path, "--out", out_dir, "--quiet", "--overwrite"],
                           capture_output=True, text=True, timeout=600)
     wall = time.time() - t0
     summary = {}
@@ -266,7 +266,7 @@ def main():
                 .replace('kind = "ucs"', 'kind = "none"').replace("platen_velocity", "# platen_velocity")
                 .replace("seed = 1", "seed = 1\nsteps = 1"))
     subprocess.run([a.bpm2d, "run", os.path.join(base, "scene.toml"), "--out", os.path.join(base, "out"),
-                    "--quiet"], check=True)
+                    "--quiet", "--overwrite"], check=True)
     packing = os.path.abspath(os.path.join(base, "out", "run.h5"))
     for name, kind, params, expect in cases(a.quick):
         params = dict(params, packing=packing)

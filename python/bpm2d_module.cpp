@@ -70,7 +70,9 @@ std::vector<T> to_vector(const py::object& o) {
 py::dict summary_dict(const SummaryFields& f) {
   py::dict d;
   for (const auto& [k, v] : f.text) d[py::str(k)] = v;
-  for (const auto& [k, v] : f.numbers) d[py::str(k)] = std::isfinite(v) ? py::object(py::float_(v)) : py::none();
+  for (const auto& [k, v] : f.counts) d[py::str(k)] = py::int_(v);
+  for (const auto& [k, v] : f.numbers)
+    if (std::isfinite(v)) d[py::str(k)] = v;
   return d;
 }
 
@@ -90,8 +92,10 @@ py::dict lab_result_dict(const LabResult& r) {
 }
 
 // Runs a scene through the bpm2d command's own runner; returns summary.json as a dict.
-py::dict run_scene_dict(const scene::Scene& s, const std::string& out, int threads, bool pictures, bool quiet) {
+py::dict run_scene_dict(const scene::Scene& s, const std::string& out, int threads, bool pictures, bool quiet,
+                        bool overwrite) {
   cli::RunOptions o;
+  o.overwrite = overwrite;
   o.out_dir = out;
   o.threads = threads;
   o.quiet = quiet;
@@ -354,18 +358,18 @@ PYBIND11_MODULE(bpm2d, m) {
   m.def(
       "run_scene",
       [](const std::string& path, const std::string& text, const std::string& out, int threads, bool pictures,
-         bool quiet) {
+         bool quiet, bool overwrite) {
         if (path.empty() == text.empty()) throw Error("run_scene: give either path= or text=");
         const scene::Scene s = path.empty() ? scene::parse_scene(text, "<python>") : scene::load_scene(path);
-        return run_scene_dict(s, out, threads, pictures, quiet);
+        return run_scene_dict(s, out, threads, pictures, quiet, overwrite);
       },
       py::arg("path") = "", py::arg("text") = "", py::arg("out") = "out/run", py::arg("threads") = -1,
-      py::arg("pictures") = false, py::arg("quiet") = true,
+      py::arg("pictures") = false, py::arg("quiet") = true, py::arg("overwrite") = false,
       "runs a scene file (or text) as `bpm2d run` does; returns summary.json as a dict");
   auto shortcut = [](const std::string& test) {
     return [test](double width, double height, double diameter, double particle_size, double velocity,
                   long seed, int threads, double timestep_factor, double normal_stress, const std::string& out,
-                  bool pictures, const std::string& loading) {
+                  bool pictures, const std::string& loading, bool overwrite) {
       cli::ShortcutOptions o;
       if (test != "direct_shear") o.loading = loading_name(parse_loading(loading));
       if (test == "direct_shear") o.width_mm = 75, o.height_mm = 100, o.particle_size_mm = 0.47;
@@ -377,7 +381,7 @@ PYBIND11_MODULE(bpm2d, m) {
       o.normal_stress_mpa = normal_stress;
       const std::string name = test == "direct_shear" ? "shear" : test;
       const scene::Scene s = scene::parse_scene(cli::shortcut_scene(o, test), "<" + test + " flags>");
-      return run_scene_dict(s, out.empty() ? "out/" + name : out, threads, pictures, true);
+      return run_scene_dict(s, out.empty() ? "out/" + name : out, threads, pictures, true, overwrite);
     };
   };
   const char* shortcut_doc = "the bpm2d command's shortcut of the same name (sizes in mm, stresses in MPa); "
@@ -387,5 +391,5 @@ PYBIND11_MODULE(bpm2d, m) {
           py::arg("height") = 0, py::arg("diameter") = 54, py::arg("particle_size") = 0, py::arg("velocity") = 0.016,
           py::arg("seed") = 1, py::arg("threads") = 0, py::arg("timestep_factor") = 0.8,
           py::arg("normal_stress") = 8, py::arg("out") = "", py::arg("pictures") = false,
-          py::arg("loading") = "auto", shortcut_doc);
+          py::arg("loading") = "auto", py::arg("overwrite") = false, shortcut_doc);
 }

@@ -2,6 +2,7 @@
 # the lab-test shortcuts, the helper scripts. The bpm2d command and the Python module
 # are both faces of it.
 add_library(bpm_scene STATIC
+  scene/output_folder.cpp
   scene/progress.cpp
   scene/run_scene.cpp
   scene/scene.cpp

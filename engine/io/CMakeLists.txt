@@ -8,6 +8,7 @@ endif()
 add_library(bpm_io STATIC
   checkpoint.cpp
   h5_registry.cpp
+  output_file.cpp
   packing_file.cpp
   run_file.cpp
   summary_json.cpp

@@ -4,6 +4,7 @@
 
 #include "engine/error.hpp"
 #include "engine/io/h5_registry.hpp"
+#include "engine/io/output_file.hpp"
 #include "engine/engine_access.hpp"
 #include "engine/stepper.hpp"
 
@@ -36,6 +37,11 @@ void save_checkpoint(const Simulation& sim, const std::string& path) {
   // takes registry columns by reference).
   World& w = const_cast<World&>(EngineAccess::world(sim));
   const std::string tmp = path + ".tmp";
+  // A path into no folder is the caller's mistake (bad input), not a failed write.
+  const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
+  if (std::error_code ec; !std::filesystem::is_directory(folder, ec))
+    throw Error("checkpoint file = " + path + ": folder " + folder.string() +
+                " does not exist; create it or give another path");
   try {
     H5::Exception::dontPrint();
     H5::H5File f(tmp, H5F_ACC_TRUNC);
@@ -67,10 +73,9 @@ void save_checkpoint(const Simulation& sim, const std::string& path) {
     h5::write_struct_table(cracks, w.cracks);
     f.close();
   } catch (const H5::Exception& e) {
-    throw Error("checkpoint file = " + tmp + ": cannot be written (" + e.getDetailMsg() +
-                "); check that the folder is writable");
+    throw WriteFailure(tmp, e.getDetailMsg());
   }
-  std::filesystem::rename(tmp, path);
+  commit_temporary(path);
 }
 
 Simulation load_checkpoint(const std::string& path, int threads, bool convert_real) {

@@ -48,7 +48,8 @@ class RunFile {
   // columns) and /cracks.
   void write_bonds_and_cracks(const Simulation& sim);
   void flush();
-  void close();  // idempotent; renames the temporary file to its final name
+  void close();  // idempotent; syncs and renames the temporary file to its final name
+  // Every write throws WriteFailure (engine/io/output_file.hpp) when the disk refuses it.
   const std::vector<FrameRecord>& frames() const { return frames_; }
   const std::string& path() const { return path_; }
 
@@ -58,6 +59,8 @@ class RunFile {
   std::string path_, temp_path_;
   std::size_t history_rows_ = 0;
   std::vector<FrameRecord> frames_;
+  template <class Body>
+  void guarded(Body&& body);
 };
 
 // XDMF sidecar naming each frame of run.h5 as a polyvertex grid (ParaView reads it);

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "engine/error.hpp"
+#include "engine/io/output_file.hpp"
 
 namespace bpm {
 
@@ -30,35 +31,40 @@ std::string json_escape(const std::string& s) {
   return out;
 }
 
+double summary_value(const SummaryFields& f, const std::string& key) {
+  for (const auto& [k, v] : f.numbers)
+    if (k == key) return v;
+  for (const auto& [k, v] : f.counts)
+    if (k == key) return double(v);
+  return NAN;
+}
+
 void write_summary_json(const std::string& path, const SummaryFields& f) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw Error("output file = " + tmp + ": cannot be created; check the folder");
-    out << "{\n";
-    bool first = true;
-    auto sep = [&] {
-      out << (first ? "" : ",\n");
-      first = false;
-    };
-    for (const auto& [k, v] : f.text) {
-      sep();
-      out << "  \"" << json_escape(k) << "\": \"" << json_escape(v) << "\"";
-    }
-    for (const auto& [k, v] : f.numbers) {
-      sep();
-      out << "  \"" << json_escape(k) << "\": ";
-      if (std::isfinite(v)) {
-        char buf[40];
-        std::snprintf(buf, sizeof buf, "%.17g", v);
-        out << buf;
-      } else {
-        out << "null";
-      }
-    }
-    out << "\n}\n";
+  AtomicTextFile file(path);
+  std::ofstream& out = file.stream();
+  out << "{\n";
+  bool first = true;
+  auto key = [&](const std::string& k) {
+    out << (first ? "" : ",\n") << "  \"" << json_escape(k) << "\": ";
+    first = false;
+  };
+  for (const auto& [k, v] : f.text) {
+    key(k);
+    out << "\"" << json_escape(v) << "\"";
   }
-  std::filesystem::rename(tmp, path);
+  for (const auto& [k, v] : f.counts) {
+    key(k);
+    out << v;
+  }
+  for (const auto& [k, v] : f.numbers) {
+    if (!std::isfinite(v)) continue;
+    key(k);
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    out << buf;
+  }
+  out << "\n}\n";
+  file.commit();
 }
 
 }  // namespace bpm

@@ -1,5 +1,8 @@
 // summary.json: the run's figures as one flat JSON object (written atomically).
+// A field that was not measured (a modulus of an interrupted run) is left out, so the
+// file never holds NaN or a placeholder.
 #pragma once
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -8,8 +11,12 @@ namespace bpm {
 
 struct SummaryFields {
   std::vector<std::pair<std::string, std::string>> text;    // written as strings
-  std::vector<std::pair<std::string, double>> numbers;      // non-finite become null
+  std::vector<std::pair<std::string, double>> numbers;      // non-finite are left out
+  std::vector<std::pair<std::string, std::uint64_t>> counts; // integers: seeds, steps, counts
 };
+
+// The number called KEY, from numbers or counts; NaN when absent.
+double summary_value(const SummaryFields& fields, const std::string& key);
 
 void write_summary_json(const std::string& path, const SummaryFields& fields);
 std::string json_escape(const std::string& s);

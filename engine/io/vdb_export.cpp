@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/error.hpp"
+#include "engine/io/output_file.hpp"
 
 namespace bpm {
 
@@ -53,9 +54,9 @@ void write_vdb(const Simulation& sim, const std::string& path, double voxel_size
     file.write(grids);
     file.close();
   } catch (const openvdb::Exception& e) {
-    throw Error("output file = " + tmp + ": cannot be written (" + e.what() + "); check the folder");
+    throw WriteFailure(tmp, e.what());
   }
-  std::filesystem::rename(tmp, path);
+  commit_temporary(path);
 }
 
 VdbContents read_vdb(const std::string& path) {

@@ -6,20 +6,16 @@
 #include <fstream>
 
 #include "engine/error.hpp"
+#include "engine/io/output_file.hpp"
 
 namespace bpm {
 namespace {
 
-std::ofstream open_tmp(const std::string& path) {
-  std::ofstream out(path + ".tmp");
-  if (!out) throw Error("output file = " + path + ".tmp: cannot be created; check the folder");
-  out.precision(10);
-  return out;
-}
-
-void commit(std::ofstream& out, const std::string& path) {
-  out.close();
-  std::filesystem::rename(path + ".tmp", path);
+// Each VTP/PVD file goes through AtomicTextFile (engine/io/output_file.hpp).
+AtomicTextFile open_tmp(const std::string& path) {
+  AtomicTextFile file(path);
+  file.stream().precision(10);
+  return file;
 }
 
 }  // namespace
@@ -36,7 +32,8 @@ void VtpSeries::write_frame(const Simulation& sim) {
   const Index n = sim.n_particles();
   {
     const std::string path = folder_ + "/" + discs;
-    std::ofstream out = open_tmp(path);
+    AtomicTextFile file = open_tmp(path);
+    std::ofstream& out = file.stream();
     out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
         << " <PolyData>\n  <Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"" << n
         << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
@@ -55,13 +52,14 @@ void VtpSeries::write_frame(const Simulation& sim) {
     out << "    </DataArray>\n    <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
     for (Index k = 0; k < n; ++k) out << k + 1 << '\n';
     out << "    </DataArray>\n   </Verts>\n  </Piece>\n </PolyData>\n</VTKFile>\n";
-    commit(out, path);
+    file.commit();
   }
   {
     const auto& cr = sim.cracks();
     const std::size_t m = cr.size();
     const std::string path = folder_ + "/" + cracks;
-    std::ofstream out = open_tmp(path);
+    AtomicTextFile file = open_tmp(path);
+    std::ofstream& out = file.stream();
     out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
         << " <PolyData>\n  <Piece NumberOfPoints=\"" << 2 * m << "\" NumberOfVerts=\"0\" NumberOfLines=\""
         << m << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
@@ -79,21 +77,22 @@ void VtpSeries::write_frame(const Simulation& sim) {
     out << "    </DataArray>\n    <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
     for (std::size_t k = 0; k < m; ++k) out << 2 * (k + 1) << '\n';
     out << "    </DataArray>\n   </Lines>\n  </Piece>\n </PolyData>\n</VTKFile>\n";
-    commit(out, path);
+    file.commit();
   }
   entries_.push_back({sim.time(), discs, cracks});
 }
 
 void VtpSeries::finish() const {
   const std::string path = folder_ + "/series.pvd";
-  std::ofstream out = open_tmp(path);
+  AtomicTextFile file = open_tmp(path);
+  std::ofstream& out = file.stream();
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n <Collection>\n";
   for (const Entry& e : entries_) {
     out << "  <DataSet timestep=\"" << e.time << "\" part=\"0\" file=\"" << e.discs << "\"/>\n";
     out << "  <DataSet timestep=\"" << e.time << "\" part=\"1\" file=\"" << e.cracks << "\"/>\n";
   }
   out << " </Collection>\n</VTKFile>\n";
-  commit(out, path);
+  file.commit();
 }
 
 }  // namespace bpm

@@ -100,7 +100,7 @@ int main(void) {
   check_error(bpm_column_copy(sim, BPM_WALLS, "name", x, 4096, &rows), BPM_ERROR_TYPE, "holds text", "text column");
   check_error(bpm_count(sim, (bpm_store)9, &rows), BPM_ERROR_INPUT, "is not a bpm_store", "bad store");
   check_error(bpm_run_test(sim, "triaxial", 0, &r), BPM_ERROR_INPUT, "triaxial", "unknown test");
-  check_error(bpm_save_checkpoint(sim, "/nonexistent/dir/x.h5"), BPM_ERROR_INPUT, "cannot be written", "unwritable checkpoint");
+  check_error(bpm_save_checkpoint(sim, "/nonexistent/dir/x.h5"), BPM_ERROR_INPUT, "does not exist", "unwritable checkpoint");
   check_error(bpm_load_checkpoint("/nonexistent/x.h5", &back), BPM_ERROR_INPUT, "cannot be read", "missing checkpoint");
   check_error(bpm_add_discs(sim, 1, x, y, NULL, NULL, NULL), BPM_ERROR_NULL, "radius", "NULL radius");
   double bad_r = -1;

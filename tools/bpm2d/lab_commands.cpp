@@ -14,6 +14,7 @@ namespace {
 
 void add_output_flags(CLI::App* cmd, RunOptions& o) {
   cmd->add_option("--out", o.out_dir, "output folder (default out/<test>)");
+  cmd->add_flag("--overwrite", o.overwrite, "replace a previous run's outputs in --out (else refused)");
   cmd->add_flag("--quiet", o.quiet, "no progress display or summary line");
   cmd->add_option("--threads", o.threads, "threads (0: all cores; default: the scene's)")
       ->check(CLI::NonNegativeNumber);

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "engine/error.hpp"
+#include "engine/io/output_file.hpp"
 #include "engine/version.hpp"
 #include "tools/scene/scripts.hpp"
 
@@ -126,8 +127,8 @@ bool completed(const std::string& dir) {
   return s.str().find("\"status\": \"completed\"") != std::string::npos;
 }
 
-std::atomic<bool> g_stop{false};
-void on_sigint(int) { g_stop = true; }
+std::atomic<int> g_stop{0};  // the signal that stops the study (0: none)
+void on_signal(int sig) { g_stop = sig; }
 
 // Starts `self args... --out dir` with stdout and stderr into dir/log.txt.
 pid_t spawn(const std::string& self, const Case& c, const std::string& dir) {
@@ -144,6 +145,7 @@ pid_t spawn(const std::string& self, const Case& c, const std::string& dir) {
   args.insert(args.begin(), self);
   args.push_back("--out");
   args.push_back(dir);
+  args.push_back("--overwrite");  // an unfinished case of an earlier study run starts again
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -169,7 +171,8 @@ struct Outcome {
 
 void write_manifest(const StudyOptions& o, const std::vector<Case>& cases, const std::vector<Outcome>& out,
                     double wall_s, const std::string& path) {
-  std::ofstream f(path + ".tmp");
+  AtomicTextFile file(path);
+  std::ofstream& f = file.stream();
   f << "{\n  \"study\": \"" << o.study << "\",\n  \"engine_version\": \"" << kVersion << "\",\n  \"git_sha\": \""
     << bpm::git_sha() << "\",\n  \"quick\": " << (o.quick ? "true" : "false") << ",\n  \"seeds\": " << o.seeds
     << ",\n  \"jobs\": " << o.jobs << ",\n  \"threads_per_job\": " << o.threads_per_job
@@ -187,8 +190,7 @@ void write_manifest(const StudyOptions& o, const std::vector<Case>& cases, const
     f << "\"}" << (k + 1 < cases.size() ? "," : "") << "\n";
   }
   f << "  ]\n}\n";
-  f.close();
-  fs::rename(path + ".tmp", path);
+  file.commit();
 }
 
 int run_study(StudyOptions o) {
@@ -201,7 +203,8 @@ int run_study(StudyOptions o) {
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   const std::vector<Case> cases = paper_cases(o);
   std::vector<Outcome> outcome(cases.size());
-  std::signal(SIGINT, on_sigint);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, on_signal);
+  bool forwarded = false;
   const auto t0 = std::chrono::steady_clock::now();
   std::map<pid_t, std::pair<std::size_t, std::chrono::steady_clock::time_point>> running;
   std::size_t next = 0, done = 0, failed = 0;
@@ -218,6 +221,10 @@ int run_study(StudyOptions o) {
       running[spawn(self, cases[k], dir)] = {k, std::chrono::steady_clock::now()};
     }
     if (running.empty()) break;
+    if (g_stop && !forwarded) {  // the cases end cleanly too (a terminal's Ctrl-C reaches them already)
+      for (const auto& [pid, what] : running) kill(pid, g_stop.load());
+      forwarded = true;
+    }
     int status = 0;
     const pid_t pid = waitpid(-1, &status, 0);
     if (pid < 0) {
@@ -239,7 +246,7 @@ int run_study(StudyOptions o) {
   write_manifest(o, cases, outcome, wall_s, o.out + "/study.json");
   if (g_stop) {
     std::fprintf(stderr, "bpm2d study: interrupted; a re-run skips the finished cases\n");
-    return 1;
+    return 128 + g_stop.load();
   }
   if (!o.no_report) {
     const std::string script = find_tool_script("study_report.py");

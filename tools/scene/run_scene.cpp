@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -12,6 +13,7 @@
 
 #include "engine/error.hpp"
 #include "engine/io/checkpoint.hpp"
+#include "engine/io/output_file.hpp"
 #include "engine/io/packing_file.hpp"
 #include "engine/io/run_file.hpp"
 #include "engine/io/summary_json.hpp"
@@ -19,14 +21,16 @@
 #include "engine/io/vtp_writer.hpp"
 #include "engine/version.hpp"
 #include "specimens/measure.hpp"
+#include "tools/scene/output_folder.hpp"
 #include "tools/scene/progress.hpp"
 #include "tools/scene/scripts.hpp"
 
 namespace bpm::cli {
 namespace {
 
-std::atomic<bool> g_interrupted{false};
-void on_sigint(int) { g_interrupted = true; }
+// The signal that asked the run to stop (SIGINT, SIGTERM, SIGHUP), 0 while none did.
+std::atomic<int> g_signal{0};
+void on_signal(int sig) { g_signal = sig; }
 
 // Builds the specimen: genesis from the scene, or discs read from a packing file.
 GenesisReport build(Simulation& sim, const scene::Scene& s, Index mat) {
@@ -67,20 +71,78 @@ void run_pictures(const std::string& dir, bool quiet) {
     std::fprintf(stderr, "bpm2d: warning: pictures were not made (%s failed)\n", script.c_str());
 }
 
+// The first particle column written to frames that holds a non-finite value, or "".
+std::string non_finite_particle_column(const Simulation& sim) {
+  for (const ColumnInfo& c : sim.columns(Store::kParticles)) {
+    if (!(c.flags & kColumnFramed) || c.type != column_type_of<Real>()) continue;
+    for (Real v : sim.column<Real>(Store::kParticles, c.name))
+      if (!std::isfinite(v)) return c.name;
+  }
+  return "";
+}
+
+// Rows of H from FROM on that are finite everywhere, copied into OUT; stops at the
+// first row holding a non-finite value and returns that column's name ("" if none).
+std::string copy_finite_rows(const History& h, History& out) {
+  if (out.names() != h.names()) out = History(h.names());
+  while (out.rows() < h.rows()) {
+    std::vector<double> row;
+    for (std::size_t c = 0; c < h.columns().size(); ++c) {
+      const double v = h.columns()[c][out.rows()];
+      if (!std::isfinite(v)) return h.names()[c];
+      row.push_back(v);
+    }
+    out.add(row);
+  }
+  return "";
+}
+
+std::int64_t saturating_add(std::int64_t a, std::int64_t b) {
+  return b > 0 && a > INT64_MAX - b ? INT64_MAX : a + b;
+}
+
+// What a strength test measures: left out of the summary of a run that did not finish,
+// so an interrupted or failed run never reports a strength or a modulus.
+bool is_measurement(const std::string& key) {
+  static const char* const kKeys[] = {"peak_stress_pa", "ucs_pa", "tensile_strength_pa", "shear_strength_pa",
+                                      "strain_at_peak", "youngs_modulus_pa", "poisson_ratio", "peak_force_n",
+                                      "displacement_at_peak_m", "fast_phase_end_strain"};
+  for (const char* k : kKeys)
+    if (key == k) return true;
+  return false;
+}
+
 }  // namespace
 
-void install_interrupt_handler() { std::signal(SIGINT, on_sigint); }
+void install_interrupt_handler() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, on_signal);
+}
+
+int interrupt_exit_code() { return g_signal ? 128 + g_signal.load() : 0; }
+
+namespace {
+
+// summary.json of a run that ended before its test started (failed genesis): status
+// and why, with the size of what was built.
+void write_early_summary(const std::string& dir, const scene::Scene& s, const std::string& status,
+                         const std::string& why, const Simulation& sim) {
+  SummaryFields out;
+  out.text = {{"test", s.test}, {"status", status}, {"stop_reason", why}, {"engine_version", kVersion},
+              {"git_sha", bpm::git_sha()}, {"scene", s.file}};
+  out.counts = {{"n_particles", std::uint64_t(sim.n_particles())}, {"seed", s.settings.seed}};
+  write_summary_json(dir + "/summary.json", out);
+}
+
+}  // namespace
 
 int run_scene(scene::Scene s, const RunOptions& opt) {
-  namespace fs = std::filesystem;
   if (opt.threads >= 0) s.settings.threads = opt.threads;
   s.output.vtp = s.output.vtp || opt.vtp;
   s.output.vdb = s.output.vdb || opt.vdb;
   if (opt.no_pictures) s.output.pictures = false;
-  const std::string dir = opt.out_dir.empty() ? "out/" + s.test : opt.out_dir;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw Error("--out = " + dir + ": cannot be created (" + ec.message() + "); give a writable folder");
+  if (!opt.checkpoint.empty()) check_writable_file_path("--checkpoint", opt.checkpoint);
+  const OutputFolder folder(opt.out_dir.empty() ? "out/" + s.test : opt.out_dir, opt.overwrite);
+  const std::string& dir = folder.path();
 
   // Genesis runs without gravity (it would empty the vessel once its walls go);
   // the scene's gravity acts from the test on.
@@ -93,9 +155,16 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   GenesisReport g;
   try {
     g = build(sim, s, mat);
+  } catch (const WriteFailure&) {
+    throw;
   } catch (const RunFailure& e) {
     std::fprintf(stderr, "bpm2d: genesis failed: %s\n", e.what());
+    write_early_summary(dir, s, "failed", std::string("genesis failed: ") + e.what(), sim);
     return 1;
+  }
+  if (g_signal) {
+    write_early_summary(dir, s, "interrupted", "interrupted during genesis", sim);
+    return interrupt_exit_code();
   }
   sim.set_gravity(s.settings.gravity_x, s.settings.gravity_y);
   for (const auto& w : s.walls) {
@@ -112,43 +181,52 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
 
   RunFile file(dir + "/run.h5", {kVersion, bpm::git_sha(), s.settings.seed, s.test, s.text});
   VtpSeries vtp(dir);
-  file.write_frame(sim);
-  if (s.output.vtp) vtp.write_frame(sim);
+  // Non-finite values never reach a file: a frame or history row holding one ends the
+  // run as failed (issue #16 item 6), with the rows and frames before it kept.
+  std::string non_finite;
+  auto write_frame = [&](const Simulation& m) {
+    const std::string bad = non_finite_particle_column(m);
+    if (!bad.empty()) {
+      if (non_finite.empty()) non_finite = "particle column " + bad;
+      return;
+    }
+    file.write_frame(m);
+    if (s.output.vtp) vtp.write_frame(m);
+  };
+  write_frame(sim);
   const double dt = sim.timestep();
   // Frame interval: as told, or ~`frames` frames over an estimated test length
   // (3% strain of the specimen at the platen speed; a free run: its step count).
   const Extent e = disc_extent(sim);
   const double closure = 0.03 * (e.ymax - e.ymin);
   const double speed = s.test == "direct_shear" ? s.shear.platen_velocity : s.platen.platen_velocity;
-  const std::int64_t estimate = s.test == "none" ? std::max<std::int64_t>(s.steps, 1)
-                                                 : static_cast<std::int64_t>(closure / (2 * speed) / dt);
+  const double estimate_steps = s.test == "none" ? std::max<double>(double(s.steps), 1) : closure / (2 * speed) / dt;
+  const std::int64_t estimate =
+      std::isfinite(estimate_steps) ? static_cast<std::int64_t>(std::clamp(estimate_steps, 1.0, 1e15)) : 1;
   const std::int64_t frames_every = s.output.frames_every > 0
                                         ? s.output.frames_every
                                         : std::max<std::int64_t>(1, estimate / std::max<std::int64_t>(s.output.frames, 1));
-  std::int64_t next_frame = sim.step_count() + frames_every;
+  std::int64_t next_frame = saturating_add(sim.step_count(), frames_every);
   Progress progress(tty, s.test);
   const auto t0 = std::chrono::steady_clock::now();
   const std::int64_t step0 = sim.step_count();
-  // Rows sampled so far, kept here too: a test that throws takes its history with it.
+  // Rows sampled so far, all finite, kept here too: a test that throws takes its history
+  // with it, and a row holding a non-finite value stops the run before it is written.
   History sampled;
   auto observe = [&](const Simulation& m, const History& h) {
-    if (sampled.names() != h.names()) sampled = History(h.names());
-    while (sampled.rows() < h.rows()) {
-      std::vector<double> row;
-      for (const auto& col : h.columns()) row.push_back(col[sampled.rows()]);
-      sampled.add(row);
-    }
+    const std::string bad = copy_finite_rows(h, sampled);
+    if (!bad.empty() && non_finite.empty()) non_finite = "history column " + bad;
+    if (!non_finite.empty()) return false;
     if (m.step_count() >= next_frame) {
       // History goes to the file with each frame (HDF5 appends cost more than a
       // sample), so an interrupted or failed run still keeps all but its last rows.
-      file.append_history(h.names(), h.columns());
-      file.write_frame(m);
-      if (s.output.vtp) vtp.write_frame(m);
-      next_frame = m.step_count() + frames_every;
+      file.append_history(sampled.names(), sampled.columns());
+      write_frame(m);
+      next_frame = saturating_add(m.step_count(), frames_every);
       file.flush();
     }
     progress.update(m, h);
-    return !g_interrupted.load();
+    return non_finite.empty() && !g_signal.load();
   };
 
   LabResult result;
@@ -161,34 +239,45 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
     else {
       result.test = "none";
       result.history = History({"step", "time", "kinetic_energy", "intact_bonds", "cracks"});
-      while (sim.step_count() - step0 < s.steps && !g_interrupted) {
+      bool go = true;
+      while (sim.step_count() - step0 < s.steps && go) {
         sim.step(std::min<std::int64_t>(100, s.steps - (sim.step_count() - step0)));
         result.history.add({double(sim.step_count()), sim.time(), kinetic_energy(sim),
                             double(sim.intact_bonds()), double(sim.cracks().size())});
-        observe(sim, result.history);
+        go = observe(sim, result.history);
       }
-      result.completed = !g_interrupted;
-      result.stop_reason = g_interrupted ? "interrupted" : "steps done";
+      result.completed = go;
+      result.stop_reason = go ? "steps done" : "interrupted";
     }
-    if (result.stop_reason == "interrupted") {
-      status = "interrupted";
-      code = 1;
-    }
+  } catch (const WriteFailure&) {
+    throw;
   } catch (const RunFailure& err) {
     status = "failed";
     failure = err.what();
     code = 1;
   }
   progress.finish();
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // A failed run keeps the rows sampled before the failure (all finite: a row is taken
-  // only after a step that passed the instability checks) and no frame of the failed state.
-  if (status == "failed") result.history = sampled;
-  file.append_history(result.history.names(), result.history.columns());
-  if (code == 0 || status == "interrupted") {
-    file.write_frame(sim);
-    if (s.output.vtp) vtp.write_frame(sim);
+  if (code == 0) {
+    for (const auto& [k, v] : result.summary)
+      if (!std::isfinite(v) && non_finite.empty()) non_finite = "summary field " + k;
+    if (!non_finite.empty()) {
+      status = "failed";
+      failure = "the run produced a non-finite value (" + non_finite +
+                "); nothing non-finite is written, so the run is not trusted: check the material's moduli, "
+                "the specimen's size against its particle size, and the time step";
+      code = 1;
+    } else if (g_signal) {
+      status = "interrupted";
+      failure = "interrupted by signal " + std::to_string(g_signal.load());
+      code = interrupt_exit_code();
+    }
   }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The history file gets the finite rows sampled (a failed run: those before the
+  // failure) and the final state only when the run completed or was interrupted.
+  copy_finite_rows(result.history, sampled);
+  file.append_history(sampled.names(), sampled.columns());
+  if (status == "completed" || status == "interrupted") write_frame(sim);
   file.write_bonds_and_cracks(sim);
   file.close();
   write_xdmf(dir + "/run.xmf", "run.h5", file.frames());
@@ -200,40 +289,45 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   out.text = {{"test", s.test}, {"status", status}, {"stop_reason", failure.empty() ? result.stop_reason : failure},
               {"engine_version", kVersion}, {"git_sha", bpm::git_sha()}, {"scene", s.file}};
   const std::int64_t steps = sim.step_count() - step0;
-  out.numbers = {{"n_particles", double(sim.n_particles())}};
-  for (const char* key : {"n_bonds_initial", "n_bonds_broken", "cracks_tensile", "cracks_shear", "peak_stress_pa",
-                          "strain_at_peak", "youngs_modulus_pa", "poisson_ratio"}) {
-    double v = NAN;
-    for (const auto& [k, x] : result.summary)
-      if (k == key) v = x;
-    out.numbers.push_back({key, v});
-  }
-  out.numbers.push_back({"steps", double(steps)});
-  out.numbers.push_back({"simulated_time_s", sim.time()});
-  out.numbers.push_back({"wall_time_s", wall_s});
-  out.numbers.push_back({"threads", double(sim.settings().threads)});
-  out.numbers.push_back({"particle_steps_per_s", sim.n_particles() * double(steps) / std::max(wall_s, 1e-12)});
-  out.numbers.push_back({"seed", double(s.settings.seed)});
+  const bool measured = status == "completed";
+  out.counts = {{"n_particles", std::uint64_t(sim.n_particles())},
+                {"steps", std::uint64_t(steps)},
+                {"threads", std::uint64_t(sim.settings().threads)},
+                {"seed", s.settings.seed},
+                {"genesis_steps", std::uint64_t(g.steps)},
+                {"genesis_floaters_left", std::uint64_t(g.floaters_left)}};
+  auto counted = [&](const std::string& k) {
+    for (const auto& [k2, v2] : out.counts)
+      if (k2 == k) return true;
+    return false;
+  };
+  // Counts the lab test reports as numbers (bonds, cracks) are written as integers.
+  for (const char* key : {"n_bonds_initial", "n_bonds_broken", "cracks_tensile", "cracks_shear"})
+    for (const auto& [k, v] : result.summary)
+      if (k == key && std::isfinite(v) && v >= 0) out.counts.push_back({k, std::uint64_t(v)});
+  out.numbers = {{"simulated_time_s", sim.time()},
+                 {"wall_time_s", wall_s},
+                 {"particle_steps_per_s", sim.n_particles() * double(steps) / std::max(wall_s, 1e-12)}};
   for (const auto& [k, v] : result.summary) {
-    bool present = false;
+    bool present = counted(k);
     for (const auto& [k2, v2] : out.numbers) present = present || k2 == k;
-    if (!present) out.numbers.push_back({k, v});
+    if (!present && (measured || !is_measurement(k))) out.numbers.push_back({k, v});
   }
   out.numbers.push_back({"genesis_seconds", g.seconds});
-  out.numbers.push_back({"genesis_steps", double(g.steps)});
   out.numbers.push_back({"genesis_porosity", g.porosity});
   out.numbers.push_back({"genesis_coordination", g.coordination});
-  out.numbers.push_back({"genesis_floaters_left", double(g.floaters_left)});
   out.numbers.push_back({"genesis_locked_in_stress_pa", g.locked_in_stress});
   out.numbers.push_back({"genesis_isotropic_stress_pa", g.isotropic_stress});
   out.numbers.push_back({"timestep_s", dt});
   write_summary_json(dir + "/summary.json", out);
   if (opt.summary) *opt.summary = out;
-  if (s.output.pictures) run_pictures(dir, opt.quiet);
+  if (s.output.pictures && status != "failed") run_pictures(dir, opt.quiet);
 
   if (!opt.quiet || code != 0) {
-    std::fprintf(stderr, "bpm2d: %s %s: %d discs, peak %.4g MPa, %lld steps in %.1f s (%.1f M particle-steps/s); %s\n",
-                 s.test.c_str(), status.c_str(), sim.n_particles(), result.summary.empty() ? 0.0 : result.value("peak_stress_pa") / 1e6,
+    const double peak = summary_value(out, "peak_stress_pa");
+    std::fprintf(stderr, "bpm2d: %s %s: %d discs, %s%lld steps in %.1f s (%.1f M particle-steps/s); %s\n",
+                 s.test.c_str(), status.c_str(), sim.n_particles(),
+                 std::isfinite(peak) ? ("peak " + std::to_string(peak / 1e6) + " MPa, ").c_str() : "",
                  static_cast<long long>(steps), wall_s, sim.n_particles() * double(steps) / std::max(wall_s, 1e-12) / 1e6,
                  (dir + "/summary.json").c_str());
     if (!failure.empty()) std::fprintf(stderr, "bpm2d: %s\n", failure.c_str());

@@ -14,14 +14,19 @@ struct RunOptions {
   bool quiet = false;
   int threads = -1;  // -1: the scene's
   bool vtp = false, vdb = false, no_pictures = false;
+  bool overwrite = false;  // replace a previous run's outputs in out_dir (else refused)
   std::string checkpoint;  // write a checkpoint of the final state here
   SummaryFields* summary = nullptr;  // when set, filled with what summary.json holds
 };
 
-// Returns the exit code: 0 success, 1 a run that failed or was interrupted, 2 bad input.
+// Returns the exit code: 0 success, 1 a run that failed, 128 + signal for a run ended by
+// SIGINT, SIGTERM or SIGHUP (130, 143, 129); bad input throws bpm::Error (exit 2), a
+// failed write WriteFailure (exit 1).
 int run_scene(scene::Scene scene, const RunOptions& opt);
 
-// Set by SIGINT; the run stops at the next history sample and closes its files.
+// SIGINT, SIGTERM and SIGHUP: the run stops at the next history sample, closes its
+// files and writes summary.json "interrupted".
 void install_interrupt_handler();
+int interrupt_exit_code();  // 128 + the signal received, 0 if none
 
 }  // namespace bpm::cli

@@ -1,0 +1,102 @@
+#include "tools/scene/output_folder.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/error.hpp"
+
+namespace bpm::cli {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr const char* kLockName = ".bpm2d.lock";
+
+// What run_scene writes (docs/outputs.md); the study's log.txt is the study's own.
+bool is_run_output(const std::string& name) {
+  static const char* const kNames[] = {"summary.json", "run.h5",  "run.xmf",           "series.pvd",
+                                       "run.vdb",      "stress_strain.png", "failure_pattern.png"};
+  std::string base = name;
+  if (base.size() > 4 && base.compare(base.size() - 4, 4, ".tmp") == 0) base.resize(base.size() - 4);
+  for (const char* n : kNames)
+    if (base == n) return true;
+  const bool vtp = base.size() > 4 && base.compare(base.size() - 4, 4, ".vtp") == 0;
+  return vtp && (base.rfind("discs_", 0) == 0 || base.rfind("cracks_", 0) == 0);
+}
+
+}  // namespace
+
+std::vector<std::string> previous_run_outputs(const std::string& dir) {
+  std::vector<std::string> found;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (is_run_output(name)) found.push_back(name);
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+OutputFolder::OutputFolder(const std::string& dir, bool overwrite) : dir_(dir), lock_path_(dir + "/" + kLockName) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir, ec))
+    throw Error("--out = " + dir + ": cannot be created (" + (ec ? ec.message() : "not a folder") +
+                "); give a writable folder");
+  lock_fd_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock_fd_ < 0)
+    throw Error("--out = " + dir + ": cannot be written (" + std::strerror(errno) + "); give a writable folder");
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    char pid[32] = {};
+    const ssize_t got = ::pread(lock_fd_, pid, sizeof pid - 1, 0);
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    throw Error("--out = " + dir + ": another bpm2d run" +
+                (got > 0 ? " (pid " + std::string(pid, std::strcspn(pid, "\n")) + ")" : std::string()) +
+                " is writing there; wait for it to end or give another folder");
+  }
+  const std::string me = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(lock_fd_, 0) != 0 || ::pwrite(lock_fd_, me.data(), me.size(), 0) < 0) {
+    // The lock itself holds; the pid is only for the message above.
+  }
+  const std::vector<std::string> old = previous_run_outputs(dir);
+  if (old.empty()) return;
+  if (!overwrite) {
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    ::unlink(lock_path_.c_str());
+    throw Error("--out = " + dir + ": holds a previous run (" + old.front() +
+                (old.size() > 1 ? " and " + std::to_string(old.size() - 1) + " more" : std::string()) +
+                "); give a new folder, or --overwrite to replace that run");
+  }
+  for (const std::string& name : old) {
+    fs::remove(fs::path(dir) / name, ec);
+    if (ec) throw Error("--out = " + dir + ": cannot remove the previous run's " + name + " (" + ec.message() + ")");
+  }
+}
+
+OutputFolder::~OutputFolder() {
+  if (lock_fd_ < 0) return;
+  ::unlink(lock_path_.c_str());
+  ::close(lock_fd_);
+}
+
+void check_writable_file_path(const std::string& flag, const std::string& path) {
+  const fs::path p = fs::absolute(path);
+  const fs::path folder = p.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec))
+    throw Error(flag + " = " + path + ": folder " + folder.string() + " does not exist; create it or give another path");
+  if (::access(folder.c_str(), W_OK) != 0)
+    throw Error(flag + " = " + path + ": folder " + folder.string() + " cannot be written (" + std::strerror(errno) +
+                "); give a writable path");
+  if (fs::is_directory(p, ec)) throw Error(flag + " = " + path + ": is a folder; give a file name");
+}
+
+}  // namespace bpm::cli
