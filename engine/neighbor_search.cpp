@@ -19,9 +19,12 @@ void NeighborSearch::bin(const ParticleStore& store, Real cutoff) {
     ymax = std::max(ymax, p.y[k]);
   }
   // Cells at least one cutoff wide, and never many more cells than particles
-  // (a sparse cloud would otherwise allocate an enormous empty grid).
+  // (a sparse cloud would otherwise allocate an enormous empty grid): at most about n
+  // cells by area and 4n along either side, so a far disc on a line with the others
+  // (issue #16 item 1: x = 1e30 aborted with length_error) costs one long, thin grid.
   const Real area = std::max((xmax - xmin) * (ymax - ymin), Real(0));
-  const Real cell = std::max(cutoff, std::sqrt(area / std::max<Real>(n, 1)));
+  const Real span = std::max(xmax - xmin, ymax - ymin);
+  const Real cell = std::max({cutoff, std::sqrt(area / std::max<Real>(n, 1)), span / (4 * std::max<Real>(n, 1))});
   grid_.x0 = xmin;
   grid_.y0 = ymin;
   grid_.inv_cell = Real(1) / cell;

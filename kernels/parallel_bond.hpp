@@ -96,10 +96,13 @@ struct ParallelBond {
     Real pb_tensile_mean = 50e6, pb_tensile_std = 5e6;  // sigma_c, Pa
     Real pb_shear_mean = 50e6, pb_shear_std = 5e6;      // tau_c, Pa
   };
+  // Bounds from physics, not only from sign (issue #16 item 6: lambda = 1e-308 made bond
+  // stresses and crack energies non-finite): a bond at least 0.1% of the disc radius,
+  // moduli from a soft gel (1 kPa) up, stiffness ratios within 1e-3..1e3.
   static constexpr Param<Params> kParams[] = {
-      {"pb_radius_multiplier", &Params::pb_radius_multiplier, "1", 0, 100, true, "give lambda, e.g. 1.4"},
-      {"pb_modulus", &Params::pb_modulus, "Pa", 0, 1e15, true, "give Ebar in Pa, e.g. 1.7e9"},
-      {"pb_kn_over_ks", &Params::pb_kn_over_ks, "1", 0, 1e6, true, "give the bond stiffness ratio, e.g. 3"},
+      {"pb_radius_multiplier", &Params::pb_radius_multiplier, "1", 1e-3, 100, false, "give lambda, e.g. 1.4"},
+      {"pb_modulus", &Params::pb_modulus, "Pa", 1e3, 1e15, false, "give Ebar in Pa, e.g. 1.7e9"},
+      {"pb_kn_over_ks", &Params::pb_kn_over_ks, "1", 1e-3, 1e3, false, "give the bond stiffness ratio, e.g. 3"},
       {"pb_tensile_mean", &Params::pb_tensile_mean, "Pa", 0, 1e15, true, "give sigma_c in Pa, e.g. 50e6"},
       {"pb_tensile_std", &Params::pb_tensile_std, "Pa", 0, 1e15, false, "give the spread in Pa, e.g. 5e6"},
       {"pb_shear_mean", &Params::pb_shear_mean, "Pa", 0, 1e15, true, "give tau_c in Pa, e.g. 50e6"},

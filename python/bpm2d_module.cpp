@@ -368,7 +368,7 @@ PYBIND11_MODULE(bpm2d, m) {
       "runs a scene file (or text) as `bpm2d run` does; returns summary.json as a dict");
   auto shortcut = [](const std::string& test) {
     return [test](double width, double height, double diameter, double particle_size, double velocity,
-                  long seed, int threads, double timestep_factor, double normal_stress, const std::string& out,
+                  std::uint64_t seed, int threads, double timestep_factor, double normal_stress, const std::string& out,
                   bool pictures, const std::string& loading, bool overwrite) {
       cli::ShortcutOptions o;
       if (test != "direct_shear") o.loading = loading_name(parse_loading(loading));

@@ -1,16 +1,32 @@
 #include "lab_commands.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <sstream>
 #include <string>
 
+#include "engine/io/packing_file.hpp"
 #include "tools/scene/scene.hpp"
 #include "tools/scene/run_scene.hpp"
 #include "tools/scene/shortcuts.hpp"
 
 namespace bpm::cli {
 namespace {
+
+// Seeds in the full unsigned 64-bit range, checked on the text: CLI11 itself would wrap
+// -1 and clamp 2^64 to 2^64 - 1 without a word (issue #16 item 8).
+const CLI::Validator kSeedRange(
+    [](std::string& v) -> std::string {
+      if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos)
+        return "--seed = " + v + ": is not an unsigned integer; give 0 to 18446744073709551615";
+      errno = 0;
+      std::strtoull(v.c_str(), nullptr, 10);
+      if (errno == ERANGE) return "--seed = " + v + ": is above 18446744073709551615; give a smaller seed";
+      return "";
+    },
+    "0..2^64-1");
 
 void add_output_flags(CLI::App* cmd, RunOptions& o) {
   cmd->add_option("--out", o.out_dir, "output folder (default out/<test>)");
@@ -33,9 +49,9 @@ CLI::App* add_shortcut(CLI::App& app, const std::string& name, const std::string
   cmd->add_option("--size-meaning", o->size_meaning, "rmin or mean-diameter")
       ->check(CLI::IsMember({"rmin", "mean-diameter"}));
   cmd->add_option("--velocity", o->velocity, "platen speed, m/s")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", o->seed, "random seed")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", o->seed, "random seed, 0 to 18446744073709551615")->check(kSeedRange);
   cmd->add_option("--timestep-factor", o->timestep_factor, "safety factor on the stable step (0.8)")
-      ->check(CLI::Range(1e-3, 1.0));
+      ->check(CLI::Range(scene::kMinTimestepFactor, 1.0));
   if (test != "direct_shear") {
     cmd->add_flag("--constant-rate", o->constant_rate,
                   "platens at --velocity from the first step, as the paper (same as --loading constant)");
@@ -70,9 +86,18 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
   check->add_option("scene", *check_path, "scene file (TOML)")->required();
   check->callback([check_path, &exit_code] {
     const scene::Scene s = scene::load_scene(*check_path);
-    std::printf("%s: valid: test %s, shape %s, particle size %.4g mm (rmin %.4g mm), bonds %s, seed %llu\n",
-                check_path->c_str(), s.test.c_str(), s.shape.c_str(), s.particle_size * 1e3,
-                s.genesis.rmin * 1e3, s.bonds.c_str(), static_cast<unsigned long long>(s.settings.seed));
+    // A file specimen is checked as far as its files: they are read and validated too.
+    std::string specimen;
+    if (s.shape == "file") {
+      specimen = std::to_string(read_packing(s.packing_file, s.packing_group).size()) + " discs from " + s.packing_file;
+      if (s.bonds == "file") specimen += ", " + std::to_string(read_bond_pairs(s.bonds_file).size()) + " bond pairs";
+    } else {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "particle size %.4g mm (rmin %.4g mm)", s.particle_size * 1e3, s.genesis.rmin * 1e3);
+      specimen = buf;
+    }
+    std::printf("%s: valid: test %s, shape %s, %s, bonds %s, seed %llu\n", check_path->c_str(), s.test.c_str(),
+                s.shape.c_str(), specimen.c_str(), s.bonds.c_str(), static_cast<unsigned long long>(s.settings.seed));
     exit_code = 0;
   });
 

@@ -21,6 +21,7 @@
 #include "engine/error.hpp"
 #include "engine/io/output_file.hpp"
 #include "engine/version.hpp"
+#include "tools/scene/scene.hpp"
 #include "tools/scene/scripts.hpp"
 
 namespace bpm::cli {
@@ -274,7 +275,7 @@ void add_study_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--quick", o->quick, "smaller specimens, for CI (under 3 minutes on 2 cores)");
   cmd->add_option("--velocity", o->velocity, "platen speed, m/s (the paper's 0.016)")->check(CLI::PositiveNumber);
   cmd->add_option("--timestep-factor", o->timestep_factor, "safety factor on the stable step (0.8)")
-      ->check(CLI::Range(1e-3, 1.0));
+      ->check(CLI::Range(scene::kMinTimestepFactor, 1.0));
   cmd->add_flag("--no-report", o->no_report, "run the cases only");
   cmd->add_flag("--constant-rate", o->constant_rate,
                 "UCS and Brazilian platens at --velocity throughout (the paper's protocol; default: "

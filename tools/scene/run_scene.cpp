@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 
 #include "engine/error.hpp"
 #include "engine/io/checkpoint.hpp"
@@ -97,6 +98,13 @@ std::string copy_finite_rows(const History& h, History& out) {
   return "";
 }
 
+bool cracks_finite(const Simulation& sim) {
+  for (const Crack& c : sim.cracks())
+    for (double v : {c.x, c.y, c.angle, c.length, c.time, c.energy})
+      if (!std::isfinite(v)) return false;
+  return true;
+}
+
 std::int64_t saturating_add(std::int64_t a, std::int64_t b) {
   return b > 0 && a > INT64_MAX - b ? INT64_MAX : a + b;
 }
@@ -179,6 +187,22 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
     sim.reset_energy();
   }
 
+  const double dt = sim.timestep();
+  // Frame interval: as told, or ~`frames` frames over an estimated test length
+  // (3% strain of the specimen at the platen speed; a free run: its step count).
+  const Extent e = disc_extent(sim);
+  const double closure = 0.03 * (e.ymax - e.ymin);
+  const double speed = s.test == "direct_shear" ? s.shear.platen_velocity : s.platen.platen_velocity;
+  const double estimate_steps = s.test == "none" ? std::max<double>(double(s.steps), 1) : closure / (2 * speed) / dt;
+  // A test that would not end in a lifetime is refused now, naming why (issue #16 item 8).
+  if (!(estimate_steps <= double(scene::kMaxTestSteps))) {
+    std::ostringstream os;
+    os << s.file << ": the test needs about " << estimate_steps << " steps (3% strain of " << (e.ymax - e.ymin)
+       << " m at platen_velocity " << speed << " m/s, time step " << dt << " s), more than the "
+       << scene::kMaxTestSteps << " allowed; raise the platen velocity ([test] platen_velocity, --velocity) or the "
+       << "time-step factor ([run] timestep_factor, --timestep-factor), or check the density and moduli (the step is sqrt(mass / stiffness) of the smallest disc)";
+    throw Error(os.str());
+  }
   RunFile file(dir + "/run.h5", {kVersion, bpm::git_sha(), s.settings.seed, s.test, s.text});
   VtpSeries vtp(dir);
   // Non-finite values never reach a file: a frame or history row holding one ends the
@@ -194,13 +218,6 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
     if (s.output.vtp) vtp.write_frame(m);
   };
   write_frame(sim);
-  const double dt = sim.timestep();
-  // Frame interval: as told, or ~`frames` frames over an estimated test length
-  // (3% strain of the specimen at the platen speed; a free run: its step count).
-  const Extent e = disc_extent(sim);
-  const double closure = 0.03 * (e.ymax - e.ymin);
-  const double speed = s.test == "direct_shear" ? s.shear.platen_velocity : s.platen.platen_velocity;
-  const double estimate_steps = s.test == "none" ? std::max<double>(double(s.steps), 1) : closure / (2 * speed) / dt;
   const std::int64_t estimate =
       std::isfinite(estimate_steps) ? static_cast<std::int64_t>(std::clamp(estimate_steps, 1.0, 1e15)) : 1;
   const std::int64_t frames_every = s.output.frames_every > 0
@@ -260,6 +277,7 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   if (code == 0) {
     for (const auto& [k, v] : result.summary)
       if (!std::isfinite(v) && non_finite.empty()) non_finite = "summary field " + k;
+    if (non_finite.empty() && !cracks_finite(sim)) non_finite = "crack table";
     if (!non_finite.empty()) {
       status = "failed";
       failure = "the run produced a non-finite value (" + non_finite +
@@ -278,7 +296,7 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   copy_finite_rows(result.history, sampled);
   file.append_history(sampled.names(), sampled.columns());
   if (status == "completed" || status == "interrupted") write_frame(sim);
-  file.write_bonds_and_cracks(sim);
+  if (cracks_finite(sim)) file.write_bonds_and_cracks(sim);
   file.close();
   write_xdmf(dir + "/run.xmf", "run.h5", file.frames());
   if (s.output.vtp) vtp.finish();

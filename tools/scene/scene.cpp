@@ -2,7 +2,10 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 
 #include <fstream>
 #include <sstream>
@@ -159,22 +162,38 @@ void read_walls(const toml::array* walls, Scene& s) {
   }
 }
 
+// A seed in the full unsigned 64-bit range: a TOML integer (at most 2^63 - 1) or a
+// string of decimal digits for the seeds above it ("18446744073709551615").
+std::uint64_t read_seed(TableReader& t) {
+  if (!t.has("seed")) return 1;
+  if (t.is_text("seed")) {
+    const std::string v = t.text("seed", "");
+    errno = 0;
+    char* end = nullptr;
+    const unsigned long long n = std::strtoull(v.c_str(), &end, 10);
+    if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos || errno == ERANGE || *end)
+      t.fail("seed", "\"" + v + "\"", "is not an unsigned 64-bit integer", "give 0 to 18446744073709551615");
+    return n;
+  }
+  return static_cast<std::uint64_t>(t.integer("seed", 1, 0, INT64_MAX));
+}
+
 void read_run(TableReader t, Scene& s) {
   Settings& st = s.settings;
   st.threads = static_cast<int>(t.integer("threads", st.threads, 0, 1024));
-  st.seed = static_cast<std::uint64_t>(t.integer("seed", 1, 0, INT64_MAX));
+  st.seed = read_seed(t);
   // check_timestep = false admits steps past the stable estimate (stability studies);
   // the run is then watched by the instability checks.
   st.check_fixed_timestep = t.boolean("check_timestep", st.check_fixed_timestep);
-  st.timestep_factor = t.quantity("timestep_factor", Kind::kNone, st.timestep_factor, 0,
-                                  st.check_fixed_timestep ? 1 : 10, true);
+  st.timestep_factor = t.quantity("timestep_factor", Kind::kNone, st.timestep_factor, kMinTimestepFactor,
+                                  st.check_fixed_timestep ? 1 : 10);
   st.fixed_timestep = t.quantity("fixed_timestep", Kind::kTime, 0, 0, 1);
   st.damping = t.quantity("damping", Kind::kNone, st.damping, 0, 0.999);
   st.thickness = t.quantity("thickness", Kind::kLength, st.thickness, 0, 1e3, true);
   st.gravity_y = t.quantity("gravity_y", Kind::kNone, 0);
   st.track_energy = t.boolean("track_energy", st.track_energy);
   st.density_scaling = t.boolean("density_scaling", st.density_scaling);
-  s.steps = t.integer("steps", s.test == "none" ? -1 : 0, 0, INT64_MAX);
+  s.steps = t.integer("steps", s.test == "none" ? -1 : 0, 0, kMaxTestSteps);
   if (s.test == "none" && s.steps < 0) t.fail_missing("steps", "<number of steps>");
   s.genesis.seed = st.seed;
   t.finish();
@@ -251,6 +270,13 @@ Scene parse_scene(const std::string& text, const std::string& name) {
 }
 
 Scene load_scene(const std::string& path) {
+  // Only a regular file of sane size is read (`check /dev/zero` never ended).
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw Error("scene file = " + path + ": is not a regular file; give a TOML file");
+  if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) > kMaxSceneBytes)
+    throw Error("scene file = " + path + ": is larger than 16 MiB; a scene is a short TOML file (put packings in a "
+                "packing_file)");
   std::ifstream in(path);
   if (!in)
     throw Error("scene file = " + path + ": cannot be opened; check the path (run from the folder it is relative to)");

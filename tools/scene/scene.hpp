@@ -13,6 +13,14 @@
 
 namespace bpm::scene {
 
+// Bounds shared by scene files and the command's flags (issue #16 items 8 and 9), so
+// both faces accept the same runs: a smaller safety factor or a longer run than this
+// is refused before it starts, naming what it implies.
+constexpr double kMinTimestepFactor = 1e-3;
+constexpr std::int64_t kMaxTestSteps = 1'000'000'000;  // ~1000x the 108 mm UCS
+constexpr std::uintmax_t kMaxSceneBytes = 16u << 20;
+
+
 struct SceneWall {
   WallInit init;
   ServoSettings servo;

@@ -1,8 +1,19 @@
 #include "tools/scene/shortcuts.hpp"
 
+#include <cstdint>
 #include <sstream>
+#include <string>
 
 namespace bpm::cli {
+namespace {
+
+// TOML integers stop at 2^63 - 1: larger seeds go into the scene as strings.
+std::string seed_text(std::uint64_t seed) {
+  return seed > std::uint64_t(INT64_MAX) ? "\"" + std::to_string(seed) + "\"" : std::to_string(seed);
+}
+
+}  // namespace
+
 
 std::string shortcut_scene(const ShortcutOptions& o, const std::string& test) {
   std::ostringstream s;
@@ -17,7 +28,7 @@ std::string shortcut_scene(const ShortcutOptions& o, const std::string& test) {
   s << "\n[test]\nkind = \"" << test << "\"\nplaten_velocity = \"" << o.velocity << " m/s\"\n";
   if (test == "direct_shear") s << "normal_stress = \"" << o.normal_stress_mpa << " MPa\"\n";
   else s << "loading = \"" << (o.constant_rate ? "constant" : o.loading) << "\"\n";
-  s << "\n[run]\nthreads = " << o.threads << "\nseed = " << o.seed << "\ntimestep_factor = " << o.timestep_factor << "\n";
+  s << "\n[run]\nthreads = " << o.threads << "\nseed = " << seed_text(o.seed) << "\ntimestep_factor = " << o.timestep_factor << "\n";
   return s.str();
 }
 

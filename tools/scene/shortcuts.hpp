@@ -2,6 +2,7 @@
 // Python module's bpm2d.ucs ...): one function writes the scene text, so every face
 // runs the same scene for the same options.
 #pragma once
+#include <cstdint>
 #include <string>
 
 namespace bpm::cli {
@@ -14,7 +15,7 @@ struct ShortcutOptions {
   double timestep_factor = 0.8;
   double normal_stress_mpa = 8;
   int threads = 0;
-  long seed = 1;
+  std::uint64_t seed = 1;
   std::string loading = "auto";  // UCS and Brazilian: auto, quasi_static or constant (docs/physics.md)
   bool constant_rate = false;     // --constant-rate: loading = constant, the paper's protocol
 };

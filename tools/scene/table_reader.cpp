@@ -11,6 +11,11 @@ TableReader::TableReader(const toml::table* table, std::string name, std::string
 
 bool TableReader::has(const std::string& key) const { return table_ && table_->contains(key); }
 
+bool TableReader::is_text(const std::string& key) const {
+  const toml::node* n = table_ ? table_->get(key) : nullptr;
+  return n && n->is_string();
+}
+
 const toml::node* TableReader::node(const std::string& key) {
   used_.insert(key);
   return table_ ? table_->get(key) : nullptr;

@@ -21,6 +21,7 @@ class TableReader {
 
   bool present() const { return table_ != nullptr; }
   bool has(const std::string& key) const;
+  bool is_text(const std::string& key) const;  // present and a TOML string
   double quantity(const std::string& key, Kind kind, double fallback, double lo = -1e300,
                   double hi = 1e300, bool lo_open = false);
   double required_quantity(const std::string& key, Kind kind, double lo = -1e300,
