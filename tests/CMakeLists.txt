@@ -27,8 +27,8 @@ target_include_directories(bpm_validation PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_
 catch_discover_tests(bpm_validation PROPERTIES LABELS validation)
 
 # The command line end to end: outputs readable by h5py, bad scenes exit 2 naming
-# key and line, Ctrl-C leaves a readable run.h5.
-foreach(script check_outputs bad_scenes facade_only interrupt packing_files study_quick)
+# key and line, Ctrl-C leaves a readable run.h5, the hardening regressions of issue #16.
+foreach(script check_outputs bad_scenes facade_only hardening interrupt packing_files study_quick)
   add_test(NAME cli_${script}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.sh $<TARGET_FILE:bpm2d>
                    ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR})

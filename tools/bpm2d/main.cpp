@@ -2,8 +2,10 @@
 // interrupted), 2 bad input.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 
 #include "engine/error.hpp"
+#include "engine/io/output_file.hpp"
 #include "engine/simulation.hpp"
 #include "engine/version.hpp"
 #include "kernels/config.hpp"
@@ -29,6 +31,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
+  } catch (const bpm::WriteFailure& e) {
+    // HDF5 1.10 crashes in its exit handler when a file whose flush failed is still
+    // registered; the outputs are closed and left under their temporary names by now,
+    // so the process ends here without running the library's exit handlers.
+    std::fprintf(stderr, "bpm2d: run failed: %s\n", e.what());
+    std::fflush(nullptr);
+    std::_Exit(1);
   } catch (const bpm::RunFailure& e) {
     std::fprintf(stderr, "bpm2d: run failed: %s\n", e.what());
     return 1;
