@@ -68,3 +68,8 @@ endif()
 
 # An outside project embeds the installed engine (find_package(bpm2d COMPONENTS engine)).
 add_test(NAME consumer_project COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR})
+
+# The default run again, built with ASan and UBSan (tools/sanitize.sh; ~15 min on 2
+# cores, so behind its own label: ctest -L sanitize).
+add_test(NAME sanitized_default_tests COMMAND bash ${PROJECT_SOURCE_DIR}/tools/sanitize.sh)
+set_tests_properties(sanitized_default_tests PROPERTIES LABELS sanitize TIMEOUT 3600)
