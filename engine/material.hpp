@@ -28,7 +28,7 @@ struct Material : LinearContact::Params, HertzContact::Params, ParallelBond::Par
 
 // The parameters every material has, whatever its law.
 inline constexpr Param<Material> kMaterialParams[] = {
-    {"density", &Material::density, "kg/m3", 0, 1e6, true, "give the solid density in kg/m3, e.g. 3000"},
+    {"density", &Material::density, "kg/m3", 1, 1e5, false, "give the solid density in kg/m3, e.g. 3000"},
     {"friction", &Material::friction, "1", 0, 1e6, false, "give the friction coefficient, e.g. 0.5"}};
 
 // A numeric material parameter, whichever part of Material holds it.

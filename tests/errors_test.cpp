@@ -28,7 +28,7 @@ TEST_CASE("bad input raises bpm::Error with the expected text", "[errors]") {
   SECTION("non-positive density") {
     Material m = bpm::test::plain_material();
     m.density = 0;
-    REQUIRE_THROWS_WITH(sim.add_material(m), Contains("density = 0: must be a positive"));
+    REQUIRE_THROWS_WITH(sim.add_material(m), Contains("density = 0: must be in [1, 100000]"));
   }
   SECTION("non-positive stiffness") {
     Material m = bpm::test::plain_material();

@@ -142,7 +142,10 @@ grep -q '"seed": 18446744073709551615,' o_smax/summary.json && ok "8 seed stored
 printf '0,0,0.001\n0.0005,0,0.001\n' > ov.csv; packing_scene ov ov.csv
 expect "9 overlapping packing" 2 "overlap by 1.5 of the smaller radius" "$bin" run ov.toml --out o_ov
 printf '[material]\ndensity = "1e-20 kg/m3"\n[specimen]\nshape = "rectangle"\nwidth = "3 mm"\nheight = "6 mm"\n' > dens.toml
-expect "9 tiny density" 2 "check the density and moduli" "$bin" run dens.toml --out o_dens --no-pictures
+expect "9 tiny density" 2 "[material] density = \"1e-20 kg/m3\": is out of range" "$bin" run dens.toml --out o_dens --no-pictures
+# A fixed step far below the stable one: refused by the step count it implies, naming the step.
+printf '[specimen]\nshape = "rectangle"\nwidth = "3 mm"\nheight = "6 mm"\n[run]\nfixed_timestep = 1e-300\n' > dt.toml
+expect "9 tiny fixed time step" 2 "the test needs about" "$bin" run dt.toml --out o_dt --no-pictures
 expect "9 --checkpoint into no folder" 2 "--checkpoint = /nonexistent/x.h5: folder /nonexistent does not exist" \
   "$bin" ucs $small --checkpoint /nonexistent/x.h5 --out o_ck
 [[ ! -e o_ck/run.h5 && ! -e o_ck/run.h5.tmp ]] && ok "9 refused before the run" || bad "9 the run started"

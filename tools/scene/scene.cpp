@@ -189,8 +189,8 @@ void read_run(TableReader t, Scene& s) {
                                   st.check_fixed_timestep ? 1 : 10);
   st.fixed_timestep = t.quantity("fixed_timestep", Kind::kTime, 0, 0, 1);
   st.damping = t.quantity("damping", Kind::kNone, st.damping, 0, 0.999);
-  st.thickness = t.quantity("thickness", Kind::kLength, st.thickness, 0, 1e3, true);
-  st.gravity_y = t.quantity("gravity_y", Kind::kNone, 0);
+  st.thickness = t.quantity("thickness", Kind::kLength, st.thickness, 1e-6, 1e3);
+  st.gravity_y = t.quantity("gravity_y", Kind::kNone, 0, -1e5, 1e5);  // m/s2, a centrifuge's 1e4 g at most
   st.track_energy = t.boolean("track_energy", st.track_energy);
   st.density_scaling = t.boolean("density_scaling", st.density_scaling);
   s.steps = t.integer("steps", s.test == "none" ? -1 : 0, 0, kMaxTestSteps);
@@ -260,6 +260,18 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   top.finish();
   if (s.test == "direct_shear" && s.shape != "notched_shear_box")
     throw Error(name + ": [test] kind = \"direct_shear\" needs [specimen] shape = \"notched_shear_box\"");
+  if (s.shape == "rectangle" || s.shape == "notched_shear_box" || s.shape == "disc") {
+    // The specimen must hold at least one of its largest discs across.
+    const double dmax = 2 * s.genesis.rmin * s.genesis.size_ratio;
+    const double smallest = s.shape == "disc" ? s.diameter : std::min(s.width, s.height);
+    if (smallest < dmax) {
+      std::ostringstream os;
+      os << name << ": [specimen] " << (s.shape == "disc" ? "diameter" : "width/height") << " = " << smallest
+         << " m: is smaller than the largest disc (" << dmax << " m across); give a larger specimen or a smaller "
+         << "particle_size";
+      throw Error(os.str());
+    }
+  }
   if (s.shape != "file") {
     const Shape shape = s.target_shape();  // validates the geometry now
     refuse_absurd_size(s, shape.area());
