@@ -368,8 +368,9 @@ PYBIND11_MODULE(bpm2d, m) {
       "runs a scene file (or text) as `bpm2d run` does; returns summary.json as a dict");
   auto shortcut = [](const std::string& test) {
     return [test](double width, double height, double diameter, double particle_size, double velocity,
-                  std::uint64_t seed, int threads, double timestep_factor, double normal_stress, const std::string& out,
-                  bool pictures, const std::string& loading, bool overwrite) {
+                  std::uint64_t seed, int threads, double timestep_factor, double normal_stress,
+                  double confining_stress, const std::string& out, bool pictures, const std::string& loading,
+                  bool overwrite) {
       cli::ShortcutOptions o;
       if (test != "direct_shear") o.loading = loading_name(parse_loading(loading));
       if (test == "direct_shear") o.width_mm = 75, o.height_mm = 100, o.particle_size_mm = 0.47;
@@ -379,6 +380,7 @@ PYBIND11_MODULE(bpm2d, m) {
       if (particle_size > 0) o.particle_size_mm = particle_size;
       o.velocity = velocity, o.seed = seed, o.threads = threads, o.timestep_factor = timestep_factor;
       o.normal_stress_mpa = normal_stress;
+      o.confining_stress_mpa = confining_stress;
       const std::string name = test == "direct_shear" ? "shear" : test;
       const scene::Scene s = scene::parse_scene(cli::shortcut_scene(o, test), "<" + test + " flags>");
       return run_scene_dict(s, out.empty() ? "out/" + name : out, threads, pictures, true, overwrite);
@@ -386,10 +388,10 @@ PYBIND11_MODULE(bpm2d, m) {
   };
   const char* shortcut_doc = "the bpm2d command's shortcut of the same name (sizes in mm, stresses in MPa); "
                              "returns summary.json as a dict";
-  for (const char* test : {"ucs", "brazilian", "direct_shear"})
+  for (const char* test : {"ucs", "brazilian", "biaxial", "direct_shear"})
     m.def(std::string(test) == "direct_shear" ? "shear" : test, shortcut(test), py::arg("width") = 0,
           py::arg("height") = 0, py::arg("diameter") = 54, py::arg("particle_size") = 0, py::arg("velocity") = 0.016,
           py::arg("seed") = 1, py::arg("threads") = 0, py::arg("timestep_factor") = 0.8,
-          py::arg("normal_stress") = 8, py::arg("out") = "", py::arg("pictures") = false,
+          py::arg("normal_stress") = 8, py::arg("confining_stress") = 0, py::arg("out") = "", py::arg("pictures") = false,
           py::arg("loading") = "auto", py::arg("overwrite") = false, shortcut_doc);
 }

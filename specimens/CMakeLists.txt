@@ -1,7 +1,9 @@
 # Specimen genesis, shapes and the lab tests: part of bpm2d::engine.
 target_sources(bpm_engine PRIVATE
+  biaxial_test.cpp
   genesis.cpp
   lab_result.cpp
+  lab_test_parts.cpp
   lab_tests.cpp
   loading_control.cpp
   measure.cpp

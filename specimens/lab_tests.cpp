@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "engine/error.hpp"
+#include "lab_test_parts.hpp"
 #include "measure.hpp"
 
 namespace bpm {
@@ -26,112 +27,9 @@ double kinetic_energy(const Simulation& sim) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// Counts cracks by type incrementally (the crack list only grows).
-struct CrackCounter {
-  std::size_t seen = 0;
-  double tensile = 0, shear = 0;
-  void update(const Simulation& sim) {
-    const auto& c = sim.cracks();
-    for (; seen < c.size(); ++seen) (c[seen].type == 0 ? tensile : shear) += 1;
-  }
-};
-
-// Strain at which the pre-peak curve first reaches `level` (linear interpolation).
-double strain_at_level(const std::vector<double>& strain, const std::vector<double>& stress,
-                       std::size_t peak, double level) {
-  for (std::size_t k = 1; k <= peak; ++k)
-    if (stress[k] >= level) {
-      const double f = (level - stress[k - 1]) / (stress[k] - stress[k - 1]);
-      return strain[k - 1] + f * (strain[k] - strain[k - 1]);
-    }
-  return NAN;
-}
-
-double interpolate_at(const std::vector<double>& x, const std::vector<double>& y, double at) {
-  for (std::size_t k = 1; k < x.size(); ++k)
-    if ((x[k - 1] <= at && at <= x[k]) || (x[k - 1] >= at && at >= x[k])) {
-      const double f = x[k] == x[k - 1] ? 0 : (at - x[k - 1]) / (x[k] - x[k - 1]);
-      return y[k - 1] + f * (y[k] - y[k - 1]);
-    }
-  return NAN;
-}
-
-void validate_platen(const PlatenTestSpec& s) {
-  if (!(s.platen_velocity > 0))
-    fail_value("platen_velocity", s.platen_velocity, "must be positive", "give m/s, e.g. 0.016");
-  if (!(s.stop_fraction > 0 && s.stop_fraction < 1))
-    fail_value("stop_fraction", s.stop_fraction, "must be in (0, 1)", "use 0.8");
-  if (!(s.strain_limit > 0))
-    fail_value("strain_limit", s.strain_limit, "must be positive", "use e.g. 0.05");
-  if (!(s.modulus_from > 0 && s.modulus_from < s.modulus_to && s.modulus_to < 1))
-    fail_value("modulus_from", s.modulus_from, "must satisfy 0 < from < to < 1", "use 0.25 and 0.5");
-  if (s.history_interval < 1)
-    fail_value("history_interval", s.history_interval, "must be at least 1", "use 100");
-}
-
-// The energy columns of a lab-test history (docs/physics.md "Energy and equilibrium"),
-// counted from the start of the test: the stored energy at that moment (genesis
-// leaves strain locked in the bonds) is the baseline, so closure compares the walls'
-// work with the change of stored energy plus everything dissipated since.
-const std::vector<std::string> kEnergyColumns = {
-    "work_walls",      "energy_kinetic",  "energy_strain_contacts", "energy_strain_bonds",
-    "energy_damping",  "energy_friction", "energy_broken_bonds",    "energy_closure"};
-
-void start_energy(Simulation& sim, bool on, History& h) {
-  if (!on) return;
-  sim.set_track_energy(true);
-  sim.reset_energy();
-  std::vector<std::string> names = h.names();
-  names.insert(names.end(), kEnergyColumns.begin(), kEnergyColumns.end());
-  h = History(names);
-}
-
-void append_energy(Simulation& sim, bool on, std::vector<double>& row) {
-  if (!on) return;
-  const EnergyTally e = sim.energy();
-  const double stored0 = e.initial_stored;
-  // Before the walls have done measurable work the ratio is noise over nothing; the
-  // column reports the absolute imbalance over max(W, 1e-3 of the stored baseline).
-  const double w = e.boundary_work;
-  const double imbalance = w - (e.stored() - stored0 + e.dissipated());
-  const double scale = std::max({std::abs(w), 1e-3 * stored0, 1e-300});
-  row.insert(row.end(), {w, e.kinetic, e.strain_contacts, e.strain_bonds, e.damping, e.friction,
-                         e.broken_bonds, std::abs(imbalance) / scale});
-}
+using namespace lab_parts;
 
 enum class PlatenKind { kUcs, kBrazilian };
-
-void add_common_summary(LabResult& r, const Simulation& sim, Index bonds0, std::int64_t steps,
-                        double sim_time, double wall_s, const CrackCounter& cracks) {
-  r.summary.insert(r.summary.begin(),
-                   {{"n_particles", sim.n_particles()},
-                    {"n_bonds_initial", bonds0},
-                    {"n_bonds_broken", bonds0 - sim.intact_bonds()},
-                    {"cracks_tensile", cracks.tensile},
-                    {"cracks_shear", cracks.shear}});
-  r.summary.push_back({"steps", static_cast<double>(steps)});
-  r.summary.push_back({"simulated_time_s", sim_time});
-  r.summary.push_back({"wall_time_s", wall_s});
-  r.summary.push_back({"threads", sim.settings().threads});
-  r.summary.push_back({"particle_steps_per_s", sim.n_particles() * steps / std::max(wall_s, 1e-12)});
-  r.summary.push_back({"seed", static_cast<double>(sim.settings().seed)});
-  r.summary.push_back({"density_scaling", sim.settings().density_scaling ? 1.0 : 0.0});
-  r.summary.push_back({"timestep_factor", sim.settings().timestep_factor});
-  const auto& names = r.history.names();
-  if (std::find(names.begin(), names.end(), "energy_closure") != names.end()) {
-    // Worst closure once the walls have done 1% of their final work (before that the
-    // ratio divides by almost nothing), and the closure at the end.
-    const auto& w = r.history.column("work_walls");
-    const auto& c = r.history.column("energy_closure");
-    const double w_end = std::abs(w.back());
-    double worst = 0;
-    for (std::size_t k = 0; k < w.size(); ++k)
-      if (std::abs(w[k]) >= 0.01 * w_end) worst = std::max(worst, c[k]);
-    r.summary.push_back({"energy_closure_final", c.back()});
-    r.summary.push_back({"energy_closure_max", worst});
-  }
-}
 
 LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind kind,
                           const SampleObserver& observe) {

@@ -11,6 +11,7 @@ add_executable(bpm_tests
   genesis_test.cpp
   hertz_contact_test.cpp
   io_test.cpp
+  biaxial_test.cpp
   lab_tests_test.cpp
   loading_control_test.cpp
   parallel_bond_test.cpp

@@ -13,11 +13,12 @@ for p in clang libclang-rt-14-dev; do
     break
   fi
 done
+mkdir -p build-fuzz
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_C_COMPILER=clang -DBPM_FUZZ=ON -DBPM_SANITIZE=address,undefined -DBPM_WITH_VDB=OFF \
   -DBPM_BUILD_PYTHON=OFF -DBPM_BUILD_BENCH=OFF -DBPM_BUILD_TESTS=OFF -DBPM_BUILD_CAPI=OFF \
-  -DBPM_CUDA_CHECK=OFF -DBPM_LAYER_CHECK=OFF -DBPM_INSTALL=OFF -DBPM_NATIVE=OFF > build-fuzz.log
-cmake --build build-fuzz --target bpm2d-fuzz-inputs -j "$(nproc)" >> build-fuzz.log
+  -DBPM_CUDA_CHECK=OFF -DBPM_LAYER_CHECK=OFF -DBPM_INSTALL=OFF -DBPM_NATIVE=OFF > build-fuzz/build.log
+cmake --build build-fuzz --target bpm2d-fuzz-inputs -j "$(nproc)" >> build-fuzz/build.log
 rm -rf build-fuzz/corpus build-fuzz/findings && mkdir -p build-fuzz/corpus build-fuzz/findings
 cp specimens/scenes/*.toml tests/fuzz/corpus/* build-fuzz/corpus/
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

@@ -35,6 +35,18 @@ def curve(out, h5, summary):
         ax.set_xlabel("shear displacement (mm)")
         ax.set_ylabel("stress (MPa)")
         name = "shear_curve.png"
+    elif test == "biaxial":
+        # deviatoric stress against axial strain, and the strains that show dilatancy
+        x = hist["axial_strain"][:] * 100
+        y = hist["deviatoric_stress"][:] / 1e6
+        ax.plot(x, y, color="tab:blue", lw=1.2, label="deviatoric stress q")
+        ax.plot(x, hist["confining_stress"][:] / 1e6, color="tab:grey", lw=0.8, label="confining stress (measured)")
+        ax.set_xlabel("axial strain (%)")
+        ax.set_ylabel("stress (MPa)")
+        ax2 = ax.twinx()
+        ax2.plot(x, hist["volumetric_strain"][:] * 100, color="tab:green", lw=0.8, ls="--")
+        ax2.set_ylabel("volumetric strain (%, dilation +)", color="tab:green")
+        name = "stress_strain.png"
     elif "axial_strain" in hist:
         x = hist["axial_strain"][:] * 100
         y = hist["stress"][:] / 1e6
@@ -57,12 +69,34 @@ def curve(out, h5, summary):
     k = int(max(range(len(y)), key=lambda n: y[n])) if len(y) else 0
     if len(y):
         ax.plot([x[k]], [y[k]], "o", color="tab:red", label="peak %.2f MPa" % y[k])
-    ax.set_title("%s: %d discs" % (test, summary.get("n_particles", 0)))
+    title = "%s: %d discs" % (test, summary.get("n_particles", 0))
+    if test == "biaxial":
+        title += ", confining %.3g MPa" % (summary.get("confining_stress_pa", 0) / 1e6)
+    ax.set_title(title)
     ax.grid(alpha=0.3)
     ax.legend(loc="best", fontsize=8)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, name), dpi=110)
+    save(fig, os.path.join(out, name))
     plt.close(fig)
+
+
+class WriteFailed(Exception):
+    pass
+
+
+def save(fig, path):
+    """Like every bpm2d output: PATH.tmp, flushed and synced, then renamed (docs/outputs.md)."""
+    tmp = path + ".tmp"
+    if os.environ.get("BPM2D_INJECT_WRITE_FAILURE") == os.path.basename(path):
+        raise WriteFailed("disk full / write failed: %s (injected by BPM2D_INJECT_WRITE_FAILURE)" % tmp)
+    try:
+        with open(tmp, "wb") as fh:
+            fig.savefig(fh, dpi=110, format="png")
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except OSError as e:
+        raise WriteFailed("disk full / write failed: %s (%s)" % (tmp, e.strerror or e))
 
 
 def pattern(out, h5, summary):
@@ -91,7 +125,7 @@ def pattern(out, h5, summary):
     ax.set_title("cracks: %d tensile (black), %d shear (red)" %
                  (summary.get("cracks_tensile") or 0, summary.get("cracks_shear") or 0), fontsize=9)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "failure_pattern.png"), dpi=110)
+    save(fig, os.path.join(out, "failure_pattern.png"))
     plt.close(fig)
 
 
@@ -101,9 +135,15 @@ def main():
     out = sys.argv[1]
     with open(os.path.join(out, "summary.json")) as fh:
         summary = json.load(fh)
-    with h5py.File(os.path.join(out, "run.h5"), "r") as h5:
-        curve(out, h5, summary)
-        pattern(out, h5, summary)
+    try:
+        with h5py.File(os.path.join(out, "run.h5"), "r") as h5:
+            curve(out, h5, summary)
+            pattern(out, h5, summary)
+    except WriteFailed as e:
+        # Exit 3: the run's caller ends with exit 1 (a failed write), where any other
+        # failure of this script only costs the pictures (a warning).
+        print("plot_run.py: %s" % e, file=sys.stderr)
+        sys.exit(3)
 
 
 if __name__ == "__main__":

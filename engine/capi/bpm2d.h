@@ -31,8 +31,17 @@ typedef enum {
   BPM_ERROR_INTERNAL = 6   /* anything else (out of memory, ...) */
 } bpm_status;
 
-typedef enum { BPM_PARTICLES = 0, BPM_CONTACTS = 1, BPM_WALL_CONTACTS = 2, BPM_WALLS = 3 } bpm_store;
-typedef enum { BPM_FLOAT32 = 0, BPM_FLOAT64 = 1, BPM_INT32 = 2, BPM_INT64 = 3, BPM_UINT8 = 4, BPM_STRING = 5 } bpm_type;
+/* The *_RANGE_MIN_ and *_RANGE_MAX_ members widen each enum to every int value, so a caller's out-of-range
+   value is a defined value that the library can refuse (BPM_ERROR_INPUT) rather than
+   undefined behaviour on the C++ side (found by UBSan, issue #16). */
+typedef enum {
+  BPM_PARTICLES = 0, BPM_CONTACTS = 1, BPM_WALL_CONTACTS = 2, BPM_WALLS = 3,
+  BPM_STORE_RANGE_MIN_ = -0x7fffffff - 1, BPM_STORE_RANGE_MAX_ = 0x7fffffff
+} bpm_store;
+typedef enum {
+  BPM_FLOAT32 = 0, BPM_FLOAT64 = 1, BPM_INT32 = 2, BPM_INT64 = 3, BPM_UINT8 = 4, BPM_STRING = 5,
+  BPM_TYPE_RANGE_MIN_ = -0x7fffffff - 1, BPM_TYPE_RANGE_MAX_ = 0x7fffffff
+} bpm_type;
 
 typedef struct bpm_sim bpm_sim;        /* a simulation */
 typedef struct bpm_result bpm_result;  /* the result of a lab test: named figures */

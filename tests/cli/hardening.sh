@@ -72,6 +72,10 @@ for f in run.h5 run.xmf summary.json series.pvd; do
   [[ ! -e o_w_$f/$f ]] && ok "4 no final $f" || bad "4 a final $f after its write failed"
 done
 
+BPM2D_INJECT_WRITE_FAILURE=failure_pattern.png expect "4 write failure failure_pattern.png" 1 \
+  "disk full / write failed" "$bin" ucs --width 3 --height 6 --quiet --out o_w_png
+[[ ! -e o_w_png/failure_pattern.png ]] && ok "4 no final failure_pattern.png" || bad "4 a final picture after its write failed"
+
 # 5. A reused --out is refused; --overwrite removes the previous run's files first.
 "$bin" ucs $small --vtp --out o_reuse >/dev/null 2>&1
 expect "5 reused --out" 2 "holds a previous run" "$bin" ucs $small --out o_reuse

@@ -128,3 +128,17 @@ def test_loading_modes_from_python(tmp_path):
     assert fast["steps"] < paper["steps"]
     # 40 discs, under auto's 3000: the paper's constant rate, the same run bit for bit.
     assert auto["loading_quasi_static"] == 0 and auto["peak_stress_pa"] == paper["peak_stress_pa"]
+
+
+def test_biaxial_from_python_and_a_reused_folder(tmp_path):
+    # The biaxial shortcut (issue #14) and the output-folder rule (issue #16): a folder that
+    # holds a run is refused unless overwrite=True.
+    out = str(tmp_path / "bx")
+    r = bpm2d.biaxial(width=6, height=12, seed=2, threads=1, confining_stress=2, out=out)
+    assert r["exit_code"] == 0 and r["status"] == "completed", r
+    assert r["confining_stress_pa"] == 2e6 and r["peak_deviatoric_stress_pa"] > 1e6
+    assert isinstance(r["seed"], int) and isinstance(r["n_particles"], int)
+    with pytest.raises(Exception, match="holds a previous run"):
+        bpm2d.biaxial(width=6, height=12, seed=2, threads=1, confining_stress=2, out=out)
+    again = bpm2d.biaxial(width=6, height=12, seed=2, threads=1, confining_stress=2, out=out, overwrite=True)
+    assert again["peak_stress_pa"] == r["peak_stress_pa"]

@@ -3,11 +3,13 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <unistd.h>
 #include <memory>
 #include <sstream>
 #include <string>
 
 #include "engine/io/packing_file.hpp"
+#include "biaxial_set.hpp"
 #include "tools/scene/scene.hpp"
 #include "tools/scene/run_scene.hpp"
 #include "tools/scene/shortcuts.hpp"
@@ -110,6 +112,35 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
   CLI::App* b = add_shortcut(app, "brazilian", "brazilian", "Brazilian test of a Table-1 disc", bz,
                              std::make_shared<RunOptions>(), exit_code);
   b->add_option("--diameter", bz->diameter_mm, "disc diameter, mm")->check(CLI::PositiveNumber);
+  // The biaxial test: one confining stress in this process, or a set as separate
+  // processes with the Mohr-Coulomb envelope of their peaks (biaxial_set.hpp).
+  auto bx = std::make_shared<ShortcutOptions>();
+  auto bx_run = std::make_shared<RunOptions>();
+  auto bx_list = std::make_shared<std::vector<double>>(std::vector<double>{0});
+  auto bx_jobs = std::make_shared<int>(0);
+  CLI::App* x = add_shortcut(app, "biaxial", "biaxial", "Biaxial (confined compression) test of a Table-1 rectangle",
+                             bx, bx_run, exit_code);
+  x->add_option("--width", bx->width_mm, "specimen width, mm")->check(CLI::PositiveNumber);
+  x->add_option("--height", bx->height_mm, "specimen height, mm")->check(CLI::PositiveNumber);
+  x->add_option("--confining-stress", *bx_list,
+                "confining stress, MPa (0); a list (0,2,5,10) runs the set and fits a Mohr-Coulomb envelope")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 1e4));
+  x->add_option("--jobs", *bx_jobs, "runs of a set at once (0: one per core)")->check(CLI::NonNegativeNumber);
+  x->callback([bx, bx_run, bx_list, bx_jobs, &exit_code] {
+    if (bx_run->threads >= 0) bx->threads = bx_run->threads;
+    if (bx_list->size() == 1) {
+      bx->confining_stress_mpa = bx_list->front();
+      const scene::Scene s = scene::parse_scene(shortcut_scene(*bx, "biaxial"), "<biaxial flags>");
+      exit_code = run_scene(s, *bx_run);
+      return;
+    }
+    const int cores = std::max(1, static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
+    const int jobs = *bx_jobs > 0 ? *bx_jobs : cores;
+    if (bx_run->threads < 0) bx->threads = std::max(1, cores / jobs);
+    exit_code = run_biaxial_set(*bx, *bx_run, *bx_list, jobs);
+  });
+
   auto sh = std::make_shared<ShortcutOptions>();
   sh->particle_size_mm = 0.47;
   sh->width_mm = 75;

@@ -15,7 +15,7 @@ void Progress::update(const Simulation& sim, const History& h) {
   const bool lab = test_ != "none";
   double stress = 0, strain = 0, fraction = 0;
   if (lab) {
-    stress = h.column(shear ? "shear_stress" : "stress").back();
+    stress = h.column(shear ? "shear_stress" : test_ == "biaxial" ? "deviatoric_stress" : "stress").back();
     strain = h.column(shear ? "shear_displacement" : "axial_strain").back();
     if (stress > peak_) {
       peak_ = stress;

@@ -68,8 +68,9 @@ void run_pictures(const std::string& dir, bool quiet) {
     std::fprintf(stderr, "bpm2d: warning: pictures were not made (plot_run.py not found; set BPM2D_DATA_DIR)\n");
     return;
   }
-  if (run_program({tool_python(), script, dir}, quiet) != 0)
-    std::fprintf(stderr, "bpm2d: warning: pictures were not made (%s failed)\n", script.c_str());
+  const int rc = run_program({tool_python(), script, dir}, quiet);
+  if (rc == 3) throw WriteFailure(dir + "/*.png.tmp", "plot_run.py could not write the pictures");
+  if (rc != 0) std::fprintf(stderr, "bpm2d: warning: pictures were not made (%s failed)\n", script.c_str());
 }
 
 // The first particle column written to frames that holds a non-finite value, or "".
@@ -112,7 +113,7 @@ std::int64_t saturating_add(std::int64_t a, std::int64_t b) {
 // What a strength test measures: left out of the summary of a run that did not finish,
 // so an interrupted or failed run never reports a strength or a modulus.
 bool is_measurement(const std::string& key) {
-  static const char* const kKeys[] = {"peak_stress_pa", "ucs_pa", "tensile_strength_pa", "shear_strength_pa",
+  static const char* const kKeys[] = {"peak_stress_pa", "ucs_pa", "peak_deviatoric_stress_pa", "tensile_strength_pa", "shear_strength_pa",
                                       "strain_at_peak", "youngs_modulus_pa", "poisson_ratio", "peak_force_n",
                                       "displacement_at_peak_m", "fast_phase_end_strain"};
   for (const char* k : kKeys)
@@ -252,6 +253,11 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   try {
     if (s.test == "ucs") result = run_ucs(sim, s.platen, observe);
     else if (s.test == "brazilian") result = run_brazilian(sim, s.platen, observe);
+    else if (s.test == "biaxial") {
+      BiaxialTestSpec b = s.biaxial;
+      b.platen = s.platen;
+      result = run_biaxial(sim, b, observe);
+    }
     else if (s.test == "direct_shear") result = run_direct_shear(sim, s.shear, observe);
     else {
       result.test = "none";

@@ -105,8 +105,15 @@ void read_bonds(TableReader t, Scene& s) {
 }
 
 void read_test(TableReader t, Scene& s) {
-  s.test = t.text("kind", s.test, {"ucs", "brazilian", "direct_shear", "none"});
-  if (s.test == "ucs" || s.test == "brazilian") {
+  s.test = t.text("kind", s.test, {"ucs", "brazilian", "biaxial", "direct_shear", "none"});
+  if (s.test == "biaxial") {
+    BiaxialTestSpec& b = s.biaxial;
+    b.confining_stress = t.quantity("confining_stress", Kind::kStress, b.confining_stress, 0, 1e10);
+    b.servo_max_speed = t.quantity("servo_max_speed", Kind::kVelocity, b.servo_max_speed, 0, 100, true);
+    b.servo_tolerance = t.quantity("servo_tolerance", Kind::kNone, b.servo_tolerance, 0, 1, true);
+    b.max_consolidation_steps = t.integer("max_consolidation_steps", b.max_consolidation_steps, 1, kMaxTestSteps);
+  }
+  if (s.test == "ucs" || s.test == "brazilian" || s.test == "biaxial") {
     PlatenTestSpec& p = s.platen;
     p.platen_velocity = t.quantity("platen_velocity", Kind::kVelocity, p.platen_velocity, 0, 100, true);
     p.stop_fraction = t.quantity("stop_fraction", Kind::kNone, p.stop_fraction, 0, 1, true);
@@ -258,6 +265,8 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   read_run(TableReader(top.subtable("run"), "run", name), s);
   read_output(TableReader(top.subtable("output"), "output", name), s);
   top.finish();
+  if (s.test == "biaxial" && s.shape != "rectangle" && s.shape != "file")
+    throw Error(name + ": [test] kind = \"biaxial\" needs [specimen] shape = \"rectangle\" (or a packing file)");
   if (s.test == "direct_shear" && s.shape != "notched_shear_box")
     throw Error(name + ": [test] kind = \"direct_shear\" needs [specimen] shape = \"notched_shear_box\"");
   if (s.shape == "rectangle" || s.shape == "notched_shear_box" || s.shape == "disc") {

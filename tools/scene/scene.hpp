@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/simulation.hpp"
+#include "specimens/biaxial_test.hpp"
 #include "specimens/genesis.hpp"
 #include "specimens/lab_tests.hpp"
 
@@ -49,8 +50,9 @@ struct Scene {
   double particle_size = 0.27e-3;
   ParticleSizeMeaning size_meaning = ParticleSizeMeaning::kMinimumRadius;
   std::string bonds = "all";        // none | all | file
-  std::string test = "ucs";         // ucs | brazilian | direct_shear | none
-  PlatenTestSpec platen;
+  std::string test = "ucs";         // ucs | brazilian | biaxial | direct_shear | none
+  PlatenTestSpec platen;            // ucs, brazilian, and the axial loading of biaxial
+  BiaxialTestSpec biaxial;          // biaxial: confinement (its .platen is `platen`)
   ShearTestSpec shear;
   std::vector<SceneWall> walls;     // extra walls (test = "none")
   Settings settings;

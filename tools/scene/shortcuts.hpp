@@ -14,6 +14,7 @@ struct ShortcutOptions {
   double velocity = 0.016;
   double timestep_factor = 0.8;
   double normal_stress_mpa = 8;
+  double confining_stress_mpa = 0;  // biaxial
   int threads = 0;
   std::uint64_t seed = 1;
   std::string loading = "auto";  // UCS and Brazilian: auto, quasi_static or constant (docs/physics.md)
