@@ -140,6 +140,7 @@ void write_xdmf(const std::string& path, const std::string& h5, const std::vecto
   AtomicTextFile file(path);
   {
     std::ofstream& out = file.stream();
+    out.precision(17);  // times as run.h5 holds them
     out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
         << "  <Grid Name=\"discs\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     auto item = [&](const FrameRecord& f, const FrameColumn& c) {

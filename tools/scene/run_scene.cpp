@@ -155,8 +155,12 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
 
   // Genesis runs without gravity (it would empty the vessel once its walls go);
   // the scene's gravity acts from the test on.
+  // So does damping: genesis cycles a packing to rest with at least PFC's local damping
+  // 0.7 (an undamped vessel never settles: damping = 0 ended in interpenetration, found by
+  // bench/hardening_sweep.py); the scene's damping acts from the test on.
   Settings genesis_settings = s.settings;
   genesis_settings.gravity_x = genesis_settings.gravity_y = 0;
+  if (s.shape != "file") genesis_settings.damping = std::max<Real>(genesis_settings.damping, 0.7);
   Simulation sim(genesis_settings);
   const Index mat = sim.add_material(s.material);
   const bool tty = isatty(fileno(stderr)) && !opt.quiet;
@@ -176,6 +180,7 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
     return interrupt_exit_code();
   }
   sim.set_gravity(s.settings.gravity_x, s.settings.gravity_y);
+  sim.set_damping(s.settings.damping);
   for (const auto& w : s.walls) {
     const Index k = sim.add_wall(w.init);
     if (w.servo.enabled) sim.set_servo(k, w.servo);
@@ -210,6 +215,8 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   // run as failed (issue #16 item 6), with the rows and frames before it kept.
   std::string non_finite;
   auto write_frame = [&](const Simulation& m) {
+    // One frame per step: the final frame of a test that ended on a frame step is that frame.
+    if (!file.frames().empty() && file.frames().back().step == m.step_count()) return;
     const std::string bad = non_finite_particle_column(m);
     if (!bad.empty()) {
       if (non_finite.empty()) non_finite = "particle column " + bad;
