@@ -136,10 +136,28 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
   std::size_t peak_row = 0;
   double s3_sum = 0, s3_dev_to_peak = 0, s3_dev = 0;
   std::int64_t samples = 0;
+  double s3_dev_instant = 0, s3_dev_instant_to_peak = 0;
   while (true) {
-    sim.step(p.history_interval);
-    const BoxState b = measure_box(sim, w, t, w0);
-    for (Index k : {w.left, w.right}) servo(k, b.sep_y);  // the stress acts on the current height
+    // sigma_3 is read as a load cell reads it: the mean over the sample interval of
+    // readings every kReadEvery steps (a bond-break burst sends a stress wave into a side
+    // wall that the servo corrects within a few hundred steps; one instantaneous reading
+    // would take the wave for the servo's error). The largest instantaneous departure is
+    // reported too.
+    constexpr std::int64_t kReadEvery = 5;
+    double s3_read = 0;
+    std::int64_t reads = 0, done = 0;
+    while (done < p.history_interval) {
+      const std::int64_t n = std::min(kReadEvery, p.history_interval - done);
+      sim.step(n);
+      done += n;
+      const BoxState bi = measure_box(sim, w, t, w0);
+      for (Index k : {w.left, w.right}) servo(k, bi.sep_y);  // the stress acts on the current height
+      s3_read += bi.sigma_3;
+      ++reads;
+      if (s3 > 0) s3_dev_instant = std::max(s3_dev_instant, std::abs(bi.sigma_3 - s3) / s3);
+    }
+    BoxState b = measure_box(sim, w, t, w0);
+    b.sigma_3 = s3_read / reads;
     cracks.update(sim);
     sample(b);
     const double strain = (h0 - b.sep_y) / h0, q = b.sigma_1 - b.sigma_3;
@@ -158,6 +176,7 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
       sigma1_at_peak = b.sigma_1;
       peak_row = r.history.rows() - 1;
       s3_dev_to_peak = s3_dev;
+      s3_dev_instant_to_peak = s3_dev_instant;
     }
     if (observe && !observe(sim, r.history)) {
       r.stop_reason = "interrupted";
@@ -194,7 +213,10 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
                {"poisson_ratio", (lb - la) / (eb - ea)},
                {"consolidation_steps", double(consolidation_steps)}};
   // The side stress's largest departure from the target up to the peak (0 unconfined).
-  if (s3 > 0) r.summary.push_back({"confining_stress_max_deviation_to_peak", s3_dev_to_peak});
+  if (s3 > 0) {
+    r.summary.push_back({"confining_stress_max_deviation_to_peak", s3_dev_to_peak});
+    r.summary.push_back({"confining_stress_max_instant_deviation_to_peak", s3_dev_instant_to_peak});
+  }
   add_common_summary(r, sim, bonds0, sim.step_count() - step0, sim.time() - time0, wall_s, cracks);
   r.summary.push_back({"loading_quasi_static", loading.mode == Loading::kQuasiStatic ? 1.0 : 0.0});
   return r;

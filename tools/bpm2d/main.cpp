@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include "engine/error.hpp"
 #include "engine/io/output_file.hpp"
@@ -17,6 +18,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"bpm2d: 2D bonded-particle simulation of rock and concrete lab tests"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("bpm2d ") + bpm::kVersion + " (" + bpm::git_sha() + ")");
   int exit_code = 0;
   bpm::cli::add_demo_command(app);
   bpm::cli::add_scene_commands(app, exit_code);
