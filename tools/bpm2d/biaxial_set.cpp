@@ -86,6 +86,11 @@ int run_biaxial_set(const ShortcutOptions& o, const RunOptions& r, const std::ve
                                   "--velocity", number(o.velocity), "--seed", std::to_string(o.seed),
                                   "--timestep-factor", number(o.timestep_factor), "--loading", o.constant_rate ? "constant" : o.loading,
                                   "--threads", std::to_string(o.threads), "--out", sub, "--quiet"};
+    if (!o.material_file.empty()) a.insert(a.end(), {"--material", o.material_file});
+    if (o.stop_fraction >= 0) a.insert(a.end(), {"--stop-fraction", number(o.stop_fraction)});
+    if (o.strain_limit >= 0) a.insert(a.end(), {"--strain-limit", number(o.strain_limit)});
+    if (o.history_every >= 0) a.insert(a.end(), {"--history-every", std::to_string(o.history_every)});
+    if (o.frames >= 0) a.insert(a.end(), {"--frames", std::to_string(o.frames)});
     if (r.overwrite) a.push_back("--overwrite");
     if (r.no_pictures) a.push_back("--no-pictures");
     if (r.vtp) a.push_back("--vtp");

@@ -62,6 +62,19 @@ CLI::App* add_shortcut(CLI::App& app, const std::string& name, const std::string
                     "while the specimen is elastic, --velocity from the first cracks on) or constant")
         ->check(CLI::IsMember({"auto", "quasi_static", "constant"}));
   }
+  // Test settings and the material (defaults: the scene's, docs/scene-format.md).
+  cmd->add_option("--material", o->material_file, "TOML file with a [material] table (default: Table 1)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--stop-fraction", o->stop_fraction, "stop below this fraction of the peak after it (0.8)")
+      ->check(CLI::Range(0.0, 1.0));
+  if (test == "direct_shear")
+    cmd->add_option("--displacement-limit", o->displacement_limit_mm, "stop at this shear displacement, mm (4)")
+        ->check(CLI::PositiveNumber);
+  else
+    cmd->add_option("--strain-limit", o->strain_limit, "stop at this axial strain (0.05)")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--history-every", o->history_every, "steps between history samples (100)")
+      ->check(CLI::Range(1, 1000000000));
+  cmd->add_option("--frames", o->frames, "frames over the test (40)")->check(CLI::Range(0, 100000));
   add_output_flags(cmd, *r);
   cmd->callback([o, r, test, &exit_code] {
     if (r->threads >= 0) o->threads = r->threads;

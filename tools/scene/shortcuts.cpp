@@ -1,11 +1,38 @@
 #include "tools/scene/shortcuts.hpp"
 
 #include <cstdint>
+#include <filesystem>
+#include <toml++/toml.h>
+
+#include "engine/error.hpp"
 #include <sstream>
 #include <string>
 
 namespace bpm::cli {
 namespace {
+
+// The [material] table of a material file, as TOML text for the scene.
+std::string material_table(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error("--material = " + path + ": is not a file; give a TOML file with a [material] table");
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << "--material = " << path << ":" << e.source().begin.line << ": " << e.description()
+       << "; fix the TOML syntax at that line";
+    throw Error(os.str());
+  }
+  const toml::table* m = root["material"].as_table();
+  if (!m || root.size() != 1)
+    throw Error("--material = " + path + ": must hold one [material] table and nothing else (keys as in a scene, "
+                "docs/scene-format.md)");
+  std::ostringstream os;
+  os << "# from --material " << path << "\n" << toml::table{{"material", *m}} << "\n";
+  return os.str();
+}
 
 // TOML integers stop at 2^63 - 1: larger seeds go into the scene as strings.
 std::string seed_text(std::uint64_t seed) {
@@ -18,7 +45,9 @@ std::string seed_text(std::uint64_t seed) {
 std::string shortcut_scene(const ShortcutOptions& o, const std::string& test) {
   std::ostringstream s;
   s.precision(10);
-  s << "# made by `bpm2d " << test << "` from its flags\n[specimen]\n";
+  s << "# made by `bpm2d " << test << "` from its flags\n";
+  if (!o.material_file.empty()) s << material_table(o.material_file);
+  s << "[specimen]\n";
   if (test == "ucs" || test == "biaxial") s << "shape = \"rectangle\"\nwidth = \"" << o.width_mm << " mm\"\nheight = \"" << o.height_mm << " mm\"\n";
   if (test == "brazilian") s << "shape = \"disc\"\ndiameter = \"" << o.diameter_mm << " mm\"\n";
   if (test == "direct_shear")
@@ -29,7 +58,13 @@ std::string shortcut_scene(const ShortcutOptions& o, const std::string& test) {
   if (test == "biaxial") s << "confining_stress = \"" << o.confining_stress_mpa << " MPa\"\n";
   if (test == "direct_shear") s << "normal_stress = \"" << o.normal_stress_mpa << " MPa\"\n";
   else s << "loading = \"" << (o.constant_rate ? "constant" : o.loading) << "\"\n";
+  if (o.stop_fraction >= 0) s << "stop_fraction = " << o.stop_fraction << "\n";
+  if (o.strain_limit >= 0 && test != "direct_shear") s << "strain_limit = " << o.strain_limit << "\n";
+  if (o.displacement_limit_mm >= 0 && test == "direct_shear")
+    s << "displacement_limit = \"" << o.displacement_limit_mm << " mm\"\n";
+  if (o.history_every >= 0) s << "history_every = " << o.history_every << "\n";
   s << "\n[run]\nthreads = " << o.threads << "\nseed = " << seed_text(o.seed) << "\ntimestep_factor = " << o.timestep_factor << "\n";
+  if (o.frames >= 0) s << "\n[output]\nframes = " << o.frames << "\n";
   return s.str();
 }
 

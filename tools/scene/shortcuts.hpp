@@ -19,10 +19,16 @@ struct ShortcutOptions {
   std::uint64_t seed = 1;
   std::string loading = "auto";  // UCS and Brazilian: auto, quasi_static or constant (docs/physics.md)
   bool constant_rate = false;     // --constant-rate: loading = constant, the paper's protocol
+  // Optional test settings (negative: the scene default) and a material file, a TOML file
+  // holding one [material] table (keys as in a scene; specimens/materials/).
+  double stop_fraction = -1, strain_limit = -1, displacement_limit_mm = -1;
+  std::int64_t history_every = -1, frames = -1;
+  std::string material_file;
 };
 
 // The shortcut's scene as TOML text (stored in run.h5 like any scene file);
-// test: "ucs", "brazilian" or "direct_shear".
+// test: "ucs", "brazilian", "biaxial" or "direct_shear". Throws bpm::Error naming
+// --material when its file is not one [material] table.
 std::string shortcut_scene(const ShortcutOptions& o, const std::string& test);
 
 }  // namespace bpm::cli

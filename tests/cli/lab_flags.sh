@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The lab shortcuts' material file and test settings (issue #17 item 4): the Table-1 file
+# gives the default run bit for bit, a weaker file a lower peak, bad files exit 2, and the
+# settings reach the scene stored in run.h5.
+set -uo pipefail
+bin=$(realpath "$1") py=$2 src=$(realpath "$3/..")
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+cd "$dir"
+fails=0
+small="--width 6 --height 12 --seed 2 --threads 1 --quiet --no-pictures"
+"$bin" ucs $small --out default || fails=$((fails + 1))
+"$bin" ucs $small --material "$src/specimens/materials/table1_concrete.toml" --out table1 || fails=$((fails + 1))
+sed 's/"50 MPa"/"25 MPa"/g' "$src/specimens/materials/table1_concrete.toml" > weak.toml
+"$bin" ucs $small --material weak.toml --stop-fraction 0.5 --strain-limit 0.04 --history-every 50 --out weak \
+  || fails=$((fails + 1))
+"$py" - <<'PY' || fails=$((fails + 1))
+import json, h5py
+d, t, w = (json.load(open(n + "/summary.json")) for n in ("default", "table1", "weak"))
+assert d["peak_stress_pa"] == t["peak_stress_pa"], (d["peak_stress_pa"], t["peak_stress_pa"])
+assert w["peak_stress_pa"] < 0.7 * d["peak_stress_pa"], (w["peak_stress_pa"], d["peak_stress_pa"])
+scene = h5py.File("weak/run.h5", "r")["parameters"].attrs["scene"]
+scene = scene.decode() if isinstance(scene, bytes) else scene
+for text in ("pb_tensile_mean = '25 MPa'", "stop_fraction = 0.5", "strain_limit = 0.04", "history_every = 50"):
+    assert text in scene, text
+print("material file: Table 1 bit for bit (%.8g Pa), weak %.4g Pa; settings in the scene" %
+      (d["peak_stress_pa"], w["peak_stress_pa"]))
+PY
+printf '[material]\ndensity = 2500\n[specimen]\nshape = "disc"\n' > two_tables.toml
+msg=$("$bin" ucs $small --material two_tables.toml --out x 2>&1); rc=$?
+[[ $rc -eq 2 ]] && grep -q "must hold one \[material\] table" <<<"$msg" || { echo "FAIL two tables: $rc $msg"; fails=$((fails + 1)); }
+printf '[material]\ndensty = 2500\n' > typo.toml
+msg=$("$bin" ucs $small --material typo.toml --out x 2>&1); rc=$?
+[[ $rc -eq 2 ]] && grep -q "densty: unknown key" <<<"$msg" || { echo "FAIL typo: $rc $msg"; fails=$((fails + 1)); }
+echo "$fails failed"
+[[ $fails -eq 0 ]]
