@@ -11,9 +11,18 @@ add_library(bpm_scene STATIC
   scene/table_reader.cpp
   scene/units.cpp)
 target_link_libraries(bpm_scene PUBLIC bpm_engine bpm_io tomlplusplus::tomlplusplus PRIVATE bpm_options)
-target_compile_definitions(bpm_scene PRIVATE
-  BPM_SOURCE_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-  BPM_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/bpm2d")
+target_compile_definitions(bpm_scene PRIVATE BPM_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/bpm2d")
+target_link_libraries(bpm_scene PRIVATE ${CMAKE_DL_LIBS})
+# The build tree's own share/bpm2d (found relative to bin/bpm2d and python/, as installed).
+set(_scripts plot_run.py study_report.py)
+set(_copied)
+foreach(s ${_scripts})
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/share/bpm2d/${s}
+                     COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/${s} ${CMAKE_BINARY_DIR}/share/bpm2d/${s}
+                     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${s})
+  list(APPEND _copied ${CMAKE_BINARY_DIR}/share/bpm2d/${s})
+endforeach()
+add_custom_target(bpm2d_scripts ALL DEPENDS ${_copied})
 if(Python3_EXECUTABLE)
   target_compile_definitions(bpm_scene PRIVATE BPM_PYTHON="${Python3_EXECUTABLE}")
 endif()

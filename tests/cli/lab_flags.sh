@@ -32,5 +32,10 @@ msg=$("$bin" ucs $small --material two_tables.toml --out x 2>&1); rc=$?
 printf '[material]\ndensty = 2500\n' > typo.toml
 msg=$("$bin" ucs $small --material typo.toml --out x 2>&1); rc=$?
 [[ $rc -eq 2 ]] && grep -q "densty: unknown key" <<<"$msg" || { echo "FAIL typo: $rc $msg"; fails=$((fails + 1)); }
+# Issue #17 item 3: the picture script is found relative to the binary, so a moved tree
+# (bin/ and share/bpm2d/ side by side) still makes its pictures.
+mkdir -p moved/bin moved/share && cp "$bin" moved/bin/ && cp -r "$(dirname "$bin")/../share/bpm2d" moved/share/
+env -u BPM2D_DATA_DIR moved/bin/bpm2d ucs --width 3 --height 6 --quiet --out moved_run >/dev/null 2>&1
+[[ -s moved_run/stress_strain.png && -s moved_run/failure_pattern.png ]] || { echo "FAIL moved tree: no pictures"; fails=$((fails + 1)); }
 echo "$fails failed"
 [[ $fails -eq 0 ]]

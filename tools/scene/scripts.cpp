@@ -1,5 +1,6 @@
 #include "tools/scene/scripts.hpp"
 
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -13,17 +14,23 @@ extern char** environ;
 namespace bpm::cli {
 namespace fs = std::filesystem;
 
+// The scripts sit in share/bpm2d beside the binary's bin/ (the build tree copies them
+// there, an install puts them there), found relative to the running program or to the
+// library holding this code (the Python module), so a moved or installed tree keeps its
+// pictures; BPM2D_DATA_DIR overrides.
 std::string find_tool_script(const std::string& name) {
   std::vector<fs::path> places;
   if (const char* dir = std::getenv("BPM2D_DATA_DIR")) places.emplace_back(dir);
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) places.push_back(exe.parent_path().parent_path() / "share" / "bpm2d");
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&find_tool_script), &info) && info.dli_fname) {
+    const fs::path lib = fs::absolute(info.dli_fname, ec);
+    if (!ec) places.push_back(lib.parent_path().parent_path() / "share" / "bpm2d");
+  }
 #ifdef BPM_INSTALL_DATA_DIR
   places.emplace_back(BPM_INSTALL_DATA_DIR);
-#endif
-#ifdef BPM_SOURCE_TOOLS_DIR
-  places.emplace_back(BPM_SOURCE_TOOLS_DIR);
 #endif
   for (const fs::path& p : places)
     if (fs::exists(p / name, ec)) return (p / name).string();
