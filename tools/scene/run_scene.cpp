@@ -232,9 +232,11 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
                                         ? s.output.frames_every
                                         : std::max<std::int64_t>(1, estimate / std::max<std::int64_t>(s.output.frames, 1));
   std::int64_t next_frame = saturating_add(sim.step_count(), frames_every);
-  Progress progress(tty, s.test);
+  Progress progress(tty, s.test, s.test == "direct_shear" ? s.shear.stop_fraction : s.platen.stop_fraction,
+                    s.test == "direct_shear" ? s.shear.displacement_limit : s.platen.strain_limit);
   const auto t0 = std::chrono::steady_clock::now();
   const std::int64_t step0 = sim.step_count();
+  progress.begin(step0);
   // Rows sampled so far, all finite, kept here too: a test that throws takes its history
   // with it, and a row holding a non-finite value stops the run before it is written.
   History sampled;
