@@ -7,7 +7,8 @@ Writes into OUTDIR:
   stress_strain.png    UCS / Brazilian: stress against axial strain, peak and the
                        secant-modulus chord marked (shear: shear stress against
                        shear displacement, shear_curve.png instead)
-  failure_pattern.png  discs light grey, tensile cracks black, shear cracks red
+  failure_pattern.png  framed on the specimen (mm axes): discs light grey, tensile cracks
+                       black, shear cracks red, platens, ejected discs at the frame edge
 """
 import json
 import math
@@ -16,6 +17,8 @@ import sys
 
 import h5py
 import matplotlib
+import numpy as np
+import re
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -25,7 +28,7 @@ from matplotlib.collections import EllipseCollection, LineCollection  # noqa: E4
 def curve(out, h5, summary):
     hist = h5["history"]
     test = summary.get("test", "")
-    fig, ax = plt.subplots(figsize=(5.5, 4))
+    fig, ax = plt.subplots(figsize=(6.5, 4))
     if test == "direct_shear":
         x = hist["shear_displacement"][:] * 1e3
         y = hist["shear_stress"][:] / 1e6
@@ -62,6 +65,21 @@ def curve(out, h5, summary):
                     label="E = %.2f GPa (secant 25-50%%)" % (e / 1e9))
         ax.set_xlabel("axial strain (%)" if test == "ucs" else "platen closure / D (%)")
         ax.set_ylabel("stress (MPa)")
+        if test == "ucs" and "lateral_strain" in hist:
+            # lateral and volumetric strain (area change, dilation +) and the cracks, on a second axis
+            lat = hist["lateral_strain"][:]
+            vol = (1 - hist["axial_strain"][:]) * (1 + lat) - 1
+            ax2 = ax.twinx()
+            ax2.plot(x, lat * 100, color="tab:green", lw=0.8, ls="--", label="lateral strain")
+            ax2.plot(x, vol * 100, color="tab:olive", lw=0.8, ls=":", label="volumetric strain")
+            ax2.set_ylabel("lateral, volumetric strain (%)", color="tab:green")
+            if "cracks_tensile" in hist:
+                cracks = hist["cracks_tensile"][:] + hist["cracks_shear"][:]
+                ax3 = ax.twinx()
+                ax3.spines["right"].set_position(("axes", 1.18))
+                ax3.plot(x, cracks, color="tab:purple", lw=0.8, label="cracks")
+                ax3.set_ylabel("cracks", color="tab:purple")
+            ax2.legend(loc="lower right", fontsize=7)
         name = "stress_strain.png"
     else:
         plt.close(fig)
@@ -99,31 +117,78 @@ def save(fig, path):
         raise WriteFailed("disk full / write failed: %s (%s)" % (tmp, e.strerror or e))
 
 
+def frame_limits(x, y, r, x0, y0, r0, margin=0.08):
+    """The view of the failure pattern: the specimen as it started (first frame's extent)
+    grown by the strain it took and a margin, so a few ejected discs do not shrink the
+    specimen to a corner. Returns (xmin, xmax, ymin, ymax, inside) with `inside` a mask of
+    the discs in view (the rest are drawn at the frame edge and counted)."""
+    w0 = (x0 + r0).max() - (x0 - r0).min()
+    h0 = (y0 + r0).max() - (y0 - r0).min()
+    pad = margin * max(w0, h0)
+    xmin, xmax = (x0 - r0).min() - pad, (x0 + r0).max() + pad
+    ymin, ymax = (y0 - r0).min() - pad, (y0 + r0).max() + pad
+    inside = (x - r >= xmin) & (x + r <= xmax) & (y - r >= ymin) & (y + r <= ymax)
+    return xmin, xmax, ymin, ymax, inside
+
+
+def scene_value(h5, key):
+    """A value of the scene stored in run.h5 (/parameters scene), as its text, or None."""
+    text = h5["parameters"].attrs.get("scene", "")
+    text = text.decode() if isinstance(text, bytes) else str(text)
+    m = re.search(r"^\s*%s\s*=\s*\"?([^\"\n#]+)\"?" % re.escape(key), text, re.M)
+    return m.group(1).strip() if m else None
+
+
 def pattern(out, h5, summary):
     frames = sorted(h5["frames"].keys())
     if not frames:
         return
-    f = h5["frames"][frames[-1]]
-    x, y, r = f["x"][:], f["y"][:], f["radius"][:]
+    f0, f = h5["frames"][frames[0]], h5["frames"][frames[-1]]
+    mm = 1e3
+    x, y, r = f["x"][:] * mm, f["y"][:] * mm, f["radius"][:] * mm
+    xmin, xmax, ymin, ymax, inside = frame_limits(x, y, r, f0["x"][:] * mm, f0["y"][:] * mm, f0["radius"][:] * mm)
     fig, ax = plt.subplots(figsize=(5, 6))
-    ax.add_collection(EllipseCollection(2 * r, 2 * r, 0, units="xy", offsets=list(zip(x, y)),
-                                        transOffset=ax.transData, facecolors="0.85",
-                                        edgecolors="0.6", linewidths=0.2))
+    ax.add_collection(EllipseCollection(2 * r[inside], 2 * r[inside], 0, units="xy",
+                                        offsets=list(zip(x[inside], y[inside])), transOffset=ax.transData,
+                                        facecolors="0.85", edgecolors="0.6", linewidths=0.2))
+    ejected = int((~inside).sum())
+    if ejected:  # at the frame's edge, where they left it
+        ex = np.clip(x[~inside], xmin, xmax)
+        ey = np.clip(y[~inside], ymin, ymax)
+        ax.plot(ex, ey, ">", color="tab:purple", ms=5, clip_on=False, label="%d ejected disc%s (at the edge)" %
+                (ejected, "" if ejected == 1 else "s"))
     c = h5["cracks"] if "cracks" in h5 else None
     if c is not None and len(c["x"]):
         segs = {0: [], 1: []}
-        for cx, cy, a, ln, t in zip(c["x"][:], c["y"][:], c["angle"][:], c["length"][:], c["type"][:]):
+        for cx, cy, a, ln, t in zip(c["x"][:] * mm, c["y"][:] * mm, c["angle"][:], c["length"][:] * mm, c["type"][:]):
             dx, dy = 0.5 * ln * math.cos(a), 0.5 * ln * math.sin(a)
             segs[int(t)].append([(cx - dx, cy - dy), (cx + dx, cy + dy)])
-        ax.add_collection(LineCollection(segs[0], colors="black", linewidths=1.0, label="tensile"))
-        ax.add_collection(LineCollection(segs[1], colors="red", linewidths=1.0, label="shear"))
-    ax.set_xlim(x.min() - 2 * r.max(), x.max() + 2 * r.max())
-    ax.set_ylim(y.min() - 2 * r.max(), y.max() + 2 * r.max())
+        ax.add_collection(LineCollection(segs[0], colors="black", linewidths=1.0,
+                                         label="tensile cracks (%d)" % len(segs[0])))
+        ax.add_collection(LineCollection(segs[1], colors="red", linewidths=1.0, label="shear cracks (%d)" % len(segs[1])))
+    hist = h5["history"]
+    test = summary.get("test", "")
+    if test in ("ucs", "brazilian", "biaxial") and "axial_strain" in hist and len(hist["axial_strain"]):
+        # The platens where they ended: they close symmetrically from the first frame's extent.
+        strain = float(hist["axial_strain"][-1])
+        y_lo, y_hi = (f0["y"][:] - f0["radius"][:]).min() * mm, (f0["y"][:] + f0["radius"][:]).max() * mm
+        h = y_hi - y_lo
+        for k, yp in enumerate((y_lo + 0.5 * h * strain, y_hi - 0.5 * h * strain)):
+            ax.plot([xmin, xmax], [yp, yp], color="0.3", lw=2.5, solid_capstyle="butt",
+                    label="platens" if k == 0 else None)
+    ax.set_xlim(xmin, xmax)
+    ax.set_ylim(ymin, ymax)
     ax.set_aspect("equal")
-    ax.set_xticks([])
-    ax.set_yticks([])
-    ax.set_title("cracks: %d tensile (black), %d shear (red)" %
-                 (summary.get("cracks_tensile") or 0, summary.get("cracks_shear") or 0), fontsize=9)
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    size = scene_value(h5, "particle_size")
+    rate = scene_value(h5, "platen_velocity")
+    w0 = ((f0["x"][:] + f0["radius"][:]).max() - (f0["x"][:] - f0["radius"][:]).min()) * mm
+    h0 = ((f0["y"][:] + f0["radius"][:]).max() - (f0["y"][:] - f0["radius"][:]).min()) * mm
+    ax.set_title("%s %.0f x %.0f mm, particle size %s, %s, seed %s\n%d discs, %d cracks" % (
+        test, w0, h0, size or "?", rate or "?", summary.get("seed", "?"), summary.get("n_particles", 0),
+        (summary.get("cracks_tensile") or 0) + (summary.get("cracks_shear") or 0)), fontsize=8)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=2, fontsize=7, frameon=False)
     fig.tight_layout()
     save(fig, os.path.join(out, "failure_pattern.png"))
     plt.close(fig)
