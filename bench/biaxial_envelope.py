@@ -23,7 +23,10 @@ def fit(points):
 def main():
     root = sys.argv[1]
     rows, pooled = [], []
-    lines = ["# Biaxial envelope, Table-1 concrete", ""]
+    lines = ["# Biaxial envelope, Table-1 concrete", "",
+             "`for S in 1 2 3; do bpm2d biaxial --width 25 --height 50 --seed $S --confining-stress 0,2,5,10 "
+             "--jobs 2 --out DIR/seed_$S --no-pictures; done` (constant rate 0.016 m/s, Rmin 0.27 mm), then "
+             "`/usr/bin/python3 bench/biaxial_envelope.py DIR`.", ""]
     by_s3 = {}
     for path in sorted(glob.glob(os.path.join(root, "seed_*", "envelope.json"))):
         seed = path.split(os.sep)[-2]
@@ -49,6 +52,15 @@ def main():
     c, phi, sc, k, rms = fit(pooled)
     lines.append("| all seeds | %d | %.2f | %.2f | %.1f | %.3f | %.2f | |" % (len(pooled), c / 1e6, phi, sc / 1e6, k,
                                                                          rms / 1e6))
+    dev = []
+    for path in sorted(glob.glob(os.path.join(root, "seed_*", "confining_*MPa", "summary.json"))):
+        sm = json.load(open(path))
+        if "confining_stress_max_deviation_to_peak" in sm:
+            dev.append((sm["confining_stress_pa"] / 1e6, sm["seed"], sm["confining_stress_max_deviation_to_peak"],
+                        sm.get("confining_stress_max_instant_deviation_to_peak", float("nan"))))
+    lines += ["", "Side stress: largest departure from the target up to the peak (sample mean / instantaneous):", "",
+              "| sigma_3 (MPa) | seed | sample mean | instantaneous |", "|---|---|---|---|"]
+    lines += ["| %g | %d | %.2f%% | %.2f%% |" % (a, b, 100 * c, 100 * d) for a, b, c, d in sorted(dev)]
     print("\n".join(lines))
 
 

@@ -1,4 +1,4 @@
-// Long validations (ctest label "validation"): a statistical check of the granular
+// Long validations (ctest label "validation"): the biaxial side servo at 5 MPa, a statistical check of the granular
 // Brazilian field against the elastic solution, and the energy balance of a whole UCS
 // test on the study's 25 x 50 mm specimen.
 #include <catch2/catch.hpp>
@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "helpers.hpp"
+#include "specimens/biaxial_test.hpp"
 #include "specimens/genesis.hpp"
 #include "specimens/lab_tests.hpp"
 #include "specimens/measure.hpp"
@@ -106,4 +107,20 @@ TEST_CASE("UCS of the 25 x 50 mm Table-1 specimen: energy closes within 0.5% thr
   INFO("final closure " << r.value("energy_closure_final") << ", peak stress " << r.value("peak_stress_pa"));
   CHECK(r.value("energy_closure_max") < 0.005);
   CHECK(r.value("n_bonds_broken") > 100);
+}
+
+// Issue #14: at 5 MPa confinement the side stress (the sample-interval mean a load cell
+// reads) stays within 2% of the target through the peak on the 25 x 50 mm Table-1
+// specimen. Measured 1.0 / 1.7 / 1.1% on seeds 1-3 (bench/results/biaxial/); on a
+// 12 x 24 mm specimen of ~700 discs bond-break bursts take it to 1.6-4.6%.
+TEST_CASE("biaxial at 5 MPa on the 25 x 50 mm specimen: side stress within 2% through the peak",
+          "[validation][biaxial]") {
+  Simulation sim = bpm::test::genesis_specimen(Shape::rectangle(0.025, 0.05), 1, 2, table1_concrete(), 0.27e-3);
+  BiaxialTestSpec spec;
+  spec.platen.loading.mode = Loading::kConstant;
+  spec.confining_stress = 5e6;
+  const LabResult r = run_biaxial(sim, spec);
+  REQUIRE(r.completed);
+  CHECK(r.value("confining_stress_max_deviation_to_peak") <= 0.02);
+  CHECK(std::abs(r.value("confining_stress_mean_pa") - 5e6) <= 0.005 * 5e6);
 }
