@@ -180,7 +180,7 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
     return interrupt_exit_code();
   }
   sim.set_gravity(s.settings.gravity_x, s.settings.gravity_y);
-  sim.set_damping(s.settings.damping);
+  if (genesis_settings.damping != s.settings.damping) sim.set_damping(s.settings.damping);
   for (const auto& w : s.walls) {
     const Index k = sim.add_wall(w.init);
     if (w.servo.enabled) sim.set_servo(k, w.servo);
