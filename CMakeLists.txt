@@ -56,6 +56,7 @@ endif()
 find_package(Python3 COMPONENTS Interpreter)
 if(BPM_WITH_IO)
   find_package(HDF5 REQUIRED COMPONENTS C CXX)
+  find_package(nlohmann_json 3 REQUIRED)  # summary.json (header-only)
   if(BPM_WITH_VDB)
     # Debian's OpenVDB 10 ships only FindOpenVDB.cmake, in the multiarch library folder.
     file(GLOB _openvdb_modules /usr/lib/*/cmake/OpenVDB /usr/local/lib/cmake/OpenVDB /usr/lib/cmake/OpenVDB)

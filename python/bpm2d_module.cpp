@@ -71,6 +71,7 @@ py::dict summary_dict(const SummaryFields& f) {
   py::dict d;
   for (const auto& [k, v] : f.text) d[py::str(k)] = v;
   for (const auto& [k, v] : f.counts) d[py::str(k)] = py::int_(v);
+  for (const auto& [k, v] : f.flags) d[py::str(k)] = py::bool_(v);
   for (const auto& [k, v] : f.numbers)
     if (std::isfinite(v)) d[py::str(k)] = v;
   return d;

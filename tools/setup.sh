@@ -9,6 +9,7 @@ packages=(
   g++ cmake ninja-build                    # toolchain
   libeigen3-dev                            # host-side geometry
   libhdf5-dev                              # run.h5 output (C and C++ API)
+  nlohmann-json3-dev                       # summary.json
   libopenvdb-dev libboost-iostreams-dev    # .vdb export (OpenVDB 10 needs boost-iostreams)
   catch2                                   # tests (v2)
   libtomlplusplus-dev libcli11-dev         # scene files, command line

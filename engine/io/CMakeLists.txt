@@ -16,7 +16,8 @@ add_library(bpm_io STATIC
   ${_vdb})
 add_library(bpm::io ALIAS bpm_io)
 set_target_properties(bpm_io PROPERTIES OUTPUT_NAME bpm2d_io EXPORT_NAME io)
-target_link_libraries(bpm_io PUBLIC bpm_engine PRIVATE hdf5::hdf5_cpp hdf5::hdf5 $<BUILD_INTERFACE:bpm_options>)
+target_link_libraries(bpm_io PUBLIC bpm_engine PRIVATE hdf5::hdf5_cpp hdf5::hdf5 $<BUILD_INTERFACE:bpm_options>
+                     $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_include_directories(bpm_io PRIVATE ${HDF5_INCLUDE_DIRS})
 if(BPM_WITH_VDB)
   target_link_libraries(bpm_io PRIVATE OpenVDB::openvdb)

@@ -8,6 +8,8 @@
 #include "engine/error.hpp"
 #include "engine/io/output_file.hpp"
 
+#include <nlohmann/json.hpp>
+
 namespace bpm {
 
 std::string json_escape(const std::string& s) {
@@ -39,31 +41,18 @@ double summary_value(const SummaryFields& f, const std::string& key) {
   return NAN;
 }
 
+// Through nlohmann::json (issue #17 item 6): shortest round-trip numbers (0.8, not
+// 0.80000000000000004), real booleans, integers as integers, keys in the order given.
 void write_summary_json(const std::string& path, const SummaryFields& f) {
+  nlohmann::ordered_json j;
+  for (const auto& [k, v] : f.text) j[k] = v;
+  for (const auto& [k, v] : f.counts) j[k] = v;
+  for (const auto& [k, v] : f.flags) j[k] = v;
+  for (const auto& [k, v] : f.numbers)
+    if (std::isfinite(v)) j[k] = v;
   AtomicTextFile file(path);
-  std::ofstream& out = file.stream();
-  out << "{\n";
-  bool first = true;
-  auto key = [&](const std::string& k) {
-    out << (first ? "" : ",\n") << "  \"" << json_escape(k) << "\": ";
-    first = false;
-  };
-  for (const auto& [k, v] : f.text) {
-    key(k);
-    out << "\"" << json_escape(v) << "\"";
-  }
-  for (const auto& [k, v] : f.counts) {
-    key(k);
-    out << v;
-  }
-  for (const auto& [k, v] : f.numbers) {
-    if (!std::isfinite(v)) continue;
-    key(k);
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    out << buf;
-  }
-  out << "\n}\n";
+  // Invalid UTF-8 in a scene name or message is replaced, never a throw mid-write.
+  file.stream() << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   file.commit();
 }
 

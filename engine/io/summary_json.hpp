@@ -13,6 +13,7 @@ struct SummaryFields {
   std::vector<std::pair<std::string, std::string>> text;    // written as strings
   std::vector<std::pair<std::string, double>> numbers;      // non-finite are left out
   std::vector<std::pair<std::string, std::uint64_t>> counts; // integers: seeds, steps, counts
+  std::vector<std::pair<std::string, bool>> flags;           // true / false
 };
 
 // The number called KEY, from numbers or counts; NaN when absent.

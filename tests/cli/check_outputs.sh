@@ -21,6 +21,14 @@ for key in ["test", "n_particles", "n_bonds_initial", "n_bonds_broken", "cracks_
     assert key in s, key
 assert s["status"] == "completed", s["status"]
 assert s["peak_stress_pa"] > 0 and s["youngs_modulus_pa"] > 0
+# Through a JSON library (issue #17 item 6): integers as integers, switches as booleans,
+# shortest round-trip numbers.
+text = open(os.path.join(out, "summary.json")).read()
+for key in ("n_particles", "steps", "seed", "threads", "n_bonds_initial", "cracks_tensile"):
+    assert type(s[key]) is int, key
+for key in ("density_scaling", "loading_quasi_static"):
+    assert type(s[key]) is bool, key
+assert '"timestep_factor": 0.8,' in text, "timestep_factor not written as 0.8"
 with h5py.File(os.path.join(out, "run.h5"), "r") as f:
     assert f.attrs["format"] == "bpm2d-run" and f.attrs["units"] == "SI"
     stress = f["history/stress"][:]

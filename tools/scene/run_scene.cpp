@@ -341,8 +341,17 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   out.numbers = {{"simulated_time_s", sim.time()},
                  {"wall_time_s", wall_s},
                  {"particle_steps_per_s", sim.n_particles() * double(steps) / std::max(wall_s, 1e-12)}};
+  // Switches the lab test reports as 0 / 1 are written as booleans.
+  for (const char* key : {"density_scaling", "loading_quasi_static"})
+    for (const auto& [k, v] : result.summary)
+      if (k == key) out.flags.push_back({k, v != 0});
+  auto flagged = [&](const std::string& k) {
+    for (const auto& [k2, v2] : out.flags)
+      if (k2 == k) return true;
+    return false;
+  };
   for (const auto& [k, v] : result.summary) {
-    bool present = counted(k);
+    bool present = counted(k) || flagged(k);
     for (const auto& [k2, v2] : out.numbers) present = present || k2 == k;
     if (!present && (measured || !is_measurement(k))) out.numbers.push_back({k, v});
   }
