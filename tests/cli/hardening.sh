@@ -39,6 +39,15 @@ expect "1 far disc" 2 "far.csv:3: x = 1e+30: is out of range" "$bin" run far.tom
 printf '0,0,0.001\n0.002,0,0.001\n9000,0,1e-3\n' > far2.csv; packing_scene far2 far2.csv
 expect "1 far disc in range" 0 "completed" "$bin" run far2.toml --out o_far2 --no-pictures
 
+# 2. An HDF5 packing of 2-D datasets overflowed the heap (two dims into one hsize_t).
+"$py" -c "
+import h5py, numpy as np
+with h5py.File('p2d.h5', 'w') as f:
+    f['x'] = np.zeros((3, 2)); f['y'] = np.zeros((3, 2)); f['radius'] = np.full((3, 2), 1e-3)
+"
+packing_scene p2d p2d.h5
+expect "2 2-D HDF5 packing" 2 "dataset x is not one-dimensional" "$bin" run p2d.toml --out o_p2d
+
 # 3. Shell injection through --out: the pictures run by argument vector, not a shell.
 packing_scene inj far2.csv
 "$bin" run inj.toml --out "$dir/x\$(touch $dir/pwned)" >/dev/null 2>&1
