@@ -178,39 +178,23 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
       s3_dev_to_peak = s3_dev;
       s3_dev_instant_to_peak = s3_dev_instant;
     }
-    if (observe && !observe(sim, r.history)) {
-      r.stop_reason = "interrupted";
+    if (reached_stop(r,
+                     {observe && !observe(sim, r.history),
+                      peak > 0 && strain > peak_strain && q < p.stop_fraction * peak && sim.intact_bonds() < bonds0,
+                      strain > p.strain_limit, sim.step_count() - step0 >= p.max_steps},
+                     "post-peak deviatoric stress below stop_fraction of the peak", "strain limit"))
       break;
-    }
-    if (peak > 0 && strain > peak_strain && q < p.stop_fraction * peak && sim.intact_bonds() < bonds0) {
-      r.completed = true;
-      r.stop_reason = "post-peak deviatoric stress below stop_fraction of the peak";
-      break;
-    }
-    if (strain > p.strain_limit) {
-      r.completed = true;
-      r.stop_reason = "strain limit";
-      break;
-    }
-    if (sim.step_count() - step0 >= p.max_steps) {
-      r.stop_reason = "step limit";
-      break;
-    }
   }
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  const auto& strain = r.history.column("axial_strain");
-  const auto& q = r.history.column("deviatoric_stress");
-  const auto& lat = r.history.column("lateral_strain");
-  const double ea = strain_at_level(strain, q, peak_row, p.modulus_from * peak);
-  const double eb = strain_at_level(strain, q, peak_row, p.modulus_to * peak);
-  const double la = interpolate_at(strain, lat, ea), lb = interpolate_at(strain, lat, eb);
+  const SecantModuli m = secant_moduli(r.history.column("axial_strain"), r.history.column("deviatoric_stress"),
+                                       r.history.column("lateral_strain"), peak_row, peak, p.modulus_from, p.modulus_to);
   r.summary = {{"peak_stress_pa", sigma1_at_peak},
                {"peak_deviatoric_stress_pa", peak},
                {"confining_stress_pa", s3},
                {"confining_stress_mean_pa", s3_sum / std::max<std::int64_t>(samples, 1)},
                {"strain_at_peak", peak_strain},
-               {"youngs_modulus_pa", (p.modulus_to - p.modulus_from) * peak / (eb - ea)},
-               {"poisson_ratio", (lb - la) / (eb - ea)},
+               {"youngs_modulus_pa", m.youngs_modulus},
+               {"poisson_ratio", m.poisson_ratio},
                {"consolidation_steps", double(consolidation_steps)}};
   // The side stress's largest departure from the target up to the peak (0 unconfined).
   if (s3 > 0) {

@@ -27,6 +27,25 @@ double interpolate_at(const std::vector<double>& x, const std::vector<double>& y
   return NAN;
 }
 
+SecantModuli secant_moduli(const std::vector<double>& strain, const std::vector<double>& stress,
+                           const std::vector<double>& lateral, std::size_t peak_row, double peak, double from,
+                           double to) {
+  const double ea = strain_at_level(strain, stress, peak_row, from * peak);
+  const double eb = strain_at_level(strain, stress, peak_row, to * peak);
+  const double la = interpolate_at(strain, lateral, ea), lb = interpolate_at(strain, lateral, eb);
+  return {(to - from) * peak / (eb - ea), (lb - la) / (eb - ea)};
+}
+
+bool reached_stop(LabResult& r, const StopChecks& c, const char* drop_reason, const char* limit_reason) {
+  if (c.interrupted) r.stop_reason = "interrupted";
+  else if (c.dropped) r.stop_reason = drop_reason;
+  else if (c.past_limit) r.stop_reason = limit_reason;
+  else if (c.step_cap) r.stop_reason = "step limit";
+  else return false;
+  r.completed = !c.interrupted && (c.dropped || c.past_limit);
+  return true;
+}
+
 void validate_platen(const PlatenTestSpec& s) {
   if (!(s.platen_velocity > 0))
     fail_value("platen_velocity", s.platen_velocity, "must be positive", "give m/s, e.g. 0.016");

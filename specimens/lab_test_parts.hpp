@@ -26,6 +26,24 @@ double strain_at_level(const std::vector<double>& strain, const std::vector<doub
 double interpolate_at(const std::vector<double>& x, const std::vector<double>& y, double at);
 void validate_platen(const PlatenTestSpec& s);
 
+// Secant Young's modulus and Poisson's ratio between the fractions `from` and `to` of the
+// peak of `stress` (at row `peak_row`), lateral strain extension positive.
+struct SecantModuli {
+  double youngs_modulus = 0, poisson_ratio = 0;
+};
+SecantModuli secant_moduli(const std::vector<double>& strain, const std::vector<double>& stress,
+                           const std::vector<double>& lateral, std::size_t peak_row, double peak, double from,
+                           double to);
+
+// The stop rules every lab test shares, checked in this order: the observer asked to stop
+// (not completed), past the peak with bonds broken and below stop_fraction of it, the
+// test's own limit, the step cap (not completed). True when the test ends, with
+// r.completed and r.stop_reason set.
+struct StopChecks {
+  bool interrupted, dropped, past_limit, step_cap;
+};
+bool reached_stop(LabResult& r, const StopChecks& c, const char* drop_reason, const char* limit_reason);
+
 // The energy columns of a lab-test history (docs/physics.md "Energy and equilibrium").
 extern const std::vector<std::string> kEnergyColumns;
 void start_energy(Simulation& sim, bool on, History& h);

@@ -112,40 +112,25 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
       peak_strain = strain;
       peak_row = r.history.rows() - 1;
     }
-    if (observe && !observe(sim, r.history)) {
-      r.stop_reason = "interrupted";
-      break;
-    }
     // Past the peak and failing (bonds breaking), below stop_fraction of the peak.
-    if (peak > 0 && strain > peak_strain && stress < s.stop_fraction * peak &&
-        sim.intact_bonds() < bonds0) {
-      r.completed = true;
-      r.stop_reason = "post-peak stress below stop_fraction of the peak";
+    if (reached_stop(r,
+                     {observe && !observe(sim, r.history),
+                      peak > 0 && strain > peak_strain && stress < s.stop_fraction * peak && sim.intact_bonds() < bonds0,
+                      strain > s.strain_limit, sim.step_count() - step0 >= s.max_steps},
+                     "post-peak stress below stop_fraction of the peak", "strain limit"))
       break;
-    }
-    if (strain > s.strain_limit) {
-      r.completed = true;
-      r.stop_reason = "strain limit";
-      break;
-    }
-    if (sim.step_count() - step0 >= s.max_steps) {
-      r.stop_reason = "step limit";
-      break;
-    }
   }
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   const auto& strain = r.history.column("axial_strain");
   const auto& stress = r.history.column("stress");
   if (kind == PlatenKind::kUcs) {
-    const double ea = strain_at_level(strain, stress, peak_row, s.modulus_from * peak);
-    const double eb = strain_at_level(strain, stress, peak_row, s.modulus_to * peak);
-    const auto& lat = r.history.column("lateral_strain");
-    const double la = interpolate_at(strain, lat, ea), lb = interpolate_at(strain, lat, eb);
+    const SecantModuli m = secant_moduli(strain, stress, r.history.column("lateral_strain"), peak_row, peak,
+                                         s.modulus_from, s.modulus_to);
     r.summary = {{"peak_stress_pa", peak},
                  {"ucs_pa", peak},
                  {"strain_at_peak", peak_strain},
-                 {"youngs_modulus_pa", (s.modulus_to - s.modulus_from) * peak / (eb - ea)},
-                 {"poisson_ratio", (lb - la) / (eb - ea)}};
+                 {"youngs_modulus_pa", m.youngs_modulus},
+                 {"poisson_ratio", m.poisson_ratio}};
   } else {
     r.summary = {{"peak_stress_pa", peak},
                  {"tensile_strength_pa", peak},
@@ -243,24 +228,12 @@ LabResult run_direct_shear(Simulation& sim, const ShearTestSpec& s, const Sample
       peak = tau;
       peak_disp = disp;
     }
-    if (observe && !observe(sim, r.history)) {
-      r.stop_reason = "interrupted";
+    if (reached_stop(r,
+                     {observe && !observe(sim, r.history),
+                      peak > 0 && disp > peak_disp && tau < s.stop_fraction * peak && sim.intact_bonds() < bonds0,
+                      disp > s.displacement_limit, sim.step_count() - step0 >= s.max_steps},
+                     "post-peak stress below stop_fraction of the peak", "displacement limit"))
       break;
-    }
-    if (peak > 0 && disp > peak_disp && tau < s.stop_fraction * peak && sim.intact_bonds() < bonds0) {
-      r.completed = true;
-      r.stop_reason = "post-peak stress below stop_fraction of the peak";
-      break;
-    }
-    if (disp > s.displacement_limit) {
-      r.completed = true;
-      r.stop_reason = "displacement limit";
-      break;
-    }
-    if (sim.step_count() - step0 >= s.max_steps) {
-      r.stop_reason = "step limit";
-      break;
-    }
   }
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   r.summary = {{"peak_stress_pa", peak},
