@@ -34,6 +34,6 @@ if(BPM_BUILD_TOOLS)
     bpm2d/demo_command.cpp
     bpm2d/lab_commands.cpp
     bpm2d/study_command.cpp)
-  target_link_libraries(bpm2d PRIVATE bpm_scene bpm_io CLI11::CLI11 bpm_options)
+  target_link_libraries(bpm2d PRIVATE bpm_scene bpm_io CLI11::CLI11 nlohmann_json::nlohmann_json bpm_options)
   set_target_properties(bpm2d PROPERTIES EXPORT_NAME bpm2d)
 endif()

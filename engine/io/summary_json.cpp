@@ -43,6 +43,15 @@ double summary_value(const SummaryFields& f, const std::string& key) {
 
 // Through nlohmann::json (issue #17 item 6): shortest round-trip numbers (0.8, not
 // 0.80000000000000004), real booleans, integers as integers, keys in the order given.
+bool summary_has(const SummaryFields& f, const std::string& key) {
+  auto in = [&](const auto& list) {
+    for (const auto& kv : list)
+      if (kv.first == key) return true;
+    return false;
+  };
+  return in(f.text) || in(f.numbers) || in(f.counts) || in(f.flags);
+}
+
 void write_summary_json(const std::string& path, const SummaryFields& f) {
   nlohmann::ordered_json j;
   for (const auto& [k, v] : f.text) j[k] = v;

@@ -18,6 +18,8 @@ struct SummaryFields {
 
 // The number called KEY, from numbers or counts; NaN when absent.
 double summary_value(const SummaryFields& fields, const std::string& key);
+// Whether any of the four lists holds KEY.
+bool summary_has(const SummaryFields& fields, const std::string& key);
 
 void write_summary_json(const std::string& path, const SummaryFields& fields);
 std::string json_escape(const std::string& s);

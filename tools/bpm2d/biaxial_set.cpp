@@ -1,8 +1,6 @@
 #include "biaxial_set.hpp"
 
-#include <fcntl.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,10 +11,12 @@
 #include <map>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/error.hpp"
 #include "engine/io/output_file.hpp"
 #include "specimens/biaxial_test.hpp"
-#include "tools/scene/output_folder.hpp"
+#include "tools/scene/scripts.hpp"
 
 namespace bpm::cli {
 namespace {
@@ -29,41 +29,17 @@ std::string number(double v) {
   return os.str();
 }
 
-// One figure of a summary.json (a flat object written by write_summary_json); NaN if absent.
-double summary_number(const std::string& path, const std::string& key) {
+// A run's summary.json (written by write_summary_json); an empty object when missing or
+// unreadable, so a failed run shows as "missing" rather than stopping the set.
+nlohmann::json read_summary(const std::string& path) {
   std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string s = ss.str(), tag = "\"" + key + "\": ";
-  const auto at = s.find(tag);
-  return at == std::string::npos ? NAN : std::strtod(s.c_str() + at + tag.size(), nullptr);
+  nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  return j.is_object() ? j : nlohmann::json::object();
 }
 
-std::string summary_text(const std::string& path, const std::string& key) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string s = ss.str(), tag = "\"" + key + "\": \"";
-  const auto at = s.find(tag);
-  if (at == std::string::npos) return "";
-  return s.substr(at + tag.size(), s.find('"', at + tag.size()) - at - tag.size());
-}
-
-pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
-  const pid_t pid = fork();
-  if (pid != 0) return pid;
-  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd >= 0) {
-    dup2(fd, 1);
-    dup2(fd, 2);
-    close(fd);
-  }
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  execv(args[0].c_str(), argv.data());
-  std::perror("bpm2d biaxial: exec");
-  _exit(127);
+double figure(const nlohmann::json& j, const char* key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_number() ? it->get<double>() : NAN;
 }
 
 }  // namespace
@@ -105,7 +81,9 @@ int run_biaxial_set(const ShortcutOptions& o, const RunOptions& r, const std::ve
   std::fprintf(stderr, "bpm2d biaxial: %zu confining stresses, %d at a time\n", commands.size(), jobs);
   while (next < commands.size() || !running.empty()) {
     while (next < commands.size() && static_cast<int>(running.size()) < jobs) {
-      running[spawn(commands[next], folders[next] + "/log.txt")] = next;
+      const pid_t pid = start_program(commands[next], folders[next] + "/log.txt");
+      if (pid < 0) codes[next] = 127;  // not started
+      else running[pid] = next;
       ++next;
     }
     int status = 0;
@@ -124,39 +102,36 @@ int run_biaxial_set(const ShortcutOptions& o, const RunOptions& r, const std::ve
                                            "/log.txt)").c_str());
   }
   std::vector<double> s3, s1;
-  AtomicTextFile json(dir + "/envelope.json"), md(dir + "/envelope.md");
+  nlohmann::ordered_json envelope = {{"points", nlohmann::ordered_json::array()}};
+  AtomicTextFile md(dir + "/envelope.md");
   md.stream() << "# Biaxial envelope\n\n| confining stress (MPa) | status | peak sigma_1 (MPa) | peak q (MPa) | "
                  "E (GPa) | nu | side stress max deviation to peak |\n|---|---|---|---|---|---|---|\n";
-  json.stream() << "{\n  \"points\": [\n";
   for (std::size_t k = 0; k < folders.size(); ++k) {
-    const std::string sum = folders[k] + "/summary.json";
-    const std::string status = summary_text(sum, "status");
-    const double p1 = summary_number(sum, "peak_stress_pa"), q = summary_number(sum, "peak_deviatoric_stress_pa");
-    const double m3 = summary_number(sum, "confining_stress_pa");
+    const nlohmann::json sum = read_summary(folders[k] + "/summary.json");
+    const std::string status = sum.value("status", "missing");
+    const double p1 = figure(sum, "peak_stress_pa"), q = figure(sum, "peak_deviatoric_stress_pa");
     const bool ok = codes[k] == 0 && status == "completed" && std::isfinite(p1);
     if (ok) {
-      s3.push_back(m3);
+      s3.push_back(figure(sum, "confining_stress_pa"));
       s1.push_back(p1);
     }
-    md.stream() << "| " << number(confining_mpa[k]) << " | " << (status.empty() ? "missing" : status) << " | "
-                << number(p1 / 1e6) << " | " << number(q / 1e6) << " | "
-                << number(summary_number(sum, "youngs_modulus_pa") / 1e9) << " | "
-                << number(summary_number(sum, "poisson_ratio")) << " | "
-                << number(summary_number(sum, "confining_stress_max_deviation_to_peak")) << " |\n";
-    json.stream() << "    {\"confining_stress_pa\": " << number(confining_mpa[k] * 1e6) << ", \"exit_code\": "
-                  << codes[k] << ", \"completed\": " << (ok ? "true" : "false");
-    if (ok) json.stream() << ", \"peak_stress_pa\": " << number(p1) << ", \"peak_deviatoric_stress_pa\": " << number(q);
-    json.stream() << ", \"folder\": \"" << folders[k] << "\"}" << (k + 1 < folders.size() ? "," : "") << "\n";
+    md.stream() << "| " << number(confining_mpa[k]) << " | " << status << " | " << number(p1 / 1e6) << " | "
+                << number(q / 1e6) << " | " << number(figure(sum, "youngs_modulus_pa") / 1e9) << " | "
+                << number(figure(sum, "poisson_ratio")) << " | "
+                << number(figure(sum, "confining_stress_max_deviation_to_peak")) << " |\n";
+    nlohmann::ordered_json point = {{"confining_stress_pa", confining_mpa[k] * 1e6}, {"exit_code", codes[k]},
+                                    {"completed", ok}};
+    if (ok) point.update({{"peak_stress_pa", p1}, {"peak_deviatoric_stress_pa", q}});
+    point["folder"] = folders[k];
+    envelope["points"].push_back(point);
   }
-  json.stream() << "  ]";
   int code = s1.size() == folders.size() ? 0 : 1;
   if (s1.size() >= 2) {
     try {
       const MohrCoulombFit f = fit_mohr_coulomb(s3, s1);
-      json.stream() << ",\n  \"fit\": {\"cohesion_pa\": " << number(f.cohesion_pa) << ", \"friction_angle_deg\": "
-                    << number(f.friction_angle_deg) << ", \"ucs_pa\": " << number(f.ucs_pa) << ", \"slope\": "
-                    << number(f.slope) << ", \"residual_pa\": " << number(f.residual_pa) << ", \"points\": " << f.points
-                    << "}";
+      envelope["fit"] = {{"cohesion_pa", f.cohesion_pa}, {"friction_angle_deg", f.friction_angle_deg},
+                         {"ucs_pa", f.ucs_pa},           {"slope", f.slope},
+                         {"residual_pa", f.residual_pa}, {"points", f.points}};
       md.stream() << "\nMohr-Coulomb fit of peak sigma_1 = sigma_c + q sigma_3 over " << f.points
                   << " points: cohesion " << number(f.cohesion_pa / 1e6) << " MPa, friction angle "
                   << number(f.friction_angle_deg) << " deg (sigma_c " << number(f.ucs_pa / 1e6) << " MPa, q "
@@ -172,7 +147,8 @@ int run_biaxial_set(const ShortcutOptions& o, const RunOptions& r, const std::ve
     md.stream() << "\nNo envelope: fewer than two completed runs.\n";
     code = 1;
   }
-  json.stream() << "\n}\n";
+  AtomicTextFile json(dir + "/envelope.json");
+  json.stream() << envelope.dump(2) << "\n";
   json.commit();
   md.commit();
   return code;

@@ -131,28 +131,14 @@ bool completed(const std::string& dir) {
 std::atomic<int> g_stop{0};  // the signal that stops the study (0: none)
 void on_signal(int sig) { g_stop = sig; }
 
-// Starts `self args... --out dir` with stdout and stderr into dir/log.txt.
+// Starts `self args... --out dir --overwrite` with stdout and stderr into dir/log.txt;
+// -1 when it could not be started.
 pid_t spawn(const std::string& self, const Case& c, const std::string& dir) {
   fs::create_directories(dir);
-  const pid_t pid = fork();
-  if (pid != 0) return pid;
-  const int fd = open((dir + "/log.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd >= 0) {
-    dup2(fd, 1);
-    dup2(fd, 2);
-    close(fd);
-  }
   std::vector<std::string> args = c.args;
   args.insert(args.begin(), self);
-  args.push_back("--out");
-  args.push_back(dir);
-  args.push_back("--overwrite");  // an unfinished case of an earlier study run starts again
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  execv(self.c_str(), argv.data());
-  std::perror("bpm2d study: exec");
-  _exit(127);
+  args.insert(args.end(), {"--out", dir, "--overwrite"});  // an unfinished case of an earlier run starts again
+  return start_program(args, dir + "/log.txt");
 }
 
 std::string json_escape(const std::string& s) {
@@ -219,7 +205,14 @@ int run_study(StudyOptions o) {
         ++done;
         continue;
       }
-      running[spawn(self, cases[k], dir)] = {k, std::chrono::steady_clock::now()};
+      const pid_t pid = spawn(self, cases[k], dir);
+      if (pid < 0) {  // not started: a failed case, like an exec failure
+        outcome[k].exit_code = 127;
+        ++done, ++failed;
+        std::fprintf(stderr, "bpm2d study: %s could not be started\n", cases[k].name.c_str());
+        continue;
+      }
+      running[pid] = {k, std::chrono::steady_clock::now()};
     }
     if (running.empty()) break;
     if (g_stop && !forwarded) {  // the cases end cleanly too (a terminal's Ctrl-C reaches them already)

@@ -83,8 +83,9 @@ std::string non_finite_particle_column(const Simulation& sim) {
   return "";
 }
 
-// Rows of H from FROM on that are finite everywhere, copied into OUT; stops at the
-// first row holding a non-finite value and returns that column's name ("" if none).
+// The rows of H that OUT does not hold yet, copied into it while they are finite
+// everywhere; stops at the first row holding a non-finite value and returns that
+// column's name ("" if none).
 std::string copy_finite_rows(const History& h, History& out) {
   if (out.names() != h.names()) out = History(h.names());
   while (out.rows() < h.rows()) {
@@ -289,10 +290,11 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
     code = 1;
   }
   progress.finish();
+  const bool crack_table_finite = cracks_finite(sim);
   if (code == 0) {
     for (const auto& [k, v] : result.summary)
       if (!std::isfinite(v) && non_finite.empty()) non_finite = "summary field " + k;
-    if (non_finite.empty() && !cracks_finite(sim)) non_finite = "crack table";
+    if (non_finite.empty() && !crack_table_finite) non_finite = "crack table";
     if (!non_finite.empty()) {
       status = "failed";
       failure = "the run produced a non-finite value (" + non_finite +
@@ -311,7 +313,7 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   copy_finite_rows(result.history, sampled);
   file.append_history(sampled.names(), sampled.columns());
   if (status == "completed" || status == "interrupted") write_frame(sim);
-  if (cracks_finite(sim)) file.write_bonds_and_cracks(sim);
+  if (crack_table_finite) file.write_bonds_and_cracks(sim);
   file.close();
   write_xdmf(dir + "/run.xmf", "run.h5", file.frames());
   if (s.output.vtp) vtp.finish();
@@ -329,11 +331,6 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
                 {"seed", s.settings.seed},
                 {"genesis_steps", std::uint64_t(g.steps)},
                 {"genesis_floaters_left", std::uint64_t(g.floaters_left)}};
-  auto counted = [&](const std::string& k) {
-    for (const auto& [k2, v2] : out.counts)
-      if (k2 == k) return true;
-    return false;
-  };
   // Counts the lab test reports as numbers (bonds, cracks) are written as integers.
   for (const char* key : {"n_bonds_initial", "n_bonds_broken", "cracks_tensile", "cracks_shear"})
     for (const auto& [k, v] : result.summary)
@@ -345,16 +342,8 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   for (const char* key : {"density_scaling", "loading_quasi_static"})
     for (const auto& [k, v] : result.summary)
       if (k == key) out.flags.push_back({k, v != 0});
-  auto flagged = [&](const std::string& k) {
-    for (const auto& [k2, v2] : out.flags)
-      if (k2 == k) return true;
-    return false;
-  };
-  for (const auto& [k, v] : result.summary) {
-    bool present = counted(k) || flagged(k);
-    for (const auto& [k2, v2] : out.numbers) present = present || k2 == k;
-    if (!present && (measured || !is_measurement(k))) out.numbers.push_back({k, v});
-  }
+  for (const auto& [k, v] : result.summary)
+    if (!summary_has(out, k) && (measured || !is_measurement(k))) out.numbers.push_back({k, v});
   out.numbers.push_back({"genesis_seconds", g.seconds});
   out.numbers.push_back({"genesis_porosity", g.porosity});
   out.numbers.push_back({"genesis_coordination", g.coordination});

@@ -46,17 +46,35 @@ std::string tool_python() {
 #endif
 }
 
-int run_program(const std::vector<std::string>& argv, bool quiet) {
+namespace {
+
+// posix_spawn(p) of argv with its standard output (and error, when `both`) opened on `out`.
+pid_t spawn(const std::vector<std::string>& argv, const char* out, bool both, bool search_path) {
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  if (quiet) posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  if (out) {
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (both) posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  }
   pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  const int rc = search_path ? posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ)
+                             : posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return -1;
+  return rc == 0 ? pid : -1;
+}
+
+}  // namespace
+
+int start_program(const std::vector<std::string>& argv, const std::string& log) {
+  return spawn(argv, log.c_str(), true, false);
+}
+
+int run_program(const std::vector<std::string>& argv, bool quiet) {
+  const pid_t pid = spawn(argv, quiet ? "/dev/null" : nullptr, false, true);
+  if (pid < 0) return -1;
   int status = 0;
   while (waitpid(pid, &status, 0) < 0)
     if (errno != EINTR) return -1;
