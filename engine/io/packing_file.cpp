@@ -78,14 +78,15 @@ std::string fmt(double v) {
   return os.str();
 }
 
-// Each disc finite, inside the coordinate bound, with a positive radius below the bound.
+// Each disc finite, inside the coordinate bound, with a positive radius below the bound
+// (engine/error.hpp's fail_value: "FIELD = VALUE: PROBLEM; FIX").
 void check_disc(const PackedDisc& d, const std::string& where) {
-  auto bad = [&](const std::string& what, double v, const std::string& fix) {
-    throw Error(where + ": " + what + " = " + fmt(v) + ": " + fix);
-  };
-  if (!std::isfinite(d.x) || std::abs(d.x) > kMaxCoordinate) bad("x", d.x, "is out of range [-1e4, 1e4] m; give metres");
-  if (!std::isfinite(d.y) || std::abs(d.y) > kMaxCoordinate) bad("y", d.y, "is out of range [-1e4, 1e4] m; give metres");
-  if (!(d.radius > 0) || !(d.radius <= kMaxRadius)) bad("radius", d.radius, "must be positive, at most 10 m; give metres");
+  if (!std::isfinite(d.x) || std::abs(d.x) > kMaxCoordinate)
+    fail_value(where + ": x", d.x, "is out of range [-1e4, 1e4] m", "give metres");
+  if (!std::isfinite(d.y) || std::abs(d.y) > kMaxCoordinate)
+    fail_value(where + ": y", d.y, "is out of range [-1e4, 1e4] m", "give metres");
+  if (!(d.radius > 0) || !(d.radius <= kMaxRadius))
+    fail_value(where + ": radius", d.radius, "must be positive, at most 10 m", "give metres");
 }
 
 // Discs that start interpenetrating beyond what the run's overlap guard allows are an

@@ -11,6 +11,7 @@
 #include "engine/io/packing_file.hpp"
 #include "biaxial_set.hpp"
 #include "tools/scene/scene.hpp"
+#include "tools/scene/units.hpp"
 #include "tools/scene/run_scene.hpp"
 #include "tools/scene/shortcuts.hpp"
 
@@ -21,12 +22,10 @@ namespace {
 // -1 and clamp 2^64 to 2^64 - 1 without a word (issue #16 item 8).
 const CLI::Validator kSeedRange(
     [](std::string& v) -> std::string {
-      if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos)
-        return "--seed = " + v + ": is not an unsigned integer; give 0 to 18446744073709551615";
-      errno = 0;
-      std::strtoull(v.c_str(), nullptr, 10);
-      if (errno == ERANGE) return "--seed = " + v + ": is above 18446744073709551615; give a smaller seed";
-      return "";
+      std::string why;
+      if (scene::parse_uint64(v, why)) return "";
+      const bool too_big = why.rfind("is above", 0) == 0;
+      return "--seed = " + v + ": " + why + "; give " + (too_big ? "a smaller seed" : "0 to 18446744073709551615");
     },
     "0..2^64-1");
 

@@ -62,9 +62,8 @@ OutputFolder::OutputFolder(const std::string& dir, bool overwrite) : dir_(dir), 
                 " is writing there; wait for it to end or give another folder");
   }
   const std::string me = std::to_string(::getpid()) + "\n";
-  if (::ftruncate(lock_fd_, 0) != 0 || ::pwrite(lock_fd_, me.data(), me.size(), 0) < 0) {
-    // The lock itself holds; the pid is only for the message above.
-  }
+  // The pid is only for another run's message; the lock holds whether or not it is written.
+  if (::ftruncate(lock_fd_, 0) == 0) (void)!::pwrite(lock_fd_, me.data(), me.size(), 0);
   const std::vector<std::string> old = previous_run_outputs(dir);
   if (old.empty()) return;
   if (!overwrite) {

@@ -175,12 +175,10 @@ std::uint64_t read_seed(TableReader& t) {
   if (!t.has("seed")) return 1;
   if (t.is_text("seed")) {
     const std::string v = t.text("seed", "");
-    errno = 0;
-    char* end = nullptr;
-    const unsigned long long n = std::strtoull(v.c_str(), &end, 10);
-    if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos || errno == ERANGE || *end)
-      t.fail("seed", "\"" + v + "\"", "is not an unsigned 64-bit integer", "give 0 to 18446744073709551615");
-    return n;
+    std::string why;
+    const auto n = parse_uint64(v, why);
+    if (!n) t.fail("seed", "\"" + v + "\"", "is not an unsigned 64-bit integer", "give 0 to 18446744073709551615");
+    return *n;
   }
   return static_cast<std::uint64_t>(t.integer("seed", 1, 0, INT64_MAX));
 }

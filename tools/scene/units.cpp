@@ -1,6 +1,7 @@
 #include "units.hpp"
 
 #include <cctype>
+#include <cerrno>
 #include <cstdlib>
 #include <map>
 
@@ -72,6 +73,20 @@ std::optional<double> parse_quantity(const std::string& text, Kind kind, std::st
     return std::nullopt;
   }
   return v * it->second;
+}
+
+std::optional<std::uint64_t> parse_uint64(const std::string& text, std::string& why) {
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) {
+    why = "is not an unsigned integer";
+    return std::nullopt;
+  }
+  errno = 0;
+  const unsigned long long n = std::strtoull(text.c_str(), nullptr, 10);
+  if (errno == ERANGE) {
+    why = "is above 18446744073709551615";
+    return std::nullopt;
+  }
+  return static_cast<std::uint64_t>(n);
 }
 
 }  // namespace bpm::scene

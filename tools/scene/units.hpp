@@ -2,6 +2,7 @@
 // pass through; a suffix must belong to the field's kind, so "8 MPa" for a length is
 // an error, not a silent conversion.
 #pragma once
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -14,5 +15,9 @@ const char* kind_units(Kind k);  // "m, mm, cm, um" ...
 
 // Parses "<number> [unit]"; returns the SI value, or nullopt with `why` filled.
 std::optional<double> parse_quantity(const std::string& text, Kind kind, std::string& why);
+
+// A decimal unsigned 64-bit integer (a seed: TOML integers stop at 2^63 - 1, and CLI11
+// wraps -1 and clamps 2^64); empty with `why` set when the text is not one.
+std::optional<std::uint64_t> parse_uint64(const std::string& text, std::string& why);
 
 }  // namespace bpm::scene
