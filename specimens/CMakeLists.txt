@@ -5,6 +5,7 @@ target_sources(bpm_engine PRIVATE
   lab_result.cpp
   lab_test_parts.cpp
   lab_tests.cpp
+  history_columns.cpp
   loading_control.cpp
   measure.cpp
   shape.cpp

@@ -62,9 +62,11 @@ void validate_platen(const PlatenTestSpec& s) {
 // The energy columns of a lab-test history (docs/physics.md "Energy and equilibrium"),
 // counted from the start of the test: the stored energy at that moment (genesis
 // leaves strain locked in the bonds) is the baseline, so closure compares the walls'
-// work with the change of stored energy plus everything dissipated since.
+// work with the change of stored energy plus everything dissipated since. The kinetic
+// term of the tally (at the last whole step) is not a column: the history has one
+// kinetic-energy column, kinetic_energy, at the last half step (issue #17).
 const std::vector<std::string> kEnergyColumns = {
-    "work_walls",      "energy_kinetic",  "energy_strain_contacts", "energy_strain_bonds",
+    "work_walls",      "energy_strain_contacts", "energy_strain_bonds",
     "energy_damping",  "energy_friction", "energy_broken_bonds",    "energy_closure"};
 
 void start_energy(Simulation& sim, bool on, History& h) {
@@ -85,7 +87,7 @@ void append_energy(Simulation& sim, bool on, std::vector<double>& row) {
   const double w = e.boundary_work;
   const double imbalance = w - (e.stored() - stored0 + e.dissipated());
   const double scale = std::max({std::abs(w), 1e-3 * stored0, 1e-300});
-  row.insert(row.end(), {w, e.kinetic, e.strain_contacts, e.strain_bonds, e.damping, e.friction,
+  row.insert(row.end(), {w, e.strain_contacts, e.strain_bonds, e.damping, e.friction,
                          e.broken_bonds, std::abs(imbalance) / scale});
 }
 

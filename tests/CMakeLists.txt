@@ -67,6 +67,20 @@ if(BPM_BUILD_PYTHON AND Python3_EXECUTABLE)
                        "PYTHONPATH=${CMAKE_BINARY_DIR}/python;BPM2D_CLI=$<TARGET_FILE:bpm2d>")
 endif()
 
+# ParaView's own readers open run.xmf (Xdmf3 and legacy) and the binary VTP series
+# (python3-paraview, installed by `tools/setup.sh --tests`); without it the test is not
+# registered, and configuring says so.
+if(Python3_EXECUTABLE)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import paraview.simple" RESULT_VARIABLE paraview_missing
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(paraview_missing)
+    message(STATUS "ParaView's Python (python3-paraview) not found: the paraview_readers test is not registered; run tools/setup.sh --tests")
+  else()
+    add_test(NAME paraview_readers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/run.sh $<TARGET_FILE:bpm2d>
+                                           ${Python3_EXECUTABLE} ${CMAKE_BINARY_DIR}/paraview-readers)
+  endif()
+endif()
+
 # An outside project embeds the installed engine (find_package(bpm2d COMPONENTS engine)).
 add_test(NAME consumer_project COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR})
 

@@ -58,7 +58,7 @@ TEST_CASE("run.h5 written then read back equal; the XDMF names only existing dat
   const fs::path dir = temp_dir("runfile");
   Simulation sim = loaded_specimen();
   sim.step(200);
-  std::vector<std::string> names{"step", "value"};
+  const std::vector<SeriesInfo> names{{"step", "", "step", true}, {"value", "Pa", "a value", false}};
   std::vector<std::vector<double>> cols{{1, 2, 3}, {0.5, 0.25, 0.125}};
   {
     RunFile f((dir / "run.h5").string(), {"0.1.0", "abc", 5, "ucs", "[specimen]\nshape = \"x\""});
@@ -70,11 +70,13 @@ TEST_CASE("run.h5 written then read back equal; the XDMF names only existing dat
     f.write_bonds_and_cracks(sim);
     CHECK(!fs::exists(dir / "run.h5"));  // only the temporary exists until close
     f.close();
-    write_xdmf((dir / "run.xmf").string(), "run.h5", f.frames());
+    write_xdmf((dir / "run.xmf").string(), "run.h5", f);
   }
   REQUIRE(fs::exists(dir / "run.h5"));
   H5::H5File f((dir / "run.h5").string(), H5F_ACC_RDONLY);
-  CHECK(read<double>(f, "/history/step") == std::vector<double>{1, 2, 3, 4});
+  CHECK(read<std::int64_t>(f, "/history/step") == std::vector<std::int64_t>{1, 2, 3, 4});
+  CHECK(f.openDataSet("/history/step").getTypeClass() == H5T_INTEGER);
+  CHECK(f.openDataSet("/history/value").getTypeClass() == H5T_FLOAT);
   CHECK(read<double>(f, "/history/value") == std::vector<double>{0.5, 0.25, 0.125, 0.0625});
   const Snapshot s = sim.snapshot();
   CHECK(read<double>(f, "/frames/000000/x") == std::vector<double>(s.x.begin(), s.x.end()));
@@ -97,7 +99,9 @@ TEST_CASE("run.h5 written then read back equal; the XDMF names only existing dat
     CHECK(f.nameExists((*it)[1].str()));
     ++refs;
   }
-  CHECK(refs == 10);  // x, y and the 8 other framed columns
+  // Per frame: vertex, position, velocity, force, the 4 framed scalars (id, theta, omega,
+  // radius), and the walls' segments, points and force; cracks only once some formed.
+  CHECK(refs == 11 + (sim.cracks().empty() ? 0 : 3));
 }
 
 TEST_CASE("2N steps equal N steps, a checkpoint restart, and N more, bit for bit", "[io][restart]") {

@@ -1,9 +1,16 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian 12 machine for bpm2d: installs exactly the Debian packages
 # the build needs (idempotent), configures and builds into build/.
-# Usage: bash tools/setup.sh [extra cmake -D options]
+# Usage: bash tools/setup.sh [--tests] [extra cmake -D options]
+#   --tests also installs what only the tests use (python3-paraview: ParaView's own
+#   readers open the outputs; it replaces python3-vtk9, which bpm2d does not use).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+with_tests=0
+if [[ ${1:-} == --tests ]]; then
+  with_tests=1
+  shift
+fi
 
 packages=(
   g++ cmake ninja-build                    # toolchain
@@ -16,6 +23,7 @@ packages=(
   python3-matplotlib python3-h5py python3-numpy  # pictures and HDF5 checks
   pybind11-dev python3-dev python3-pytest  # the Python module and its tests
 )
+((with_tests)) && packages+=(python3-paraview)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -3,6 +3,7 @@
 #pragma once
 #include <H5Cpp.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -18,17 +19,43 @@ template <> inline H5::PredType type_of<std::int32_t>() { return H5::PredType::N
 template <> inline H5::PredType type_of<std::uint8_t>() { return H5::PredType::NATIVE_UINT8; }
 template <> inline H5::PredType type_of<std::uint64_t>() { return H5::PredType::NATIVE_UINT64; }
 
+// Chunked, shuffled and gzip-compressed layout for a dataset of `rank` dimensions
+// (frames of run.h5: issue #17); an empty dataset stays contiguous (HDF5 needs a
+// chunk no larger than a fixed extent).
+inline H5::DSetCreatPropList compressed(int rank, const hsize_t* dims) {
+  H5::DSetCreatPropList prop;
+  for (int d = 0; d < rank; ++d)
+    if (dims[d] == 0) return prop;
+  hsize_t chunk[2] = {dims[0], rank > 1 ? dims[1] : 1};
+  const hsize_t row = rank > 1 ? dims[1] : 1;
+  chunk[0] = std::min<hsize_t>(dims[0], std::max<hsize_t>(1, 65536 / row));
+  prop.setChunk(rank, chunk);
+  prop.setShuffle();
+  prop.setDeflate(4);
+  return prop;
+}
+
 template <class T>
-void write_column(H5::Group& g, const std::string& name, const T* data, std::size_t n) {
+void write_column(H5::Group& g, const std::string& name, const T* data, std::size_t n, bool compress = false) {
   const hsize_t dims[1] = {n};
   H5::DataSpace space(1, dims);
-  H5::DataSet ds = g.createDataSet(name, type_of<T>(), space);
+  H5::DataSet ds = g.createDataSet(name, type_of<T>(), space, compress ? compressed(1, dims) : H5::DSetCreatPropList());
   if (n > 0) ds.write(data, type_of<T>());
 }
 
+// A rows x cols dataset from row-major data (the n x 3 vectors and n x 2 segments XDMF
+// readers take), compressed.
+template <class T>
+H5::DataSet write_rows(H5::Group& g, const std::string& name, const std::vector<T>& data, hsize_t cols) {
+  const hsize_t dims[2] = {data.size() / cols, cols};
+  H5::DataSet ds = g.createDataSet(name, type_of<T>(), H5::DataSpace(2, dims), compressed(2, dims));
+  if (!data.empty()) ds.write(data.data(), type_of<T>());
+  return ds;
+}
+
 template <class Vec>
-void write_vector(H5::Group& g, const std::string& name, const Vec& v) {
-  write_column(g, name, v.data(), v.size());
+void write_vector(H5::Group& g, const std::string& name, const Vec& v, bool compress = false) {
+  write_column(g, name, v.data(), v.size(), compress);
 }
 
 template <class T>
@@ -76,16 +103,24 @@ inline std::string read_string_attribute(const H5::H5Object& obj, const std::str
   return v;
 }
 
-// Appends values to an extendible 1-D dataset, creating it on first use.
-inline void append_series(H5::Group& g, const std::string& name, const double* data, std::size_t n) {
+// Appends values to an extendible 1-D dataset, creating it on first use (chunked and
+// compressed) with its units and description; `integer` stores the values as int64
+// (counts and steps: exact in the doubles they are sampled as).
+inline void append_series(H5::Group& g, const std::string& name, const double* data, std::size_t n,
+                          const std::string& units, const std::string& description, bool integer) {
   if (n == 0) return;
   H5::DataSet ds;
   hsize_t old = 0;
+  const H5::PredType type = integer ? H5::PredType::NATIVE_INT64 : H5::PredType::NATIVE_DOUBLE;
   if (!g.nameExists(name)) {
     const hsize_t dims[1] = {0}, maxdims[1] = {H5S_UNLIMITED}, chunk[1] = {1024};
     H5::DSetCreatPropList prop;
     prop.setChunk(1, chunk);
-    ds = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, dims, maxdims), prop);
+    prop.setShuffle();
+    prop.setDeflate(4);
+    ds = g.createDataSet(name, type, H5::DataSpace(1, dims, maxdims), prop);
+    write_string_attribute(ds, "units", units);
+    write_string_attribute(ds, "description", description);
   } else {
     ds = g.openDataSet(name);
     ds.getSpace().getSimpleExtentDims(&old);
@@ -96,7 +131,17 @@ inline void append_series(H5::Group& g, const std::string& name, const double* d
   const hsize_t start[1] = {old}, count[1] = {n};
   file.selectHyperslab(H5S_SELECT_SET, count, start);
   H5::DataSpace mem(1, count);
-  ds.write(data, H5::PredType::NATIVE_DOUBLE, mem, file);
+  if (!integer) {
+    ds.write(data, type, mem, file);
+    return;
+  }
+  std::vector<std::int64_t> whole(data, data + n);
+  ds.write(whole.data(), type, mem, file);
+}
+
+inline void describe(H5::H5Object& obj, const std::string& units, const std::string& description) {
+  write_string_attribute(obj, "units", units);
+  write_string_attribute(obj, "description", description);
 }
 
 }  // namespace bpm::h5

@@ -37,10 +37,11 @@ void throw_length_mismatch(const std::string& what, const std::string& column, s
 }
 
 void write_column_data(H5::Group& g, const ColumnInfo& info, const ColumnData& data,
-                       const std::vector<Index>* rows) {
+                       const std::vector<Index>* rows, bool compress) {
   const std::size_t n = rows ? rows->size() : data.size;
   const hsize_t dims[1] = {n};
-  H5::DataSet ds = g.createDataSet(info.name, file_type(info.type), H5::DataSpace(1, dims));
+  H5::DataSet ds = g.createDataSet(info.name, file_type(info.type), H5::DataSpace(1, dims),
+                                   compress ? compressed(1, dims) : H5::DSetCreatPropList());
   write_string_attribute(ds, "units", info.unit);
   write_string_attribute(ds, "description", info.description);
   write_attribute<std::int64_t>(ds, "column_flags", info.flags);

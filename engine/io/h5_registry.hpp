@@ -22,7 +22,7 @@ namespace bpm::h5 {
 void write_registry_column(H5::Group& g, AnyColumn& c, const std::vector<Index>* rows = nullptr);
 // The same for a column read through the facade (Simulation::columns, column_data).
 void write_column_data(H5::Group& g, const ColumnInfo& info, const ColumnData& data,
-                       const std::vector<Index>* rows = nullptr);
+                       const std::vector<Index>* rows = nullptr, bool compress = false);
 // Reads a 1-D dataset into the column (converting numeric types), resizing it; returns
 // its length. Throws bpm::Error naming the dataset when it is missing or not 1-D.
 std::size_t read_registry_column(const H5::Group& g, AnyColumn& c);
@@ -93,8 +93,12 @@ void write_struct_table(H5::Group& g, const std::vector<S>& rows) {
     S probe{};
     for_each_field(probe, [&](const Field<S>& f, const auto& v) {
       using T = std::decay_t<decltype(v)>;
-      if constexpr (std::is_same_v<T, bool>) write_vector(g, f.name, std::vector<std::uint8_t>{});
-      else if constexpr (!std::is_same_v<T, std::string>) write_vector(g, f.name, std::vector<T>{});
+      if constexpr (std::is_same_v<T, std::string>) return;
+      else if constexpr (std::is_same_v<T, bool>) write_vector(g, f.name, std::vector<std::uint8_t>{});
+      else write_vector(g, f.name, std::vector<T>{});
+      H5::DataSet ds = g.openDataSet(f.name);
+      write_string_attribute(ds, "units", f.unit);
+      write_string_attribute(ds, "description", f.description);
     });
     return;
   }
@@ -108,6 +112,9 @@ void write_struct_table(H5::Group& g, const std::vector<S>& rows) {
           if constexpr (std::is_same_v<std::decay_t<decltype(r.*m)>, T>) col.push_back(r.*m);
         }, f.member);
       write_vector(g, f.name, col);
+      H5::DataSet ds = g.openDataSet(f.name);
+      write_string_attribute(ds, "units", f.unit);
+      write_string_attribute(ds, "description", f.description);
     }
   });
 }

@@ -22,16 +22,19 @@ RunFile::RunFile(const std::string& path, const RunInfo& info)
     impl_->file = H5::H5File(temp_path_, H5F_ACC_TRUNC);
     H5::Group root = impl_->file.openGroup("/");
     h5::write_string_attribute(root, "format", "bpm2d-run");
-    h5::write_attribute<std::int64_t>(root, "format_version", 2);
-    h5::write_string_attribute(root, "units", "SI");
+    h5::write_attribute<std::int64_t>(root, "format_version", 3);
+    h5::describe(root, "SI", "bpm2d run record: history, frames, bonds and cracks (layout: docs/outputs.md)");
     h5::write_string_attribute(root, "engine_version", info.engine_version);
     h5::write_string_attribute(root, "git_sha", info.git_sha);
     h5::write_attribute<std::uint64_t>(root, "seed", info.seed);
     h5::write_string_attribute(root, "test", info.test);
     H5::Group params = impl_->file.createGroup("/parameters");
     h5::write_string_attribute(params, "scene", info.scene_text);
-    impl_->file.createGroup("/history");
-    impl_->file.createGroup("/frames");
+    h5::describe(params, "", "the scene the run was given, as text (attribute scene)");
+    H5::Group history = impl_->file.createGroup("/history");
+    h5::describe(history, "", "the test's samples: one extendible series per column, a row per sample");
+    H5::Group frames = impl_->file.createGroup("/frames");
+    h5::describe(frames, "", "snapshots NNNNNN in order: discs, walls and touching or bonded pairs");
   } catch (const H5::Exception& e) {
     throw WriteFailure(temp_path_, e.getDetailMsg());
   }
@@ -59,32 +62,150 @@ void RunFile::guarded(Body&& body) {
   }
 }
 
-void RunFile::append_history(const std::vector<std::string>& names,
-                             const std::vector<std::vector<double>>& columns) {
+void RunFile::append_history(const std::vector<SeriesInfo>& series, const std::vector<std::vector<double>>& columns) {
   guarded([&] {
     if (columns.empty()) return;
     H5::Group g = impl_->file.openGroup("/history");
     const std::size_t rows = columns[0].size();
     if (rows <= history_rows_) return;
-    for (std::size_t c = 0; c < names.size(); ++c)
-      h5::append_series(g, names[c], columns[c].data() + history_rows_, rows - history_rows_);
+    for (std::size_t c = 0; c < series.size(); ++c)
+      h5::append_series(g, series[c].name, columns[c].data() + history_rows_, rows - history_rows_, series[c].unit,
+                        series[c].description, series[c].integer);
     history_rows_ = rows;
   });
 }
+
+namespace {
+
+template <class T>
+void write_described(H5::Group& g, const std::string& name, const std::vector<T>& v, const char* units,
+                     const char* description) {
+  h5::write_vector(g, name, v, /*compress=*/true);
+  H5::DataSet ds = g.openDataSet(name);
+  h5::describe(ds, units, description);
+}
+
+template <class T>
+void write_rows_described(H5::Group& g, const std::string& name, const std::vector<T>& v, hsize_t cols,
+                          const char* units, const char* description) {
+  H5::DataSet ds = h5::write_rows(g, name, v, cols);
+  h5::describe(ds, units, description);
+}
+
+// (a, b, 0) rows from two columns of any real type.
+template <class A>
+std::vector<A> xyz(std::span<const A> a, std::span<const A> b) {
+  std::vector<A> out(3 * a.size(), A(0));
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    out[3 * k] = a[k];
+    out[3 * k + 1] = b[k];
+  }
+  return out;
+}
+
+// The walls of a frame: their registry columns (ends, velocity, force) and the 2-node
+// segments XDMF draws.
+void write_frame_walls(H5::Group& frame, const Simulation& sim) {
+  H5::Group g = frame.createGroup("walls");
+  h5::describe(g, "", "walls and platens at this frame: ends, velocity and the force of the discs on each");
+  for (const ColumnInfo& c : sim.columns(Store::kWalls))
+    for (const char* keep : {"name", "x0", "y0", "x1", "y1", "vx", "vy", "force_x", "force_y"})
+      if (c.name == keep)
+        h5::write_column_data(g, c, sim.column_data(Store::kWalls, c.name), nullptr, c.type != ColumnType::kString);
+  const Index w = sim.n_walls();
+  std::vector<double> points, force;
+  std::vector<std::int64_t> segments;
+  for (Index k = 0; k < w; ++k) {
+    const WallState s = sim.wall(k);
+    points.insert(points.end(), {double(s.init.x0), double(s.init.y0), 0, double(s.init.x1), double(s.init.y1), 0});
+    force.insert(force.end(), {double(s.fx), double(s.fy), 0});
+    segments.insert(segments.end(), {2 * std::int64_t(k), 2 * std::int64_t(k) + 1});
+  }
+  write_rows_described(g, "points", points, 3, "m", "wall ends (x, y, 0), two rows per wall: the XDMF geometry");
+  write_rows_described(g, "segments", segments, 2, "", "rows of points joined by each wall: the XDMF topology");
+  write_rows_described(g, "force", force, 3, "N", "force of the discs on each wall (x, y, 0)");
+}
+
+// The pairs that touch or carry a bond (state intact or broken) at this frame, with the
+// pair force: what a force-chain or bond-state picture needs.
+void write_frame_pairs(H5::Group& frame, const Simulation& sim) {
+  H5::Group g = frame.createGroup("contacts");
+  h5::describe(g, "", "disc pairs touching or bonded (intact or broken) at this frame, with the force on b");
+  const auto ci = sim.column<Index>(Store::kContacts, "i"), cj = sim.column<Index>(Store::kContacts, "j");
+  const auto fx = sim.column<Real32>(Store::kContacts, "fx"), fy = sim.column<Real32>(Store::kContacts, "fy");
+  const auto state = sim.column<std::int32_t>(Store::kContacts, "bond_state");
+  const auto ids = sim.ids();
+  std::vector<std::int64_t> a, b;
+  std::vector<float> gx, gy;
+  std::vector<std::int32_t> st;
+  for (std::size_t k = 0; k < ci.size(); ++k) {
+    if (state[k] == kBondNone && fx[k] == 0 && fy[k] == 0) continue;
+    a.push_back(ids[ci[k]]);
+    b.push_back(ids[cj[k]]);
+    gx.push_back(fx[k]);
+    gy.push_back(fy[k]);
+    st.push_back(state[k]);
+  }
+  write_described(g, "id_a", a, "", "first disc id");
+  write_described(g, "id_b", b, "", "second disc id");
+  write_described(g, "fx", gx, "N", "force of the pair on disc b, x (contact and bond; on a: the opposite)");
+  write_described(g, "fy", gy, "N", "force of the pair on disc b, y");
+  write_described(g, "bond_state", st, "", "0 no bond, 1 intact, 2 broken in tension, 3 broken in shear");
+}
+
+// The cracks formed up to this frame as 2-node segments (what XDMF draws; the Xdmf3
+// readers of ParaView 5.11 read no hyperslab of the final /cracks table, so each frame
+// holds its own), only once some formed.
+void write_frame_cracks(H5::Group& frame, const Simulation& sim) {
+  if (sim.cracks().empty()) return;
+  H5::Group g = frame.createGroup("cracks");
+  h5::describe(g, "", "the cracks formed up to this frame as line segments (the first n_cracks rows of /cracks)");
+  std::vector<double> points;
+  std::vector<std::int64_t> segments;
+  std::vector<std::int32_t> type;
+  for (const Crack& c : sim.cracks()) {
+    const double hx = 0.5 * c.length * std::cos(c.angle), hy = 0.5 * c.length * std::sin(c.angle);
+    const auto k = static_cast<std::int64_t>(points.size() / 3);
+    points.insert(points.end(), {c.x - hx, c.y - hy, 0, c.x + hx, c.y + hy, 0});
+    segments.insert(segments.end(), {k, k + 1});
+    type.push_back(c.type);
+  }
+  write_rows_described(g, "points", points, 3, "m", "crack segment ends (x, y, 0), two rows per crack");
+  write_rows_described(g, "segments", segments, 2, "", "rows of points joined by each crack: the XDMF topology");
+  write_described(g, "type", type, "", "0 tensile, 1 shear");
+}
+
+}  // namespace
 
 void RunFile::write_frame(const Simulation& sim) {
   guarded([&] {
     char name[32];
     std::snprintf(name, sizeof name, "/frames/%06zu", frames_.size());
     H5::Group g = impl_->file.createGroup(name);
+    h5::describe(g, "", "the state at one sample (attributes step, time, n_particles, n_cracks)");
     h5::write_attribute<std::int64_t>(g, "step", sim.step_count());
     h5::write_attribute<double>(g, "time", sim.time());
-    FrameRecord rec{name, sim.step_count(), sim.time(), sim.n_particles(), {}};
+    h5::write_attribute<std::int64_t>(g, "n_particles", sim.n_particles());
+    h5::write_attribute<std::int64_t>(g, "n_cracks", static_cast<std::int64_t>(sim.cracks().size()));
+    FrameRecord rec{name, sim.step_count(), sim.time(), sim.n_particles(), {}, sim.n_walls(),
+                    static_cast<std::int64_t>(sim.cracks().size())};
     for (const ColumnInfo& c : sim.columns(Store::kParticles)) {
       if (!(c.flags & kColumnFramed)) continue;
-      h5::write_column_data(g, c, sim.column_data(Store::kParticles, c.name));
+      h5::write_column_data(g, c, sim.column_data(Store::kParticles, c.name), nullptr, /*compress=*/true);
       rec.columns.push_back({c.name, c.type});
     }
+    auto real = [&](const char* c) { return sim.column<Real>(Store::kParticles, c); };
+    auto single = [&](const char* c) { return sim.column<Real32>(Store::kParticles, c); };
+    write_rows_described(g, "position", xyz(real("x"), real("y")), 3, "m",
+                         "centre (x, y, 0): x and y as a vector, the geometry XDMF readers take");
+    write_rows_described(g, "velocity", xyz(real("vx"), real("vy")), 3, "m/s", "velocity (vx, vy, 0) at the last half step");
+    write_rows_described(g, "force", xyz(single("fx"), single("fy")), 3, "N", "unbalanced force (fx, fy, 0) of the last step");
+    std::vector<std::int64_t> vertex(sim.n_particles());
+    for (std::size_t k = 0; k < vertex.size(); ++k) vertex[k] = static_cast<std::int64_t>(k);
+    write_described(g, "vertex", vertex, "", "0 .. n-1: one vertex per disc, the polyvertex topology XDMF readers need");
+    write_frame_walls(g, sim);
+    write_frame_pairs(g, sim);
+    write_frame_cracks(g, sim);
     frames_.push_back(std::move(rec));
   });
 }
@@ -111,17 +232,20 @@ void RunFile::write_bonds_and_cracks(const Simulation& sim) {
       idb.push_back(ids[cj[k]]);
     }
     H5::Group b = impl_->file.createGroup("/bonds");
+    h5::describe(b, "", "every disc pair that was bonded, at the end of the run (state: 1 intact, 2 broken in tension, 3 in shear)");
     if (!finite) h5::write_string_attribute(b, "omitted", "bond forces were not finite when the run failed");
-    h5::write_vector(b, "id_a", ida);
-    h5::write_vector(b, "id_b", idb);
+    write_described(b, "id_a", ida, "", "first disc id");
+    write_described(b, "id_b", idb, "", "second disc id");
     // The parallel bond's own columns, as its model declares them.
     ColumnTable<ContactView> bond_columns;
     ParallelBond::declare_history(bond_columns);
     for (const ColumnInfo& c : sim.columns(Store::kContacts))
       if (bond_columns.find(c.name)) h5::write_column_data(b, c, sim.column_data(Store::kContacts, c.name), &bonded);
     H5::Group cr = impl_->file.createGroup("/cracks");
+    h5::describe(cr, "", "every bond break in order (a crack: the bond's line segment at the break)");
     h5::write_string_attribute(cr, "type_codes", "0 tensile, 1 shear");
     h5::write_struct_table(cr, sim.cracks());
+
   });
 }
 
@@ -136,42 +260,99 @@ void RunFile::close() {
   commit_temporary(path_);
 }
 
-void write_xdmf(const std::string& path, const std::string& h5, const std::vector<FrameRecord>& frames) {
-  AtomicTextFile file(path);
+namespace {
+
+const char* xdmf_number_type(ColumnType t) {
+  if (t == ColumnType::kFloat32 || t == ColumnType::kFloat64) return "Float";
+  return t == ColumnType::kUInt8 ? "UChar" : "Int";
+}
+
+int xdmf_precision(ColumnType t) {
+  if (t == ColumnType::kFloat64 || t == ColumnType::kInt64) return 8;
+  return t == ColumnType::kUInt8 ? 1 : 4;
+}
+
+// Writes the XDMF text; one DataItem per HDF5 dataset (dims "n" or "n 3").
+class XdmfText {
+ public:
+  XdmfText(std::ostream& out, std::string h5) : out_(out), h5_(std::move(h5)) {}
+  void item(const std::string& dims, const char* type, int precision, const std::string& dataset,
+            const char* indent = "       ") {
+    out_ << indent << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"" << type << "\" Precision=\""
+         << precision << "\" Format=\"HDF\">" << h5_ << ":" << dataset << "</DataItem>\n";
+  }
+  std::ostream& out() { return out_; }
+
+ private:
+  std::ostream& out_;
+  std::string h5_;
+};
+
+void xdmf_discs(XdmfText& x, const FrameRecord& f) {
+  std::ostream& out = x.out();
+  const std::string n = std::to_string(f.n), n3 = n + " 3";
+  out << "    <Grid Name=\"discs\" GridType=\"Uniform\">\n     <Time Value=\"" << f.time << "\"/>\n"
+      << "     <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << f.n << "\" NodesPerElement=\"1\">\n";
+  x.item(n, "Int", 8, f.group + "/vertex");
+  out << "     </Topology>\n     <Geometry GeometryType=\"XYZ\">\n";
+  x.item(n3, "Float", 8, f.group + "/position");
+  out << "     </Geometry>\n";
+  for (const char* v : {"velocity", "force"}) {
+    out << "     <Attribute Name=\"" << v << "\" AttributeType=\"Vector\" Center=\"Node\">\n";
+    x.item(n3, "Float", std::string(v) == "force" ? 4 : 8, f.group + "/" + v);
+    out << "     </Attribute>\n";
+  }
+  for (const FrameColumn& c : f.columns) {
+    // x, y, vx, vy, fx, fy are in the vectors above.
+    if (c.type == ColumnType::kString) continue;
+    if (c.name == "x" || c.name == "y" || c.name == "vx" || c.name == "vy" || c.name == "fx" || c.name == "fy")
+      continue;
+    out << "     <Attribute Name=\"" << c.name << "\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+    x.item(n, xdmf_number_type(c.type), xdmf_precision(c.type), f.group + "/" + c.name);
+    out << "     </Attribute>\n";
+  }
+  out << "    </Grid>\n";
+}
+
+// Two-node polylines from a group's points and segments: the walls of a frame (with
+// their force) or the cracks formed up to it (with their type).
+void xdmf_segments(XdmfText& x, const FrameRecord& f, const char* name, std::int64_t count, const std::string& group,
+                   const char* attribute, bool vector) {
+  std::ostream& out = x.out();
+  const std::string rows = std::to_string(count);
+  out << "    <Grid Name=\"" << name << "\" GridType=\"Uniform\">\n     <Time Value=\"" << f.time << "\"/>\n"
+      << "     <Topology TopologyType=\"Polyline\" NumberOfElements=\"" << count << "\" NodesPerElement=\"2\">\n";
+  x.item(rows + " 2", "Int", 8, group + "/segments");
+  out << "     </Topology>\n     <Geometry GeometryType=\"XYZ\">\n";
+  x.item(std::to_string(2 * count) + " 3", "Float", 8, group + "/points");
+  out << "     </Geometry>\n     <Attribute Name=\"" << attribute << "\" AttributeType=\"" << (vector ? "Vector" : "Scalar")
+      << "\" Center=\"Cell\">\n";
+  if (vector) x.item(rows + " 3", "Float", 8, group + "/" + attribute);
+  else x.item(rows, "Int", 4, group + "/" + attribute);
+  out << "     </Attribute>\n    </Grid>\n";
+}
+
+}  // namespace
+
+void write_xdmf(const std::string& path, const std::string& h5, const RunFile& file) {
+  AtomicTextFile text(path);
   {
-    std::ofstream& out = file.stream();
+    std::ostream& out = text.stream();
     out.precision(17);  // times as run.h5 holds them
+    XdmfText x(out, h5);
     out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-        << "  <Grid Name=\"discs\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    auto item = [&](const FrameRecord& f, const FrameColumn& c) {
-      const char* type = c.type == ColumnType::kFloat32 || c.type == ColumnType::kFloat64 ? "Float"
-                         : c.type == ColumnType::kUInt8                                    ? "UChar"
-                                                                                           : "Int";
-      const int precision = c.type == ColumnType::kFloat64 || c.type == ColumnType::kInt64 ? 8
-                            : c.type == ColumnType::kUInt8                                ? 1
-                                                                                          : 4;
-      out << "     <DataItem Dimensions=\"" << f.n << "\" NumberType=\"" << type << "\" Precision=\"" << precision
-          << "\" Format=\"HDF\">" << h5 << ":" << f.group << "/" << c.name << "</DataItem>\n";
-    };
-    for (const FrameRecord& f : frames) {
-      out << "   <Grid Name=\"frame\" GridType=\"Uniform\">\n    <Time Value=\"" << f.time << "\"/>\n"
-          << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << f.n << "\"/>\n"
-          << "    <Geometry GeometryType=\"X_Y\">\n";
-      for (const char* axis : {"x", "y"})
-        for (const FrameColumn& c : f.columns)
-          if (c.name == axis) item(f, c);
-      out << "    </Geometry>\n";
-      for (const FrameColumn& c : f.columns) {
-        if (c.name == "x" || c.name == "y" || c.type == ColumnType::kString) continue;
-        out << "    <Attribute Name=\"" << c.name << "\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-        item(f, c);
-        out << "    </Attribute>\n";
-      }
+        << "  <Grid Name=\"run\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const FrameRecord& f : file.frames()) {
+      out << "   <Grid Name=\"frame\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
+          << "    <Time Value=\"" << f.time << "\"/>\n";
+      xdmf_discs(x, f);
+      if (f.walls > 0) xdmf_segments(x, f, "walls", f.walls, f.group + "/walls", "force", true);
+      if (f.cracks > 0) xdmf_segments(x, f, "cracks", f.cracks, f.group + "/cracks", "type", false);
       out << "   </Grid>\n";
     }
     out << "  </Grid>\n </Domain>\n</Xdmf>\n";
   }
-  file.commit();
+  text.commit();
 }
 
 }  // namespace bpm

@@ -1,4 +1,7 @@
-// run.h5: the record of one run (format "bpm2d-run", version 2: docs/outputs.md). Written under a
+// run.h5: the record of one run (format "bpm2d-run", version 3: docs/outputs.md). Every
+// group and dataset carries `units` and `description`; frames are chunked and gzip-
+// compressed and hold, beside the registry's framed particle columns, the vectors
+// XDMF readers need, the walls and the touching or bonded pairs. Written under a
 // temporary name and renamed by close(), so a reader never sees a half file; a
 // failed or interrupted run is closed too, keeping the history it had.
 #pragma once
@@ -31,6 +34,13 @@ struct FrameRecord {
   double time = 0;
   std::int64_t n = 0;
   std::vector<FrameColumn> columns;  // the particle columns framed (kColumnFramed)
+  std::int64_t walls = 0, cracks = 0;  // walls in the frame, cracks formed up to it
+};
+
+// A history column as run.h5 describes it.
+struct SeriesInfo {
+  std::string name, unit, description;
+  bool integer = false;
 };
 
 class RunFile {
@@ -41,8 +51,7 @@ class RunFile {
   RunFile& operator=(const RunFile&) = delete;
 
   // Appends the rows not yet written under /history (one dataset per named column).
-  void append_history(const std::vector<std::string>& names,
-                      const std::vector<std::vector<double>>& columns);
+  void append_history(const std::vector<SeriesInfo>& series, const std::vector<std::vector<double>>& columns);
   void write_frame(const Simulation& sim);
   // Final tables: /bonds (every disc-disc pair with a bond: the ids and the bond's
   // columns) and /cracks.
@@ -63,9 +72,11 @@ class RunFile {
   void guarded(Body&& body);
 };
 
-// XDMF sidecar naming each frame of run.h5 as a polyvertex grid (ParaView reads it);
-// x and y are the geometry, every other framed column an attribute.
-void write_xdmf(const std::string& path, const std::string& h5_name,
-                const std::vector<FrameRecord>& frames);
+// XDMF sidecar of run.h5 that ParaView's Xdmf3 readers and its legacy reader both open:
+// one temporal collection; each time a spatial collection of three grids: the discs
+// (polyvertex on the N x 3 position, vectors as Vector attributes, the other framed
+// columns as scalars), the walls (2-node polylines) and the cracks formed so far
+// (2-node polylines), each from its frame's datasets.
+void write_xdmf(const std::string& path, const std::string& h5_name, const RunFile& file);
 
 }  // namespace bpm

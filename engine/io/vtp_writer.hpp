@@ -1,6 +1,8 @@
 // VTK PolyData (.vtp) frames and a .pvd series, written by hand (no VTK dependency):
-// part 0 the discs as vertices (radius, velocity, id), part 1 the cracks so far as
-// line cells (type 0 tensile, 1 shear).
+// part 0 the discs as vertices (radius, velocity, force, id), part 1 the cracks so far
+// as line cells (type 0 tensile, 1 shear). Binary by default: the arrays raw in an
+// appended block (little-endian, UInt64 sizes), a fifth of the ASCII size and exact;
+// ASCII on request ([output] vtp_format = "ascii", --vtp-ascii) for reading by eye.
 #pragma once
 #include <string>
 #include <vector>
@@ -9,9 +11,12 @@
 
 namespace bpm {
 
+enum class VtpFormat { kBinary, kAscii };
+
 class VtpSeries {
  public:
-  explicit VtpSeries(std::string folder) : folder_(std::move(folder)) {}
+  explicit VtpSeries(std::string folder, VtpFormat format = VtpFormat::kBinary)
+      : folder_(std::move(folder)), format_(format) {}
   void write_frame(const Simulation& sim);
   void finish() const;  // writes series.pvd
   std::size_t frames() const { return entries_.size(); }
@@ -22,6 +27,7 @@ class VtpSeries {
     std::string discs, cracks;
   };
   std::string folder_;
+  VtpFormat format_;
   std::vector<Entry> entries_;
 };
 

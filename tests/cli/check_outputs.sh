@@ -46,5 +46,32 @@ with h5py.File(os.path.join(out, "run.h5"), "r") as f:
     for it in items:
         name, path = it.split(":", 1)
         assert name == "run.h5" and path in f, path
-print("outputs ok:", len(frames), "frames,", len(stress), "history rows")
+    # Self-describing (issue #17 item 2): units and description on every group and
+    # dataset; frames chunked and gzip-compressed; counts and steps integer; one
+    # kinetic-energy column; per-frame walls, pairs (force and bond state) and cracks.
+    assert f.attrs["format_version"] == 3
+    objects = []
+    f.visititems(lambda name, obj: objects.append((name, obj)))
+    for name, obj in objects:
+        assert "units" in obj.attrs and "description" in obj.attrs, name
+        assert obj.attrs["description"] not in ("", "not documented"), name
+    datasets = [(n, o) for n, o in objects if isinstance(o, h5py.Dataset)]
+    framed = [(n, o) for n, o in datasets if n.startswith("frames/") and o.size > 0 and o.dtype.kind != "O"]
+    assert framed
+    for name, d in framed:
+        assert d.chunks is not None and d.compression == "gzip", name
+    for name in ("history/step", "history/intact_bonds", "history/cracks_tensile", "history/cracks_shear",
+                 "cracks/step", "cracks/type", "bonds/bond_state", "frames/%s/id" % frames[-1]):
+        assert f[name].dtype.kind == "i", (name, f[name].dtype)
+    kinetic = [k for k in f["history"].keys() if "kinetic" in k]
+    assert kinetic == ["kinetic_energy"], kinetic
+    assert len(last["walls/x0"]) == 2 and last["walls/force"].shape == (2, 3)
+    assert last["position"].shape == (s["n_particles"], 3) and last["velocity"].shape == (s["n_particles"], 3)
+    pairs = last["contacts"]
+    states = set(pairs["bond_state"][:].tolist())
+    assert len(pairs["id_a"]) > 0 and states <= {0, 1, 2, 3} and 1 in states
+    # (a broken pair that drifted apart past the skin leaves the contact list)
+    assert (pairs["bond_state"][:] >= 2).sum() <= s["n_bonds_broken"]
+    assert last.attrs["n_cracks"] == len(last["cracks/type"]) == s["n_bonds_broken"]
+print("outputs ok:", len(frames), "frames,", len(stress), "history rows,", len(datasets), "datasets described")
 PY

@@ -1,47 +1,95 @@
 """Opens a run's outputs with ParaView's own readers (issue #17): run.xmf through the
-Xdmf3 readers (Xdmf3ReaderS, Xdmf3ReaderT) and the legacy XDMF reader, and checks point
-counts, time steps and the velocity vector against run.h5.
+Xdmf3 readers (Xdmf3ReaderS, Xdmf3ReaderT) and the legacy XDMF reader, and the binary
+VTP series (series.pvd and one discs_*.vtp); checks point counts, the time steps, the
+velocity vector, the walls and the cracks against run.h5.
 
-    /usr/bin/python3 tests/paraview/open_outputs.py OUTDIR
+    /usr/bin/python3 tests/paraview/open_outputs.py OUTDIR   (a run with --vtp)
 """
-import os, sys
+import glob, os, sys
 
 import h5py
 import numpy as np
 from paraview import servermanager
-from paraview.simple import UpdatePipeline, Xdmf3ReaderS, Xdmf3ReaderT, XDMFReader
+from paraview.simple import PVDReader, UpdatePipeline, XMLPolyDataReader, Xdmf3ReaderS, Xdmf3ReaderT, XDMFReader
 from vtk.numpy_interface import dataset_adapter as dsa
+
+
+def blocks(data):
+    """The leaf datasets of a reader's output, in order (a multiblock: discs, walls, cracks)."""
+    if not data.IsA("vtkCompositeDataSet"):
+        return [data]
+    out, it = [], data.NewIterator()
+    it.InitTraversal()
+    while not it.IsDoneWithTraversal():
+        out.append(it.GetCurrentDataObject())
+        it.GoToNextItem()
+    return out
+
+
+def array(block, where, name):
+    data = dsa.WrapDataObject(block)
+    return np.asarray((data.PointData if where == "point" else data.CellData)[name])
 
 
 def main():
     out = sys.argv[1]
     xmf = os.path.join(out, "run.xmf")
     with h5py.File(os.path.join(out, "run.h5"), "r") as f:
-        names = sorted(f["frames"].keys())
-        n = [len(f["frames"][k]["x"]) for k in names]
+        names = sorted(k for k in f["frames"].keys())
         times = [float(f["frames"][k].attrs["time"]) for k in names]
         last = f["frames"][names[-1]]
-        v_last = np.stack([last["vx"][:], last["vy"][:], np.zeros(len(last["vx"]))], axis=1)
+        n = len(last["x"])
         x_last = np.stack([last["x"][:], last["y"][:]], axis=1)
+        v_last = np.stack([last["vx"][:], last["vy"][:], np.zeros(n)], axis=1)
+        walls = len(last["walls"]["x0"])
+        wall_force = np.stack([last["walls"]["force_x"][:], last["walls"]["force_y"][:]], axis=1)
+        cracks = int(last.attrs["n_cracks"])
+        crack_type = f["cracks"]["type"][:cracks]
+    assert walls == 2 and cracks > 0, (walls, cracks)
     readers = {"Xdmf3ReaderS": lambda: Xdmf3ReaderS(FileName=[xmf]),
                "Xdmf3ReaderT": lambda: Xdmf3ReaderT(FileName=[xmf]),
                "XDMFReader (legacy)": lambda: XDMFReader(FileNames=[xmf])}
     for label, make in readers.items():
         r = make()
         steps = list(r.TimestepValues)
-        assert len(steps) == len(times) and np.allclose(steps, times, rtol=1e-5), (label, steps[:3], times[:3])
+        assert len(steps) == len(times) and np.allclose(steps, times, rtol=1e-12), (label, steps[:3], times[:3])
         UpdatePipeline(time=steps[-1], proxy=r)
-        data = dsa.WrapDataObject(servermanager.Fetch(r))
-        points = np.asarray(data.Points)
-        if points.ndim != 2:  # a composite dataset: its one block
-            points = np.concatenate([np.asarray(p) for p in data.Points.Arrays])
-        assert points.shape == (n[-1], 3), (label, points.shape, n[-1])
-        assert np.allclose(points[:, :2], x_last) and np.all(points[:, 2] == 0), label
-        v = np.asarray(data.PointData["velocity"])
-        if v.ndim != 2:
-            v = np.concatenate([np.asarray(a) for a in data.PointData["velocity"].Arrays])
-        assert v.shape == (n[-1], 3) and np.allclose(v, v_last), (label, v.shape)
-        print("%s: %d time steps, %d points, velocity (%d, 3) as in run.h5" % (label, len(steps), n[-1], len(v)))
+        discs, wall_grid, crack_grid = blocks(servermanager.Fetch(r))
+        points = dsa.WrapDataObject(discs).Points
+        assert points.shape == (n, 3), (label, points.shape, n)
+        assert np.array_equal(points[:, :2], x_last) and np.all(points[:, 2] == 0), label
+        v = array(discs, "point", "velocity")
+        assert v.shape == (n, 3) and np.array_equal(v, v_last), (label, v.shape)
+        assert wall_grid.GetNumberOfCells() == walls and wall_grid.GetNumberOfPoints() == 2 * walls, label
+        assert np.array_equal(array(wall_grid, "cell", "force")[:, :2], wall_force), label
+        assert crack_grid.GetNumberOfCells() == cracks, (label, crack_grid.GetNumberOfCells(), cracks)
+        assert np.array_equal(array(crack_grid, "cell", "type"), crack_type), label
+        print("%s: %d time steps; discs %d points, velocity (%d, 3) equal to run.h5; %d walls with their force; "
+              "%d cracks with their type" % (label, len(steps), n, len(v), walls, cracks))
+
+    pvd = PVDReader(FileName=os.path.join(out, "series.pvd"))
+    steps = list(pvd.TimestepValues)
+    assert len(steps) == len(times) and np.allclose(steps, times, rtol=1e-12), ("series.pvd", steps[:3], times[:3])
+    vtps = sorted(glob.glob(os.path.join(out, "discs_*.vtp")))
+    with open(vtps[-1], "rb") as fh:
+        head = fh.read(2000)
+    assert b'format="appended"' in head and b'encoding="raw"' in fh_tail(vtps[-1]), "the VTP is not binary appended"
+    vtp = XMLPolyDataReader(FileName=[vtps[-1]])
+    UpdatePipeline(proxy=vtp)
+    data = servermanager.Fetch(vtp)
+    points = dsa.WrapDataObject(data).Points
+    assert points.shape == (n, 3) and np.array_equal(points[:, :2], x_last), ("vtp", points.shape)
+    v = array(data, "point", "velocity")
+    assert np.array_equal(v, v_last), "vtp velocity"
+    assert data.GetNumberOfVerts() == n, "vtp vertices"
+    print("series.pvd: %d time steps; %s (binary appended): %d points, velocity (%d, 3) equal to run.h5"
+          % (len(steps), os.path.basename(vtps[-1]), n, len(v)))
+
+
+def fh_tail(path):
+    with open(path, "rb") as fh:
+        data = fh.read()
+    return data[data.find(b"<AppendedData"):][:64]
 
 
 if __name__ == "__main__":

@@ -70,6 +70,7 @@ int run_biaxial_set(const ShortcutOptions& o, const RunOptions& r, const std::ve
     if (r.overwrite) a.push_back("--overwrite");
     if (r.no_pictures) a.push_back("--no-pictures");
     if (r.vtp) a.push_back("--vtp");
+    if (r.vtp_ascii) a.push_back("--vtp-ascii");
     if (r.vdb) a.push_back("--vdb");
     folders.push_back(sub);
     commands.push_back(std::move(a));

@@ -35,7 +35,8 @@ void add_output_flags(CLI::App* cmd, RunOptions& o) {
   cmd->add_flag("--quiet", o.quiet, "no progress display or summary line");
   cmd->add_option("--threads", o.threads, "threads (0: all cores; default: the scene's)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--vtp", o.vtp, "also write a VTP/PVD series for ParaView");
+  cmd->add_flag("--vtp", o.vtp, "also write a VTP/PVD series for ParaView (binary appended arrays)");
+  cmd->add_flag("--vtp-ascii", o.vtp_ascii, "the VTP series with its arrays as text (implies --vtp)");
   cmd->add_flag("--vdb", o.vdb, "also write run.vdb (OpenVDB points and crack density)");
   cmd->add_flag("--no-pictures", o.no_pictures, "skip the PNG pictures");
   cmd->add_option("--checkpoint", o.checkpoint, "write a checkpoint of the final state to this file");

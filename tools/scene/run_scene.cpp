@@ -21,6 +21,7 @@
 #include "engine/io/vdb_export.hpp"
 #include "engine/io/vtp_writer.hpp"
 #include "engine/version.hpp"
+#include "specimens/history_columns.hpp"
 #include "specimens/measure.hpp"
 #include "tools/scene/output_folder.hpp"
 #include "tools/scene/progress.hpp"
@@ -100,6 +101,16 @@ std::string copy_finite_rows(const History& h, History& out) {
   return "";
 }
 
+// The history's columns as run.h5 describes them (specimens/history_columns.cpp).
+std::vector<SeriesInfo> history_series(const History& h) {
+  std::vector<SeriesInfo> out;
+  for (const std::string& name : h.names()) {
+    const HistoryColumnInfo info = history_column_info(name);
+    out.push_back({name, info.unit, info.description, info.integer});
+  }
+  return out;
+}
+
 bool cracks_finite(const Simulation& sim) {
   for (const Crack& c : sim.cracks())
     for (double v : {c.x, c.y, c.angle, c.length, c.time, c.energy})
@@ -147,7 +158,8 @@ void write_early_summary(const std::string& dir, const scene::Scene& s, const st
 
 int run_scene(scene::Scene s, const RunOptions& opt) {
   if (opt.threads >= 0) s.settings.threads = opt.threads;
-  s.output.vtp = s.output.vtp || opt.vtp;
+  s.output.vtp = s.output.vtp || opt.vtp || opt.vtp_ascii;
+  s.output.vtp_ascii = s.output.vtp_ascii || opt.vtp_ascii;
   s.output.vdb = s.output.vdb || opt.vdb;
   if (opt.no_pictures) s.output.pictures = false;
   if (!opt.checkpoint.empty()) check_writable_file_path("--checkpoint", opt.checkpoint);
@@ -211,7 +223,7 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
     throw Error(os.str());
   }
   RunFile file(dir + "/run.h5", {kVersion, bpm::git_sha(), s.settings.seed, s.test, s.text});
-  VtpSeries vtp(dir);
+  VtpSeries vtp(dir, s.output.vtp_ascii ? VtpFormat::kAscii : VtpFormat::kBinary);
   // Non-finite values never reach a file: a frame or history row holding one ends the
   // run as failed (issue #16 item 6), with the rows and frames before it kept.
   std::string non_finite;
@@ -248,7 +260,7 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
     if (m.step_count() >= next_frame) {
       // History goes to the file with each frame (HDF5 appends cost more than a
       // sample), so an interrupted or failed run still keeps all but its last rows.
-      file.append_history(sampled.names(), sampled.columns());
+      file.append_history(history_series(sampled), sampled.columns());
       write_frame(m);
       next_frame = saturating_add(m.step_count(), frames_every);
       file.flush();
@@ -311,11 +323,11 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   // The history file gets the finite rows sampled (a failed run: those before the
   // failure) and the final state only when the run completed or was interrupted.
   copy_finite_rows(result.history, sampled);
-  file.append_history(sampled.names(), sampled.columns());
+  file.append_history(history_series(sampled), sampled.columns());
   if (status == "completed" || status == "interrupted") write_frame(sim);
   if (crack_table_finite) file.write_bonds_and_cracks(sim);
   file.close();
-  write_xdmf(dir + "/run.xmf", "run.h5", file.frames());
+  write_xdmf(dir + "/run.xmf", "run.h5", file);
   if (s.output.vtp) vtp.finish();
   if (s.output.vdb) write_vdb(sim, dir + "/run.vdb", 2 * s.genesis.rmin * s.genesis.size_ratio);
   if (!opt.checkpoint.empty()) save_checkpoint(sim, opt.checkpoint);

@@ -14,6 +14,7 @@ struct RunOptions {
   bool quiet = false;
   int threads = -1;  // -1: the scene's
   bool vtp = false, vdb = false, no_pictures = false;
+  bool vtp_ascii = false;  // VTP as text (implies vtp)
   bool overwrite = false;  // replace a previous run's outputs in out_dir (else refused)
   std::string checkpoint;  // write a checkpoint of the final state here
   SummaryFields* summary = nullptr;  // when set, filled with what summary.json holds

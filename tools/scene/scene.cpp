@@ -209,6 +209,7 @@ void read_output(TableReader t, Scene& s) {
   o.frames = t.integer("frames", o.frames, 0, 100000);
   o.frames_every = t.integer("frames_every", o.frames_every, 0, INT64_MAX);
   o.vtp = t.boolean("vtp", o.vtp);
+  o.vtp_ascii = t.text("vtp_format", o.vtp_ascii ? "ascii" : "binary", {"binary", "ascii"}) == "ascii";
   o.vdb = t.boolean("vdb", o.vdb);
   o.pictures = t.boolean("pictures", o.pictures);
   t.finish();

@@ -31,6 +31,7 @@ struct OutputSpec {
   std::int64_t frames = 40;        // frames written over the test (approximately)
   std::int64_t frames_every = 0;   // steps between frames; 0 = from `frames`
   bool vtp = false;                // VTP/PVD series for ParaView
+  bool vtp_ascii = false;          // VTP arrays as text instead of the binary appended block
   bool vdb = false;                // OpenVDB points + crack-density grid
   bool pictures = true;            // PNGs by tools/plot_run.py
 };
