@@ -6,6 +6,7 @@ target_sources(bpm_engine PRIVATE
   lab_test_parts.cpp
   lab_tests.cpp
   history_columns.cpp
+  test_state.cpp
   loading_control.cpp
   measure.cpp
   shape.cpp

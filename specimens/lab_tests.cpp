@@ -31,54 +31,121 @@ using namespace lab_parts;
 
 enum class PlatenKind { kUcs, kBrazilian };
 
+// Everything the platen test carries from one sample to the next: a checkpoint between
+// two samples holds it (TestState), and a resumed test continues from it exactly.
+struct PlatenLoop {
+  Index top = 0, bottom = 0;
+  double width = 0, height = 0, lateral0 = 0;
+  std::vector<std::int64_t> left, right;  // ids of the discs of the two side bands
+  Index bonds0 = 0;
+  std::int64_t step0 = 0;
+  double time0 = 0;
+  CrackCounter cracks;
+  LoadingControl::State control;
+  double loading_mode = 0;
+  double peak = 0, peak_strain = 0, fast_end_strain = NAN;
+  std::size_t peak_row = 0;
+
+  TestState save(const char* test, const History& h) const {
+    TestState st{test,
+                 {{"top", double(top)}, {"bottom", double(bottom)}, {"width", width}, {"height", height},
+                  {"lateral0", lateral0}, {"bonds0", double(bonds0)}, {"step0", double(step0)}, {"time0", time0},
+                  {"cracks_seen", double(cracks.seen)}, {"cracks_tensile", cracks.tensile},
+                  {"cracks_shear", cracks.shear}, {"control_velocity", control.velocity},
+                  {"control_done", control.done}, {"control_samples", control.samples},
+                  {"control_ended_at", control.ended_at}, {"loading_mode", loading_mode}, {"peak", peak},
+                  {"peak_strain", peak_strain}, {"peak_row", double(peak_row)},
+                  {"fast_phase_ended", std::isfinite(fast_end_strain) ? 1.0 : 0.0},
+                  {"fast_end_strain", std::isfinite(fast_end_strain) ? fast_end_strain : 0.0}},
+                 {{"left", left}, {"right", right}},
+                 h};
+    return st;
+  }
+  void restore(const TestState& st) {
+    top = static_cast<Index>(st.number("top"));
+    bottom = static_cast<Index>(st.number("bottom"));
+    width = st.number("width");
+    height = st.number("height");
+    lateral0 = st.number("lateral0");
+    bonds0 = static_cast<Index>(st.number("bonds0"));
+    step0 = static_cast<std::int64_t>(st.number("step0"));
+    time0 = st.number("time0");
+    cracks.seen = static_cast<std::size_t>(st.number("cracks_seen"));
+    cracks.tensile = st.number("cracks_tensile");
+    cracks.shear = st.number("cracks_shear");
+    control = {st.number("control_velocity"), st.number("control_done"), st.number("control_samples"),
+               st.number("control_ended_at")};
+    loading_mode = st.number("loading_mode");
+    peak = st.number("peak");
+    peak_strain = st.number("peak_strain");
+    peak_row = static_cast<std::size_t>(st.number("peak_row"));
+    fast_end_strain = st.number("fast_phase_ended") != 0 ? st.number("fast_end_strain") : NAN;
+    left = st.list("left");
+    right = st.list("right");
+  }
+};
+
 LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind kind,
-                          const SampleObserver& observe) {
+                          const SampleObserver& observe, const TestCheckpoints* checkpoints) {
   validate_platen(s);
   if (sim.n_particles() == 0) throw Error("specimen: no discs; build a specimen first");
   const auto t0 = Clock::now();
-  const Extent e = disc_extent(sim);
-  const double width = e.xmax - e.xmin, height = e.ymax - e.ymin;
   const double t = sim.settings().thickness;
-  const double margin = 0.5 * width;
-  const Index bottom = sim.add_wall({.name = "platen_bottom", .x0 = e.xmin - margin, .y0 = e.ymin,
-                                     .x1 = e.xmax + margin, .y1 = e.ymin, .vy = s.platen_velocity});
-  const Index top = sim.add_wall({.name = "platen_top", .x0 = e.xmax + margin, .y0 = e.ymax,
-                                  .x1 = e.xmin - margin, .y1 = e.ymax, .vy = -s.platen_velocity});
-  // Lateral strain from the discs within two largest diameters of either side.
-  const auto px = sim.column<Real>(Store::kParticles, "x"), pr = sim.column<Real>(Store::kParticles, "radius");
-  const auto pid = sim.ids();
-  const Real rmax = *std::max_element(pr.begin(), pr.end());
-  std::vector<std::int64_t> left, right;
-  for (std::size_t k = 0; k < pid.size(); ++k) {
-    if (px[k] - pr[k] < e.xmin + 2 * rmax) left.push_back(pid[k]);
-    if (px[k] + pr[k] > e.xmax - 2 * rmax) right.push_back(pid[k]);
-  }
+  const char* test = kind == PlatenKind::kUcs ? "ucs" : "brazilian";
   auto mean_x = [&](const std::vector<std::int64_t>& ids) {
     double sum = 0;
     const auto x = sim.column<Real>(Store::kParticles, "x");
     for (auto id : ids) sum += x[sim.index_of(id)];
     return sum / std::max<std::size_t>(ids.size(), 1);
   };
-  const double lateral0 = mean_x(right) - mean_x(left);
-
   LabResult r;
-  r.test = kind == PlatenKind::kUcs ? "ucs" : "brazilian";
-  r.history = History({"step", "time", "axial_strain", "lateral_strain", "stress", "force_top",
-                       "force_bottom", "kinetic_energy", "intact_bonds", "cracks_tensile",
-                       "cracks_shear", "platen_velocity"});
-  start_energy(sim, s.track_energy, r.history);
-  const Index bonds0 = sim.intact_bonds();
-  const std::int64_t step0 = sim.step_count();
-  const double time0 = sim.time();
-  CrackCounter cracks;
+  r.test = test;
+  PlatenLoop L;
   LoadingSpec loading = s.loading;
-  loading.mode = resolve_loading(loading, sim.n_particles(), /*proven=*/kind == PlatenKind::kUcs);
+  const TestState* from = checkpoints ? checkpoints->from : nullptr;
+  if (from) {
+    if (from->test != test)
+      throw Error("checkpoint: holds a " + from->test + " test, not a " + test + " test; resume it with its own scene");
+    L.restore(*from);
+    r.history = from->history;
+    loading.mode = static_cast<Loading>(static_cast<int>(L.loading_mode));
+  } else {
+    const Extent e = disc_extent(sim);
+    L.width = e.xmax - e.xmin;
+    L.height = e.ymax - e.ymin;
+    const double margin = 0.5 * L.width;
+    L.bottom = sim.add_wall({.name = "platen_bottom", .x0 = e.xmin - margin, .y0 = e.ymin,
+                             .x1 = e.xmax + margin, .y1 = e.ymin, .vy = s.platen_velocity});
+    L.top = sim.add_wall({.name = "platen_top", .x0 = e.xmax + margin, .y0 = e.ymax,
+                          .x1 = e.xmin - margin, .y1 = e.ymax, .vy = -s.platen_velocity});
+    // Lateral strain from the discs within two largest diameters of either side.
+    const auto px = sim.column<Real>(Store::kParticles, "x"), pr = sim.column<Real>(Store::kParticles, "radius");
+    const auto pid = sim.ids();
+    const Real rmax = *std::max_element(pr.begin(), pr.end());
+    for (std::size_t k = 0; k < pid.size(); ++k) {
+      if (px[k] - pr[k] < e.xmin + 2 * rmax) L.left.push_back(pid[k]);
+      if (px[k] + pr[k] > e.xmax - 2 * rmax) L.right.push_back(pid[k]);
+    }
+    L.lateral0 = mean_x(L.right) - mean_x(L.left);
+    r.history = History({"step", "time", "axial_strain", "lateral_strain", "stress", "force_top",
+                         "force_bottom", "kinetic_energy", "intact_bonds", "cracks_tensile",
+                         "cracks_shear", "platen_velocity"});
+    start_energy(sim, s.track_energy, r.history);
+    L.bonds0 = sim.intact_bonds();
+    L.step0 = sim.step_count();
+    L.time0 = sim.time();
+    loading.mode = resolve_loading(loading, sim.n_particles(), /*proven=*/kind == PlatenKind::kUcs);
+    L.loading_mode = static_cast<int>(loading.mode);
+  }
+  const double width = L.width, height = L.height;
+  const Index top = L.top, bottom = L.bottom, bonds0 = L.bonds0;
+  const std::int64_t step0 = L.step0;
+  const double time0 = L.time0;
   LoadingControl control(loading, s.platen_velocity);
-  double peak = 0, peak_strain = 0, fast_end_strain = NAN;
-  std::size_t peak_row = 0;
+  if (from) control.restore(L.control);
   const double stress_scale = kind == PlatenKind::kUcs ? 1 / (width * t)
                                                        : 2 / (std::numbers::pi * width * t);
-  {
+  if (!from) {
     std::vector<double> row = {double(step0), time0, 0, 0, 0, 0, 0, kinetic_energy(sim), double(bonds0), 0, 0,
                                s.platen_velocity};
     append_energy(sim, s.track_energy, row);
@@ -91,11 +158,11 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
     const double strain = (height - sep) / height;
     const double ft = std::abs(wt.fy), fb = std::abs(wb.fy);
     const double stress = 0.5 * (ft + fb) * stress_scale;
-    const double lateral = (mean_x(right) - mean_x(left) - lateral0) / lateral0;
-    cracks.update(sim);
+    const double lateral = (mean_x(L.right) - mean_x(L.left) - L.lateral0) / L.lateral0;
+    L.cracks.update(sim);
     const double kinetic = kinetic_energy(sim);
     std::vector<double> row = {double(sim.step_count()), sim.time(), strain, lateral, stress, ft, fb,
-                               kinetic, double(sim.intact_bonds()), cracks.tensile, cracks.shear,
+                               kinetic, double(sim.intact_bonds()), L.cracks.tensile, L.cracks.shear,
                                control.velocity()};
     append_energy(sim, s.track_energy, row);
     r.history.add(row);
@@ -106,20 +173,34 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
       sim.set_wall_velocity(bottom, 0, control.velocity());
       sim.set_wall_velocity(top, 0, -control.velocity());
     }
-    if (was_fast && !control.fast_phase()) fast_end_strain = strain;
-    if (stress > peak) {
-      peak = stress;
-      peak_strain = strain;
-      peak_row = r.history.rows() - 1;
+    if (was_fast && !control.fast_phase()) L.fast_end_strain = strain;
+    if (stress > L.peak) {
+      L.peak = stress;
+      L.peak_strain = strain;
+      L.peak_row = r.history.rows() - 1;
     }
     // Past the peak and failing (bonds breaking), below stop_fraction of the peak.
     if (reached_stop(r,
                      {observe && !observe(sim, r.history),
-                      peak > 0 && strain > peak_strain && stress < s.stop_fraction * peak && sim.intact_bonds() < bonds0,
+                      L.peak > 0 && strain > L.peak_strain && stress < s.stop_fraction * L.peak &&
+                          sim.intact_bonds() < bonds0,
                       strain > s.strain_limit, sim.step_count() - step0 >= s.max_steps},
                      "post-peak stress below stop_fraction of the peak", "strain limit"))
       break;
+    const SampleAction act = checkpoints && checkpoints->action ? checkpoints->action(sim) : SampleAction::kContinue;
+    if (act != SampleAction::kContinue) {
+      L.control = control.state();
+      checkpoints->save(sim, L.save(test, r.history));
+      if (act == SampleAction::kSaveAndPause) {
+        r.completed = false;
+        r.stop_reason = "paused";
+        break;
+      }
+    }
   }
+  const double peak = L.peak, peak_strain = L.peak_strain, fast_end_strain = L.fast_end_strain;
+  const std::size_t peak_row = L.peak_row;
+  const CrackCounter& cracks = L.cracks;
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   const auto& strain = r.history.column("axial_strain");
   const auto& stress = r.history.column("stress");
@@ -147,12 +228,14 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
 
 }  // namespace
 
-LabResult run_ucs(Simulation& sim, const PlatenTestSpec& spec, const SampleObserver& observe) {
-  return run_platen_test(sim, spec, PlatenKind::kUcs, observe);
+LabResult run_ucs(Simulation& sim, const PlatenTestSpec& spec, const SampleObserver& observe,
+                  const TestCheckpoints* checkpoints) {
+  return run_platen_test(sim, spec, PlatenKind::kUcs, observe, checkpoints);
 }
 
-LabResult run_brazilian(Simulation& sim, const PlatenTestSpec& spec, const SampleObserver& observe) {
-  return run_platen_test(sim, spec, PlatenKind::kBrazilian, observe);
+LabResult run_brazilian(Simulation& sim, const PlatenTestSpec& spec, const SampleObserver& observe,
+                        const TestCheckpoints* checkpoints) {
+  return run_platen_test(sim, spec, PlatenKind::kBrazilian, observe, checkpoints);
 }
 
 LabResult run_direct_shear(Simulation& sim, const ShearTestSpec& s, const SampleObserver& observe) {

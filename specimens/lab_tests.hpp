@@ -6,6 +6,7 @@
 #include "engine/simulation.hpp"
 #include "lab_result.hpp"
 #include "loading_control.hpp"
+#include "test_state.hpp"
 
 namespace bpm {
 
@@ -24,11 +25,13 @@ struct PlatenTestSpec {
 // UCS: frictionless platens wider than the specimen close at v each;
 // sigma_a = (|F_top| + |F_bottom|) / 2 / (W t); axial strain from the platen
 // separation; lateral strain from the discs along the two sides.
-LabResult run_ucs(Simulation& sim, const PlatenTestSpec& spec, const SampleObserver& observe = {});
+// checkpoints: a resume state and when to save one (specimens/test_state.hpp).
+LabResult run_ucs(Simulation& sim, const PlatenTestSpec& spec, const SampleObserver& observe = {},
+                  const TestCheckpoints* checkpoints = nullptr);
 
 // Brazilian: the disc between platens; sigma_t = 2 F / (pi D t) at the peak.
-LabResult run_brazilian(Simulation& sim, const PlatenTestSpec& spec,
-                        const SampleObserver& observe = {});
+LabResult run_brazilian(Simulation& sim, const PlatenTestSpec& spec, const SampleObserver& observe = {},
+                        const TestCheckpoints* checkpoints = nullptr);
 
 struct ShearTestSpec {
   Real platen_velocity = 0.016;   // m/s, each platen, in opposite directions

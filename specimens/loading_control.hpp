@@ -52,6 +52,17 @@ class LoadingControl {
   long ended_at_sample() const { return ended_at_; }
   // Called after every sample; returns true when the platen speed changed.
   bool update(const LoadingSample& s);
+  // What it carries between samples (a checkpoint of a test holds it).
+  struct State {
+    double velocity = 0, done = 0, samples = 0, ended_at = -1;
+  };
+  State state() const { return {double(velocity_), done_ ? 1.0 : 0.0, double(samples_), double(ended_at_)}; }
+  void restore(const State& s) {
+    velocity_ = static_cast<Real>(s.velocity);
+    done_ = s.done != 0;
+    samples_ = static_cast<long>(s.samples);
+    ended_at_ = static_cast<long>(s.ended_at);
+  }
 
  private:
   LoadingSpec spec_;

@@ -5,6 +5,7 @@ add_library(bpm_scene STATIC
   scene/output_folder.cpp
   scene/progress.cpp
   scene/run_scene.cpp
+  scene/run_checkpoint.cpp
   scene/scene.cpp
   scene/scripts.cpp
   scene/shortcuts.cpp

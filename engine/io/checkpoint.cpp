@@ -32,7 +32,76 @@ Material read_material(const H5::Group& g) {
 
 }  // namespace
 
-void save_checkpoint(const Simulation& sim, const std::string& path) {
+namespace {
+
+template <class V>
+const V& find_entry(const std::vector<std::pair<std::string, V>>& entries, const std::string& name, const char* kind) {
+  for (const auto& [k, v] : entries)
+    if (k == name) return v;
+  throw Error(std::string("checkpoint extras: ") + kind + " " + name +
+              " is missing; give a checkpoint written by the same kind of run (bpm2d --checkpoint-every)");
+}
+
+}  // namespace
+
+double CheckpointExtras::number(const std::string& name) const { return find_entry(numbers, name, "number"); }
+const std::string& CheckpointExtras::text(const std::string& name) const { return find_entry(texts, name, "text"); }
+const std::vector<double>& CheckpointExtras::serie(const std::string& name) const {
+  return find_entry(series, name, "series");
+}
+const std::vector<std::int64_t>& CheckpointExtras::list(const std::string& name) const {
+  return find_entry(lists, name, "list");
+}
+bool CheckpointExtras::has_number(const std::string& name) const {
+  for (const auto& e : numbers)
+    if (e.first == name) return true;
+  return false;
+}
+
+namespace {
+
+// /extras: numbers and texts as attributes, series and lists as datasets of two groups.
+void write_extras(H5::H5File& f, const CheckpointExtras& x) {
+  H5::Group g = f.createGroup("/extras");
+  for (const auto& [k, v] : x.numbers) h5::write_attribute<double>(g, k, v);
+  for (const auto& [k, v] : x.texts) h5::write_string_attribute(g, k, v);
+  H5::Group series = g.createGroup("series"), lists = g.createGroup("lists");
+  for (const auto& [k, v] : x.series) h5::write_vector(series, k, v);
+  for (const auto& [k, v] : x.lists) h5::write_vector(lists, k, v);
+}
+
+}  // namespace
+
+CheckpointExtras load_checkpoint_extras(const std::string& path) {
+  CheckpointExtras x;
+  try {
+    H5::Exception::dontPrint();
+    H5::H5File f(path, H5F_ACC_RDONLY);
+    if (!f.nameExists("/extras")) return x;
+    H5::Group g = f.openGroup("/extras");
+    for (int k = 0; k < g.getNumAttrs(); ++k) {
+      H5::Attribute a = g.openAttribute(static_cast<unsigned>(k));
+      const std::string name = a.getName();
+      if (a.getTypeClass() == H5T_STRING) x.texts.push_back({name, h5::read_string_attribute(g, name)});
+      else x.numbers.push_back({name, h5::read_attribute<double>(g, name)});
+    }
+    H5::Group series = g.openGroup("series"), lists = g.openGroup("lists");
+    for (hsize_t k = 0; k < series.getNumObjs(); ++k) {
+      const std::string name = series.getObjnameByIdx(k);
+      x.series.push_back({name, h5::read_vector<double>(series, name)});
+    }
+    for (hsize_t k = 0; k < lists.getNumObjs(); ++k) {
+      const std::string name = lists.getObjnameByIdx(k);
+      x.lists.push_back({name, h5::read_vector<std::int64_t>(lists, name)});
+    }
+  } catch (const H5::Exception& e) {
+    throw Error("checkpoint file = " + path + ": its /extras cannot be read (" + e.getDetailMsg() +
+                "); give a checkpoint written by bpm2d");
+  }
+  return x;
+}
+
+void save_checkpoint(const Simulation& sim, const std::string& path, const CheckpointExtras* extras) {
   // Writing reads the columns only, through a copy's non-const handles (the HDF5 writer
   // takes registry columns by reference).
   World& w = const_cast<World&>(EngineAccess::world(sim));
@@ -71,6 +140,7 @@ void save_checkpoint(const Simulation& sim, const std::string& path) {
     h5::write_table_columns(walls, w.walls.columns(), kColumnState);
     H5::Group cracks = f.createGroup("/cracks");
     h5::write_struct_table(cracks, w.cracks);
+    if (extras && !extras->empty()) write_extras(f, *extras);
     f.close();
   } catch (const H5::Exception& e) {
     throw WriteFailure(tmp, e.getDetailMsg());

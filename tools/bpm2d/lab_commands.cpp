@@ -40,6 +40,10 @@ void add_output_flags(CLI::App* cmd, RunOptions& o) {
   cmd->add_flag("--vdb", o.vdb, "also write run.vdb (OpenVDB points and crack density)");
   cmd->add_flag("--no-pictures", o.no_pictures, "skip the PNG pictures");
   cmd->add_option("--checkpoint", o.checkpoint, "write a checkpoint of the final state to this file");
+  cmd->add_option("--checkpoint-every", o.checkpoint_every,
+                  "also every N test steps a resumable checkpoint FILE_stepN.h5 beside --checkpoint (ucs, brazilian, "
+                  "free runs; bpm2d resume continues it)")
+      ->check(CLI::PositiveNumber);
 }
 
 CLI::App* add_shortcut(CLI::App& app, const std::string& name, const std::string& test,
@@ -95,6 +99,19 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
   run->callback([run_opt, scene_path, &exit_code] {
     exit_code = run_scene(scene::load_scene(*scene_path), *run_opt);
   });
+
+  auto resume_opt = std::make_shared<RunOptions>();
+  auto resume_path = std::make_shared<std::string>();
+  auto until_stop = std::make_shared<bool>(false);
+  CLI::App* resume = app.add_subcommand(
+      "resume", "Continue a run from a checkpoint taken mid-test (--checkpoint-every, resume --steps) to its stop");
+  resume->add_option("checkpoint", *resume_path, "checkpoint file (HDF5)")->required();
+  CLI::Option* steps = resume->add_option("--steps", resume_opt->pause_after,
+                                          "run this many more steps, then pause, saving the state to --checkpoint")
+                           ->check(CLI::PositiveNumber);
+  resume->add_flag("--until-stop", *until_stop, "run to the test's own stop (the default)")->excludes(steps);
+  add_output_flags(resume, *resume_opt);
+  resume->callback([resume_opt, resume_path, &exit_code] { exit_code = resume_run(*resume_path, *resume_opt); });
 
   auto check_path = std::make_shared<std::string>();
   CLI::App* check = app.add_subcommand("check", "Validate a scene file without running it");

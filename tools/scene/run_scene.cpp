@@ -25,6 +25,7 @@
 #include "specimens/measure.hpp"
 #include "tools/scene/output_folder.hpp"
 #include "tools/scene/progress.hpp"
+#include "tools/scene/run_checkpoint.hpp"
 #include "tools/scene/scripts.hpp"
 
 namespace bpm::cli {
@@ -156,13 +157,35 @@ void write_early_summary(const std::string& dir, const scene::Scene& s, const st
 
 }  // namespace
 
+namespace {
+int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, const std::string& dir,
+             const RunOptions& opt, const ResumePoint* resume);
+
+// Mid-test checkpoints are refused before anything is built or written where they
+// cannot be taken.
+void check_checkpoint_options(const scene::Scene& s, const RunOptions& opt, bool resume) {
+  const bool mid_test_checkpoints = opt.checkpoint_every > 0 || opt.pause_after >= 0;
+  if ((mid_test_checkpoints || resume) && (s.test == "biaxial" || s.test == "direct_shear"))
+    throw Error(std::string(resume ? "resume" : "--checkpoint-every") + ": the " + s.test +
+                " test cannot be checkpointed mid-test yet (ucs, brazilian and free runs can); "
+                "run it whole, or use --checkpoint for its final state");
+  if (opt.checkpoint_every > 0 && opt.checkpoint.empty())
+    throw Error("--checkpoint-every " + std::to_string(opt.checkpoint_every) +
+                ": needs --checkpoint FILE (the checkpoints go beside it, FILE_stepN.h5)");
+  if (opt.pause_after >= 0 && opt.checkpoint.empty())
+    throw Error("--steps " + std::to_string(opt.pause_after) +
+                ": a paused run needs somewhere to save its state; give --checkpoint FILE (or --until-stop)");
+  if (!opt.checkpoint.empty()) check_writable_file_path("--checkpoint", opt.checkpoint);
+}
+}  // namespace
+
 int run_scene(scene::Scene s, const RunOptions& opt) {
   if (opt.threads >= 0) s.settings.threads = opt.threads;
   s.output.vtp = s.output.vtp || opt.vtp || opt.vtp_ascii;
   s.output.vtp_ascii = s.output.vtp_ascii || opt.vtp_ascii;
   s.output.vdb = s.output.vdb || opt.vdb;
   if (opt.no_pictures) s.output.pictures = false;
-  if (!opt.checkpoint.empty()) check_writable_file_path("--checkpoint", opt.checkpoint);
+  check_checkpoint_options(s, opt, false);
   const OutputFolder folder(opt.out_dir.empty() ? "out/" + s.test : opt.out_dir, opt.overwrite);
   const std::string& dir = folder.path();
 
@@ -176,7 +199,6 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   if (s.shape != "file") genesis_settings.damping = std::max<Real>(genesis_settings.damping, 0.7);
   Simulation sim(genesis_settings);
   const Index mat = sim.add_material(s.material);
-  const bool tty = isatty(fileno(stderr)) && !opt.quiet;
   if (!opt.quiet) std::fprintf(stderr, "bpm2d: building the specimen (%s)...\n", s.shape.c_str());
   GenesisReport g;
   try {
@@ -205,8 +227,34 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
     sim.set_track_energy(true);
     sim.reset_energy();
   }
+  return run_test(sim, s, g, dir, opt, nullptr);
+}
 
-  const double dt = sim.timestep();
+int resume_run(const std::string& checkpoint, const RunOptions& opt_in) {
+  ResumePoint at = read_resume_point(checkpoint, opt_in.threads);
+  RunOptions opt = opt_in;
+  scene::Scene s = scene::parse_scene(at.scene_text, at.scene_file);
+  if (opt.threads >= 0) s.settings.threads = opt.threads;
+  s.output.vtp = s.output.vtp || opt.vtp || opt.vtp_ascii;
+  s.output.vtp_ascii = s.output.vtp_ascii || opt.vtp_ascii;
+  s.output.vdb = s.output.vdb || opt.vdb;
+  if (opt.no_pictures) s.output.pictures = false;
+  check_checkpoint_options(s, opt, true);
+  const OutputFolder folder(opt.out_dir.empty() ? "out/" + s.test : opt.out_dir, opt.overwrite);
+  if (!opt.quiet)
+    std::fprintf(stderr, "bpm2d: resuming the %s test at step %lld from %s\n", s.test.c_str(),
+                 static_cast<long long>(at.sim.step_count()), checkpoint.c_str());
+  return run_test(at.sim, s, at.genesis, folder.path(), opt, &at);
+}
+
+namespace {
+
+int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, const std::string& dir,
+             const RunOptions& opt, const ResumePoint* resume) {
+  const bool tty = isatty(fileno(stderr)) && !opt.quiet;
+  const bool mid_test_checkpoints = opt.checkpoint_every > 0 || opt.pause_after >= 0;
+
+  const double dt = resume ? resume->timestep : sim.timestep();
   // Frame interval: as told, or ~`frames` frames over an estimated test length
   // (3% strain of the specimen at the platen speed; a free run: its step count).
   const Extent e = disc_extent(sim);
@@ -214,7 +262,7 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   const double speed = s.test == "direct_shear" ? s.shear.platen_velocity : s.platen.platen_velocity;
   const double estimate_steps = s.test == "none" ? std::max<double>(double(s.steps), 1) : closure / (2 * speed) / dt;
   // A test that would not end in a lifetime is refused now, naming why (issue #16 item 8).
-  if (!(estimate_steps <= double(scene::kMaxTestSteps))) {
+  if (!resume && !(estimate_steps <= double(scene::kMaxTestSteps))) {
     std::ostringstream os;
     os << s.file << ": the test needs about " << estimate_steps << " steps (3% strain of " << (e.ymax - e.ymin)
        << " m at platen_velocity " << speed << " m/s, time step " << dt << " s), more than the "
@@ -241,18 +289,21 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   write_frame(sim);
   const std::int64_t estimate =
       std::isfinite(estimate_steps) ? static_cast<std::int64_t>(std::clamp(estimate_steps, 1.0, 1e15)) : 1;
-  const std::int64_t frames_every = s.output.frames_every > 0
-                                        ? s.output.frames_every
-                                        : std::max<std::int64_t>(1, estimate / std::max<std::int64_t>(s.output.frames, 1));
-  std::int64_t next_frame = saturating_add(sim.step_count(), frames_every);
+  const std::int64_t frames_every =
+      resume ? resume->frames_every
+      : s.output.frames_every > 0 ? s.output.frames_every
+                                  : std::max<std::int64_t>(1, estimate / std::max<std::int64_t>(s.output.frames, 1));
+  std::int64_t next_frame = resume ? resume->next_frame : saturating_add(sim.step_count(), frames_every);
   Progress progress(tty, s.test, s.test == "direct_shear" ? s.shear.stop_fraction : s.platen.stop_fraction,
                     s.test == "direct_shear" ? s.shear.displacement_limit : s.platen.strain_limit);
   const auto t0 = std::chrono::steady_clock::now();
-  const std::int64_t step0 = sim.step_count();
+  const std::int64_t step0 = resume ? resume->run_step0 : sim.step_count();
+  const std::int64_t invocation_step0 = sim.step_count();
   progress.begin(step0);
   // Rows sampled so far, all finite, kept here too: a test that throws takes its history
   // with it, and a row holding a non-finite value stops the run before it is written.
-  History sampled;
+  // A resumed run starts from the rows its checkpoint holds, so run.h5 has them all.
+  History sampled = resume ? resume->test.history : History();
   auto observe = [&](const Simulation& m, const History& h) {
     const std::string bad = copy_finite_rows(h, sampled);
     if (!bad.empty() && non_finite.empty()) non_finite = "history column " + bad;
@@ -269,12 +320,34 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
     return non_finite.empty() && !g_signal.load();
   };
 
+  // Mid-test checkpoints (--checkpoint-every, resume --steps): taken between two samples,
+  // with the test's state and this run's (run_checkpoint.hpp), so resume continues both.
+  std::int64_t next_checkpoint = opt.checkpoint_every > 0 ? saturating_add(step0, opt.checkpoint_every) : INT64_MAX;
+  bool paused = false;
+  TestCheckpoints checkpoints;
+  checkpoints.from = resume ? &resume->test : nullptr;
+  checkpoints.action = [&](const Simulation& m) {
+    if (opt.pause_after >= 0 && m.step_count() - invocation_step0 >= opt.pause_after) return SampleAction::kSaveAndPause;
+    if (m.step_count() < next_checkpoint) return SampleAction::kContinue;
+    while (next_checkpoint <= m.step_count()) next_checkpoint = saturating_add(next_checkpoint, opt.checkpoint_every);
+    return SampleAction::kSave;
+  };
+  checkpoints.save = [&](const Simulation& m, const TestState& state) {
+    const RunState run{s.text, s.file, step0, frames_every, next_frame, dt, g};
+    const bool pause = opt.pause_after >= 0 && m.step_count() - invocation_step0 >= opt.pause_after;
+    const std::string path = pause ? opt.checkpoint : step_checkpoint_path(opt.checkpoint, m.step_count());
+    const CheckpointExtras extras = checkpoint_extras(run, state);
+    save_checkpoint(m, path, &extras);
+    paused = paused || pause;
+  };
+  const TestCheckpoints* cp = mid_test_checkpoints || resume ? &checkpoints : nullptr;
+
   LabResult result;
   std::string status = "completed", failure;
   int code = 0;
   try {
-    if (s.test == "ucs") result = run_ucs(sim, s.platen, observe);
-    else if (s.test == "brazilian") result = run_brazilian(sim, s.platen, observe);
+    if (s.test == "ucs") result = run_ucs(sim, s.platen, observe, cp);
+    else if (s.test == "brazilian") result = run_brazilian(sim, s.platen, observe, cp);
     else if (s.test == "biaxial") {
       BiaxialTestSpec b = s.biaxial;
       b.platen = s.platen;
@@ -283,16 +356,21 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
     else if (s.test == "direct_shear") result = run_direct_shear(sim, s.shear, observe);
     else {
       result.test = "none";
-      result.history = History({"step", "time", "kinetic_energy", "intact_bonds", "cracks"});
+      result.history = resume ? resume->test.history
+                              : History({"step", "time", "kinetic_energy", "intact_bonds", "cracks"});
       bool go = true;
       while (sim.step_count() - step0 < s.steps && go) {
         sim.step(std::min<std::int64_t>(100, s.steps - (sim.step_count() - step0)));
         result.history.add({double(sim.step_count()), sim.time(), kinetic_energy(sim),
                             double(sim.intact_bonds()), double(sim.cracks().size())});
         go = observe(sim, result.history);
+        if (!go || sim.step_count() - step0 >= s.steps || !cp) continue;
+        const SampleAction act = checkpoints.action(sim);
+        if (act != SampleAction::kContinue) checkpoints.save(sim, TestState{"none", {}, {}, result.history});
+        if (act == SampleAction::kSaveAndPause) break;
       }
-      result.completed = go;
-      result.stop_reason = go ? "steps done" : "interrupted";
+      result.completed = go && !paused;
+      result.stop_reason = paused ? "paused" : go ? "steps done" : "interrupted";
     }
   } catch (const WriteFailure&) {
     throw;
@@ -317,6 +395,10 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
       status = "interrupted";
       failure = "interrupted by signal " + std::to_string(g_signal.load());
       code = interrupt_exit_code();
+    } else if (paused) {
+      status = "paused";
+      failure = "paused after " + std::to_string(opt.pause_after) + " steps; its state is in " + opt.checkpoint +
+                " (bpm2d resume " + opt.checkpoint + ")";
     }
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -324,13 +406,14 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   // failure) and the final state only when the run completed or was interrupted.
   copy_finite_rows(result.history, sampled);
   file.append_history(history_series(sampled), sampled.columns());
-  if (status == "completed" || status == "interrupted") write_frame(sim);
+  if (status == "completed" || status == "interrupted" || status == "paused") write_frame(sim);
   if (crack_table_finite) file.write_bonds_and_cracks(sim);
   file.close();
   write_xdmf(dir + "/run.xmf", "run.h5", file);
   if (s.output.vtp) vtp.finish();
   if (s.output.vdb) write_vdb(sim, dir + "/run.vdb", 2 * s.genesis.rmin * s.genesis.size_ratio);
-  if (!opt.checkpoint.empty()) save_checkpoint(sim, opt.checkpoint);
+  // The final state (a paused run has saved its resumable state there already).
+  if (!opt.checkpoint.empty() && !paused) save_checkpoint(sim, opt.checkpoint);
 
   SummaryFields out;
   out.text = {{"test", s.test}, {"status", status}, {"stop_reason", failure.empty() ? result.stop_reason : failure},
@@ -364,7 +447,7 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   out.numbers.push_back({"timestep_s", dt});
   write_summary_json(dir + "/summary.json", out);
   if (opt.summary) *opt.summary = out;
-  if (s.output.pictures && status != "failed") run_pictures(dir, opt.quiet);
+  if (s.output.pictures && (status == "completed" || status == "interrupted")) run_pictures(dir, opt.quiet);
 
   if (!opt.quiet || code != 0) {
     const double peak = summary_value(out, "peak_stress_pa");
@@ -377,5 +460,7 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   }
   return code;
 }
+
+}  // namespace
 
 }  // namespace bpm::cli

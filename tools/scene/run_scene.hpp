@@ -2,6 +2,7 @@
 // protocol, and the files of docs/outputs.md (run.h5, run.xmf, summary.json,
 // pictures, optional VTP/PVD and OpenVDB, optional checkpoint).
 #pragma once
+#include <cstdint>
 #include <string>
 
 #include "engine/io/summary_json.hpp"
@@ -17,6 +18,12 @@ struct RunOptions {
   bool vtp_ascii = false;  // VTP as text (implies vtp)
   bool overwrite = false;  // replace a previous run's outputs in out_dir (else refused)
   std::string checkpoint;  // write a checkpoint of the final state here
+  // Every this many test steps (at the next sample), a resumable checkpoint beside
+  // `checkpoint` (FILE_stepN.h5); 0: none.
+  std::int64_t checkpoint_every = 0;
+  // Pause after this many steps of this invocation, saving the resumable state to
+  // `checkpoint` (resume --steps N); -1: run to the test's stop.
+  std::int64_t pause_after = -1;
   SummaryFields* summary = nullptr;  // when set, filled with what summary.json holds
 };
 
@@ -24,6 +31,11 @@ struct RunOptions {
 // SIGINT, SIGTERM or SIGHUP (130, 143, 129); bad input throws bpm::Error (exit 2), a
 // failed write WriteFailure (exit 1).
 int run_scene(scene::Scene scene, const RunOptions& opt);
+
+// Continues a run from a checkpoint taken mid-test (--checkpoint-every, resume --steps):
+// the same scene and protocol, its history kept, to the test's stop or opt.pause_after
+// steps; a resumed test ends with the straight run's summary.json.
+int resume_run(const std::string& checkpoint, const RunOptions& opt);
 
 // SIGINT, SIGTERM and SIGHUP: the run stops at the next history sample, closes its
 // files and writes summary.json "interrupted".

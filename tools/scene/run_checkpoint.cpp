@@ -1,0 +1,118 @@
+#include "tools/scene/run_checkpoint.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "engine/error.hpp"
+
+namespace bpm::cli {
+namespace {
+
+constexpr const char* kFormat = "bpm2d-run-state 1";
+
+// The history's column order travels as one text (HDF5 lists datasets by name).
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ",") + n;
+  return out;
+}
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= text.size() && !text.empty()) {
+    const std::size_t comma = text.find(',', start);
+    out.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+CheckpointExtras checkpoint_extras(const RunState& run, const TestState& test) {
+  CheckpointExtras x;
+  const GenesisReport& g = run.genesis;
+  x.texts = {{"format", kFormat}, {"scene_text", run.scene_text}, {"scene_file", run.scene_file},
+             {"test", test.test}, {"history_columns", join(test.history.names())}};
+  x.numbers = {{"run.step0", double(run.run_step0)},
+               {"run.frames_every", double(run.frames_every)},
+               {"run.next_frame", double(run.next_frame)},
+               {"run.timestep", run.timestep},
+               {"genesis.expected_count", double(g.expected_count)},
+               {"genesis.packed_count", double(g.packed_count)},
+               {"genesis.particles", double(g.particles)},
+               {"genesis.porosity", g.porosity},
+               {"genesis.coordination", g.coordination},
+               {"genesis.floaters_left", double(g.floaters_left)},
+               {"genesis.bonds", double(g.bonds)},
+               {"genesis.isotropic_stress", g.isotropic_stress},
+               {"genesis.locked_in_stress", g.locked_in_stress},
+               {"genesis.seconds", g.seconds},
+               {"genesis.steps", double(g.steps)}};
+  for (const auto& [k, v] : test.numbers) x.numbers.push_back({"test." + k, v});
+  for (const auto& [k, v] : test.lists) x.lists.push_back({"test." + k, v});
+  for (std::size_t c = 0; c < test.history.names().size(); ++c)
+    x.series.push_back({test.history.names()[c], test.history.columns()[c]});
+  return x;
+}
+
+ResumePoint read_resume_point(const std::string& path, int threads) {
+  if (std::error_code ec; !std::filesystem::is_regular_file(path, ec))
+    throw Error("checkpoint " + path + ": no such file; give a checkpoint written by --checkpoint-every or resume --steps");
+  const CheckpointExtras x = load_checkpoint_extras(path);
+  if (x.empty() || !x.has_number("run.step0"))
+    throw Error("checkpoint " + path + ": holds no test state (a run's final state, or an embedding program's); "
+                "resume a checkpoint written mid-test by --checkpoint-every N or by resume --steps N");
+  if (x.text("format") != kFormat)
+    throw Error("checkpoint " + path + ": its run state is \"" + x.text("format") + "\", this bpm2d reads \"" +
+                kFormat + "\"; resume it with the bpm2d that wrote it");
+  ResumePoint at{load_checkpoint(path, threads > 0 ? threads : 0), x.text("scene_text"), x.text("scene_file"), 0, 1, 0, 0, {},
+                 {}};
+  at.timestep = x.number("run.timestep");
+  at.run_step0 = static_cast<std::int64_t>(x.number("run.step0"));
+  at.frames_every = static_cast<std::int64_t>(x.number("run.frames_every"));
+  at.next_frame = static_cast<std::int64_t>(x.number("run.next_frame"));
+  GenesisReport& g = at.genesis;
+  g.expected_count = static_cast<Index>(x.number("genesis.expected_count"));
+  g.packed_count = static_cast<Index>(x.number("genesis.packed_count"));
+  g.particles = static_cast<Index>(x.number("genesis.particles"));
+  g.porosity = x.number("genesis.porosity");
+  g.coordination = x.number("genesis.coordination");
+  g.floaters_left = static_cast<Index>(x.number("genesis.floaters_left"));
+  g.bonds = static_cast<Index>(x.number("genesis.bonds"));
+  g.isotropic_stress = x.number("genesis.isotropic_stress");
+  g.locked_in_stress = x.number("genesis.locked_in_stress");
+  g.seconds = x.number("genesis.seconds");
+  g.steps = static_cast<std::int64_t>(x.number("genesis.steps"));
+  at.test.test = x.text("test");
+  for (const auto& [k, v] : x.numbers)
+    if (k.rfind("test.", 0) == 0) at.test.numbers.push_back({k.substr(5), v});
+  for (const auto& [k, v] : x.lists)
+    if (k.rfind("test.", 0) == 0) at.test.lists.push_back({k.substr(5), v});
+  const std::vector<std::string> names = split(x.text("history_columns"));
+  at.test.history = History(names);
+  std::vector<const std::vector<double>*> cols;
+  for (const std::string& n : names) cols.push_back(&x.serie(n));
+  const std::size_t rows = cols.empty() ? 0 : cols[0]->size();
+  for (std::size_t r = 0; r < rows; ++r) {
+    std::vector<double> row;
+    for (const auto* c : cols) {
+      if (c->size() != rows)
+        throw Error("checkpoint " + path + ": its history columns differ in length; give a checkpoint written whole");
+      row.push_back((*c)[r]);
+    }
+    at.test.history.add(row);
+  }
+  return at;
+}
+
+std::string step_checkpoint_path(const std::string& path, std::int64_t step) {
+  const std::filesystem::path p(path);
+  char tail[48];
+  std::snprintf(tail, sizeof tail, "_step%09lld", static_cast<long long>(step));
+  return (p.parent_path() / (p.stem().string() + tail + p.extension().string())).string();
+}
+
+}  // namespace bpm::cli
