@@ -11,15 +11,16 @@
 #include "kernels/config.hpp"
 #include "kernels/hertz_contact.hpp"
 #include "kernels/linear_contact.hpp"
+#include "kernels/no_contact.hpp"
 #include "kernels/parallel_bond.hpp"
 
 namespace bpm {
 
 // The contact laws a material may choose (docs/physics.md "Contact models"). A new law
 // is a header in kernels/, a base of Material below and an entry here.
-using ContactModels = ModelList<LinearContact, HertzContact>;
+using ContactModels = ModelList<LinearContact, HertzContact, NoContact>;
 
-struct Material : LinearContact::Params, HertzContact::Params, ParallelBond::Params {
+struct Material : LinearContact::Params, HertzContact::Params, NoContact::Params, ParallelBond::Params {
   std::string name = "default";
   std::string contact_model = LinearContact::kName;  // one of ContactModels' names
   Real density = 3000;  // kg/m3
@@ -42,8 +43,8 @@ struct ParamInfo {
 };
 
 namespace detail {
-template <class P, class M, std::size_t N, class Fn>
-void visit_params(M& m, const Param<P> (&list)[N], const char* owner, Fn& fn) {
+template <class P, class M, class List, class Fn>
+void visit_params(M& m, const List& list, const char* owner, Fn& fn) {
   using Part = std::conditional_t<std::is_const_v<M>, const P, P>;
   Part& part = m;  // the base (or Material itself) that holds these fields
   for (const Param<P>& p : list) fn(ParamInfo{p.name, p.unit, p.lo, p.hi, p.lo_open, p.fix, owner}, part.*p.member);

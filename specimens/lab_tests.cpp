@@ -114,10 +114,17 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
     L.width = e.xmax - e.xmin;
     L.height = e.ymax - e.ymin;
     const double margin = 0.5 * L.width;
+    // Held still for hold_steps first (the specimen relaxes against them), then loading.
+    const Real v = s.hold_steps > 0 ? 0 : s.platen_velocity;
     L.bottom = sim.add_wall({.name = "platen_bottom", .x0 = e.xmin - margin, .y0 = e.ymin,
-                             .x1 = e.xmax + margin, .y1 = e.ymin, .vy = s.platen_velocity});
+                             .x1 = e.xmax + margin, .y1 = e.ymin, .vy = v, .kn = s.platen_kn});
     L.top = sim.add_wall({.name = "platen_top", .x0 = e.xmax + margin, .y0 = e.ymax,
-                          .x1 = e.xmin - margin, .y1 = e.ymax, .vy = -s.platen_velocity});
+                          .x1 = e.xmin - margin, .y1 = e.ymax, .vy = -v, .kn = s.platen_kn});
+    if (s.hold_steps > 0) {
+      sim.step(s.hold_steps);
+      sim.set_wall_velocity(L.bottom, 0, s.platen_velocity);
+      sim.set_wall_velocity(L.top, 0, -s.platen_velocity);
+    }
     // Lateral strain from the discs within two largest diameters of either side.
     const auto px = sim.column<Real>(Store::kParticles, "x"), pr = sim.column<Real>(Store::kParticles, "radius");
     const auto pid = sim.ids();

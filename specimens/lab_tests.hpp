@@ -20,6 +20,8 @@ struct PlatenTestSpec {
   std::int64_t max_steps = 100'000'000;
   bool track_energy = true;  // energy columns and closure in the history (docs/physics.md "Energy")
   LoadingSpec loading;       // quasi-static control (loading_control.hpp); mode kConstant: v throughout
+  Real platen_kn = 0;        // N/m, the platens' own normal stiffness (0: the discs'; contact_model "none" needs it)
+  std::int64_t hold_steps = 0;  // steps the platens are held still against the specimen before loading
 };
 
 // UCS: frictionless platens wider than the specimen close at v each;

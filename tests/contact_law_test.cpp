@@ -95,3 +95,56 @@ TEST_CASE("a disc pressed on a wall and pushed sideways slips at mu*Fn", "[conta
   sim.wall_force(floor, fx, fy);
   CHECK(std::abs(fx - mu * fn) / (mu * fn) < 1e-9);
 }
+
+TEST_CASE("contact_model none: overlapping discs carry no force; a bond still pulls; a wall of its own stiffness pushes",
+          "[contact]") {
+  const Real r = 1e-3, rho = 2500;
+  Material m = plain_material(1e9, 0.5, 1.7, rho);
+  m.contact_model = "none";
+  Settings s;
+  s.damping = 0;
+  {
+    // A bonded pair drawn apart: the contact never acts in tension, so the bond alone
+    // decides the motion, the same under "none" as under "linear", and it slows the discs.
+    auto pulled = [&](const char* model) {
+      Material mm = m;
+      mm.contact_model = model;
+      Settings fixed = s;
+      fixed.fixed_timestep = 1e-8;  // the same steps for both (the estimates differ by the contact)
+      Simulation sim(fixed);
+      sim.add_material(mm);
+      sim.add_particle({.x = -r, .y = 0, .radius = r, .vx = -0.01});
+      sim.add_particle({.x = r, .y = 0, .radius = r, .vx = 0.01});
+      sim.install_bonds();
+      REQUIRE(sim.intact_bonds() == 1);
+      sim.step(100);  // 1e-6 s, under a quarter of the bond's period (about 2e-6 s)
+      return sim.snapshot().vx;
+    };
+    const auto none = pulled("none"), linear = pulled("linear");
+    CHECK(none == linear);
+    CHECK(none[1] > 0);
+    CHECK(none[1] < 0.01);
+  }
+  {
+    // Unbonded, overlapping, with the time step from a wall: no force between the discs.
+    Simulation sim(s);
+    sim.add_material(m);
+    sim.add_particle({.x = -r + 5e-6, .y = 0, .radius = r});
+    sim.add_particle({.x = r - 5e-6, .y = 0, .radius = r});
+    sim.add_wall({.name = "far", .x0 = 1, .y0 = -1, .x1 = 1, .y1 = 1, .kn = 1e9});
+    sim.step(10);
+    const Snapshot sn = sim.snapshot();
+    CHECK(sn.vx[0] == 0);
+    CHECK(sn.vx[1] == 0);
+  }
+  {
+    // A disc pressed 1e-6 m into a wall of kn = 1e8 N/m: F = kn U = 100 N on the wall
+    // (the disc has no stiffness of its own to put in series).
+    Simulation sim(s);
+    sim.add_material(m);
+    sim.add_particle({.x = 0, .y = r - 1e-6, .radius = r});
+    const Index w = sim.add_wall({.name = "floor", .x0 = -1, .y0 = 0, .x1 = 1, .y1 = 0, .kn = 1e8});
+    sim.step(1);
+    CHECK(std::abs(std::abs(sim.wall(w).fy) - 100.0) < 1e-6);
+  }
+}

@@ -46,7 +46,8 @@ GenesisReport build(Simulation& sim, const scene::Scene& s, Index mat) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::int64_t> ids;
   for (const PackedDisc& d : read_packing(s.packing_file, s.packing_group))
-    ids.push_back(sim.add_particle({.x = d.x, .y = d.y, .radius = d.radius, .material = mat, .fixed = d.fixed}));
+    ids.push_back(sim.add_particle({.x = d.x, .y = d.y, .radius = d.radius, .material = mat, .fixed = d.fixed,
+                                    .vx = d.fixed ? s.fixed_vx : 0, .vy = d.fixed ? s.fixed_vy : 0}));
   if (s.bonds == "all") sim.install_bonds({.max_gap = s.genesis.bond_gap});
   if (s.bonds == "file") {
     std::vector<std::pair<std::int64_t, std::int64_t>> pairs;
@@ -356,13 +357,21 @@ int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, con
     else if (s.test == "direct_shear") result = run_direct_shear(sim, s.shear, observe);
     else {
       result.test = "none";
-      result.history = resume ? resume->test.history
-                              : History({"step", "time", "kinetic_energy", "intact_bonds", "cracks"});
+      // A free run records the force on each of its walls too (wall_<name>_fx, _fy).
+      std::vector<std::string> names = {"step", "time", "kinetic_energy", "intact_bonds", "cracks"};
+      for (Index w = 0; w < sim.n_walls(); ++w)
+        for (const char* axis : {"_fx", "_fy"}) names.push_back("wall_" + sim.wall(w).init.name + axis);
+      result.history = resume ? resume->test.history : History(names);
       bool go = true;
       while (sim.step_count() - step0 < s.steps && go) {
         sim.step(std::min<std::int64_t>(100, s.steps - (sim.step_count() - step0)));
-        result.history.add({double(sim.step_count()), sim.time(), kinetic_energy(sim),
-                            double(sim.intact_bonds()), double(sim.cracks().size())});
+        std::vector<double> row = {double(sim.step_count()), sim.time(), kinetic_energy(sim),
+                                   double(sim.intact_bonds()), double(sim.cracks().size())};
+        for (Index w = 0; w < sim.n_walls(); ++w) {
+          const WallState ws = sim.wall(w);
+          row.insert(row.end(), {double(ws.fx), double(ws.fy)});
+        }
+        result.history.add(row);
         go = observe(sim, result.history);
         if (!go || sim.step_count() - step0 >= s.steps || !cp) continue;
         const SampleAction act = checkpoints.action(sim);

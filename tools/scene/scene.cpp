@@ -74,6 +74,9 @@ void read_specimen(TableReader t, Scene& s) {
   } else {
     s.packing_file = t.required_text("packing_file");
     s.packing_group = t.text("packing_group", "/");
+    // The velocity the packing's fixed discs are given (prescribed, they keep it).
+    s.fixed_vx = t.quantity("fixed_vx", Kind::kVelocity, 0, -100, 100);
+    s.fixed_vy = t.quantity("fixed_vy", Kind::kVelocity, 0, -100, 100);
   }
   if (s.shape != "file") {
     s.particle_size = t.quantity("particle_size", Kind::kLength, s.particle_size, 0, 1, true);
@@ -122,6 +125,8 @@ void read_test(TableReader t, Scene& s) {
     p.modulus_to = t.quantity("modulus_to", Kind::kNone, p.modulus_to, p.modulus_from, 1, true);
     p.history_interval = t.integer("history_every", p.history_interval, 1, 1000000000);
     p.max_steps = t.integer("max_steps", p.max_steps, 1, INT64_MAX);
+    p.platen_kn = t.quantity("platen_kn", Kind::kNone, p.platen_kn, 0, 1e15);
+    p.hold_steps = t.integer("hold_steps", p.hold_steps, 0, kMaxTestSteps);
     LoadingSpec& l = p.loading;
     l.mode = parse_loading(t.text("loading", loading_name(l.mode), {"auto", "quasi_static", "constant"}));
     l.max_speedup = t.quantity("max_speedup", Kind::kNone, l.max_speedup, 1, 64);
@@ -158,6 +163,9 @@ void read_walls(const toml::array* walls, Scene& s) {
     w.init.vx = t.quantity("vx", Kind::kVelocity, 0);
     w.init.vy = t.quantity("vy", Kind::kVelocity, 0);
     w.init.friction = t.quantity("friction", Kind::kNone, 0, 0, 1e6);
+    // The wall's own stiffness (N/m; 0: the ball's) and ratio (0: the ball material's).
+    w.init.kn = t.quantity("kn", Kind::kNone, 0, 0, 1e15);
+    w.init.kn_over_ks = t.quantity("kn_over_ks", Kind::kNone, 0, 0, 1e3);
     if (t.has("servo_stress")) {
       w.servo.enabled = true;
       w.servo.target_stress = t.quantity("servo_stress", Kind::kStress, 0, 0, 1e12, true);
@@ -187,6 +195,7 @@ void read_run(TableReader t, Scene& s) {
   Settings& st = s.settings;
   st.threads = static_cast<int>(t.integer("threads", st.threads, 0, 1024));
   st.seed = read_seed(t);
+  st.skin = t.quantity("skin", Kind::kLength, st.skin, 0, 1);
   // check_timestep = false admits steps past the stable estimate (stability studies);
   // the run is then watched by the instability checks.
   st.check_fixed_timestep = t.boolean("check_timestep", st.check_fixed_timestep);

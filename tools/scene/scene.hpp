@@ -45,6 +45,7 @@ struct Scene {
   double notch_width = 0.0375, notch_depth = 0.02;
   std::vector<Eigen::Vector2d> outline;
   std::string packing_file;         // CSV (x, y, radius[, fixed]) or HDF5
+  double fixed_vx = 0, fixed_vy = 0;  // m/s, the velocity of the packing's fixed discs
   std::string packing_group = "/";  // HDF5 group holding x, y, radius (e.g. a run.h5 frame)
   std::string bonds_file;           // bonds mode "file": CSV pairs of packing row numbers
   GenesisSpec genesis;
