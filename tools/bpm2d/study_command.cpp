@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/error.hpp"
 #include "engine/io/output_file.hpp"
 #include "engine/version.hpp"
@@ -121,11 +123,12 @@ std::vector<Case> paper_cases(const StudyOptions& o) {
   return out;
 }
 
+// A case is done when its summary.json says so (read as JSON: a damaged or half file is
+// not done, and the case runs again).
 bool completed(const std::string& dir) {
   std::ifstream in(dir + "/summary.json");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str().find("\"status\": \"completed\"") != std::string::npos;
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  return j.is_object() && j.value("status", "") == "completed";
 }
 
 std::atomic<int> g_stop{0};  // the signal that stops the study (0: none)
@@ -141,42 +144,39 @@ pid_t spawn(const std::string& self, const Case& c, const std::string& dir) {
   return start_program(args, dir + "/log.txt");
 }
 
-std::string json_escape(const std::string& s) {
-  std::string o;
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') o += '\\';
-    o += ch;
-  }
-  return o;
-}
-
 struct Outcome {
   int exit_code = 0;
   double wall_s = 0;
   bool skipped = false;
 };
 
+// study.json through nlohmann::json: shortest round-trip numbers, real booleans.
 void write_manifest(const StudyOptions& o, const std::vector<Case>& cases, const std::vector<Outcome>& out,
                     double wall_s, const std::string& path) {
-  AtomicTextFile file(path);
-  std::ofstream& f = file.stream();
-  f << "{\n  \"study\": \"" << o.study << "\",\n  \"engine_version\": \"" << kVersion << "\",\n  \"git_sha\": \""
-    << bpm::git_sha() << "\",\n  \"quick\": " << (o.quick ? "true" : "false") << ",\n  \"seeds\": " << o.seeds
-    << ",\n  \"jobs\": " << o.jobs << ",\n  \"threads_per_job\": " << o.threads_per_job
-    << ",\n  \"velocity_m_s\": " << o.velocity << ",\n  \"loading\": \""
-    << (o.constant_rate ? "constant" : "auto") << "\"" << ",\n  \"timestep_factor\": " << o.timestep_factor
-    << ",\n  \"wall_time_s\": " << wall_s << ",\n  \"cases\": [\n";
+  nlohmann::ordered_json j = {{"study", o.study},
+                              {"engine_version", kVersion},
+                              {"git_sha", bpm::git_sha()},
+                              {"quick", o.quick},
+                              {"seeds", o.seeds},
+                              {"jobs", o.jobs},
+                              {"threads_per_job", o.threads_per_job},
+                              {"velocity_m_s", o.velocity},
+                              {"loading", o.constant_rate ? "constant" : "auto"},
+                              {"timestep_factor", o.timestep_factor},
+                              {"wall_time_s", wall_s},
+                              {"cases", nlohmann::ordered_json::array()}};
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const Case& c = cases[k];
-    f << "    {\"name\": \"" << c.name << "\", \"group\": \"" << c.group << "\", \"test\": \"" << c.test
-      << "\", \"width_mm\": " << c.width << ", \"height_mm\": " << c.height << ", \"diameter_mm\": " << c.diameter
-      << ", \"particle_size_mm\": " << c.particle_size << ", \"seed\": " << c.seed
-      << ", \"exit_code\": " << out[k].exit_code << ", \"skipped\": " << (out[k].skipped ? "true" : "false")
-      << ", \"wall_s\": " << out[k].wall_s << ", \"command\": \"bpm2d";
-    for (const std::string& a : c.args) f << " " << json_escape(a);
-    f << "\"}" << (k + 1 < cases.size() ? "," : "") << "\n";
+    std::string command = "bpm2d";
+    for (const std::string& a : c.args) command += " " + a;
+    j["cases"].push_back({{"name", c.name}, {"group", c.group}, {"test", c.test}, {"width_mm", c.width},
+                          {"height_mm", c.height}, {"diameter_mm", c.diameter},
+                          {"particle_size_mm", c.particle_size}, {"seed", c.seed},
+                          {"exit_code", out[k].exit_code}, {"skipped", out[k].skipped},
+                          {"wall_s", out[k].wall_s}, {"command", command}});
   }
-  f << "  ]\n}\n";
+  AtomicTextFile file(path);
+  file.stream() << j.dump(2) << "\n";
   file.commit();
 }
 

@@ -68,8 +68,9 @@ ResumePoint read_resume_point(const std::string& path, int threads) {
   if (x.text("format") != kFormat)
     throw Error("checkpoint " + path + ": its run state is \"" + x.text("format") + "\", this bpm2d reads \"" +
                 kFormat + "\"; resume it with the bpm2d that wrote it");
-  ResumePoint at{load_checkpoint(path, threads > 0 ? threads : 0), x.text("scene_text"), x.text("scene_file"), 0, 1, 0, 0, {},
-                 {}};
+  ResumePoint at(load_checkpoint(path, threads > 0 ? threads : 0));
+  at.scene_text = x.text("scene_text");
+  at.scene_file = x.text("scene_file");
   at.timestep = x.number("run.timestep");
   at.run_step0 = static_cast<std::int64_t>(x.number("run.step0"));
   at.frames_every = static_cast<std::int64_t>(x.number("run.frames_every"));

@@ -21,6 +21,7 @@ struct RunState {
 };
 
 struct ResumePoint {
+  explicit ResumePoint(Simulation s) : sim(std::move(s)) {}
   Simulation sim;
   std::string scene_text, scene_file;
   std::int64_t run_step0 = 0, frames_every = 1, next_frame = 0;
