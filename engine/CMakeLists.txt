@@ -23,6 +23,7 @@ add_library(bpm_engine STATIC
   thread_pool.cpp
   wall_motion.cpp
   wall_store.cpp
+  clump_store.cpp
   world.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
 add_library(bpm::engine ALIAS bpm_engine)

@@ -70,6 +70,8 @@ void NeighborSearch::find_pairs(const ParticleStore& p, Real skin, const Backend
   const Index* start = cell_start_.data();
   const Index* items = cell_items_.data();
   const GridSpec g = grid_;
+  // Two members of one clump never touch as a contact (docs/physics.md "Clumps").
+  const Index* clump = p.view().clump;
   // Visits every candidate b > a of particle a in the 3x3 cells around it.
   auto visit = [=](Index a, auto&& emit) {
     const Index cx = cell[a] % g.nx, cy = cell[a] / g.nx;
@@ -78,7 +80,9 @@ void NeighborSearch::find_pairs(const ParticleStore& p, Real skin, const Backend
         const Index c = yy * g.nx + xx;
         for (Index m = start[c]; m < start[c + 1]; ++m) {
           const Index b = items[m];
-          if (b > a && within_skin(x[b] - x[a], y[b] - y[a], r[a], r[b], skin)) emit(b);
+          if (b > a && within_skin(x[b] - x[a], y[b] - y[a], r[a], r[b], skin) &&
+              !(clump && clump[a] != 0 && clump[a] == clump[b]))
+            emit(b);
         }
       }
   };

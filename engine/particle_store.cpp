@@ -37,6 +37,11 @@ void ParticleStore::enable_external_forces() {
                        &ParticleView::torque_ext);
 }
 
+void ParticleStore::enable_clumps() {
+  table_.declare<Index>({"clump", "", "1 + the index of its clump (0: none)", kColumnState | kColumnFramed},
+                        &ParticleView::clump);
+}
+
 std::int64_t ParticleStore::add(const ParticleInit& p, Real density, Real thickness) {
   const std::int64_t id = next_id_++;
   const Index k = size();

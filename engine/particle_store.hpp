@@ -29,6 +29,9 @@ class ParticleStore {
   // step; declared on first use only, so runs without them carry no such columns.
   void enable_external_forces();
   bool has_external_forces() const { return view().fx_ext != nullptr; }
+  // Declares the clump column (1 + clump index, 0: none), on the first clump only.
+  void enable_clumps();
+  bool has_clumps() const { return view().clump != nullptr; }
 
   Index index_of(std::int64_t id) const;  // -1 when the id is gone
   std::int64_t id(Index k) const { return view().id[k]; }

@@ -116,6 +116,68 @@ std::int64_t Simulation::add_particle(const ParticleInit& p) {
   return world_->particles.add(p, m.density, world_->settings.thickness);
 }
 
+Index Simulation::add_clump(const ClumpInit& c) {
+  if (c.members.empty()) fail_value("clump members", 0, "are none", "give the discs of the clump (two or more)");
+  if (!finite(c.vx) || !finite(c.vy) || !finite(c.omega))
+    fail_value("clump velocity", c.vx, "is not finite", "give finite velocities in m/s and rad/s");
+  if (world_->settings.density_scaling)
+    fail_value("density_scaling", "true", "does not apply to clumps", "turn density_scaling off for a run with clumps");
+  const Index mat = c.members[0].material;
+  if (mat < 0 || mat >= static_cast<Index>(world_->materials.size()))
+    fail_value("clump material", mat, "names no material", "add the material first; indices start at 0");
+  for (const ParticleInit& p : c.members) {
+    if (!finite(p.x) || !finite(p.y))
+      fail_value("clump member position", p.x, "is not finite", "give finite coordinates in m");
+    require_positive("clump member radius", p.radius, "give the radius in m, e.g. 0.0003");
+    if (p.fixed) fail_value("clump member fixed", "true", "a clump moves as one free body", "leave fixed false");
+  }
+  // Mass and inertia of the union, overlaps counted once.
+  const UnionProperties u = union_of_discs(c.members);
+  const Material& m = world_->materials[mat];
+  const Real mass = m.density * world_->settings.thickness * u.area;
+  const Real inertia = m.density * world_->settings.thickness * u.polar;
+  ParticleStore& ps = world_->particles;
+  if (!ps.has_clumps()) ps.enable_clumps();
+  const Index k = world_->clumps.size();
+  std::vector<std::int64_t> ids;
+  std::vector<Real> dx, dy;
+  const Real n = static_cast<Real>(c.members.size());
+  for (const ParticleInit& p : c.members) {
+    ParticleInit q = p;
+    q.material = mat;
+    const Real rx = p.x - u.cx, ry = p.y - u.cy;
+    q.vx = c.vx - c.omega * ry;
+    q.vy = c.vy + c.omega * rx;
+    q.omega = c.omega;
+    const std::int64_t id = add_particle(q);
+    const ParticleView& pv = ps.view();
+    const Index i = ps.index_of(id);
+    pv.flags[i] |= kFlagClump;
+    pv.clump[i] = k + 1;
+    // Each member carries an equal share of the body's mass and inertia: the step
+    // estimate of a member then bounds the body's (docs/physics.md "Clumps").
+    pv.inv_mass[i] = n / mass;
+    pv.inv_inertia[i] = n / inertia;
+    ids.push_back(id);
+    dx.push_back(rx);
+    dy.push_back(ry);
+  }
+  world_->clumps.add(u.cx, u.cy, c.vx, c.vy, c.omega, mass, inertia, ids, dx, dy);
+  return k;
+}
+
+Index Simulation::n_clumps() const { return world_->clumps.size(); }
+
+ClumpState Simulation::clump(Index k) const {
+  if (k < 0 || k >= world_->clumps.size())
+    fail_value("clump index", k, "is out of range", "give 0 to n_clumps() - 1");
+  const ClumpView& c = world_->clumps.view();
+  const ClumpMemberView& m = world_->clumps.members();
+  ClumpState s{c.x[k], c.y[k], c.theta[k], c.vx[k], c.vy[k], c.omega[k], 1 / c.inv_mass[k], 1 / c.inv_inertia[k], {}};
+  for (Index e = c.first[k]; e < c.first[k] + c.count[k]; ++e) s.members.push_back(m.id[e]);
+  return s;
+}
+
 Index Simulation::add_wall(const WallInit& w) {
   if (!finite(w.x0) || !finite(w.y0) || !finite(w.x1) || !finite(w.y1))
     fail_value("wall '" + w.name + "' end points", w.x0, "are not finite", "give finite coordinates");
@@ -177,7 +239,28 @@ void Simulation::remove_particles(const std::vector<std::int64_t>& ids) {
   ParticleStore& ps = world_->particles;
   std::vector<std::uint8_t> keep(ps.size(), 1);
   for (std::int64_t id : ids) keep[index_checked(id, "remove_particles id")] = 0;
+  // Clumps go whole: every member of a clump touched, or none.
+  ClumpStore& cs = world_->clumps;
+  std::vector<std::uint8_t> keep_clump(cs.size(), 1);
+  if (cs.size() > 0) {
+    const ClumpView& c = cs.view();
+    const ClumpMemberView& m = cs.members();
+    for (Index k = 0; k < c.n; ++k) {
+      Index gone = 0;
+      for (Index e = c.first[k]; e < c.first[k] + c.count[k]; ++e) gone += keep[ps.index_of(m.id[e])] == 0;
+      if (gone > 0 && gone < c.count[k])
+        fail_value("remove_particles", "clump " + std::to_string(k), "would lose some members only",
+                   "remove every member of a clump, or none (clumps are removed whole)");
+      keep_clump[k] = gone == 0;
+    }
+  }
   const std::vector<Index> map = ps.compact(keep);
+  if (cs.size() > 0) {
+    const std::vector<Index> renumber = cs.keep(keep_clump);
+    const ParticleView& p = ps.view();
+    for (Index q = 0; q < p.n; ++q)
+      if (p.clump[q] != 0) p.clump[q] = renumber[p.clump[q] - 1] + 1;
+  }
   world_->contacts.remap_particles(map, ps.size());
   world_->wall_contacts.remap_particles(map, ps.size());
   world_->intact_bonds = world_->contacts.count_intact_bonds();
@@ -375,10 +458,15 @@ void Simulation::reset_energy() {
   e = EnergyTally{};
   const ParticleView& p = world_->particles.view();
   for (Index q = 0; q < p.n; ++q) {
-    if (p.flags[q] & kFlagFixed) continue;
+    if (p.flags[q] & (kFlagFixed | kFlagClump)) continue;
     e.kinetic += 0.5 * (p.vx[q] * p.vx[q] + p.vy[q] * p.vy[q]) / p.inv_mass[q] +
                  0.5 * p.omega[q] * p.omega[q] / p.inv_inertia[q];
   }
+  // A clump's kinetic energy is its body's (kernels/clump_pass.hpp).
+  const ClumpView& c = world_->clumps.view();
+  for (Index k = 0; k < c.n; ++k)
+    e.kinetic += 0.5 * (c.vx[k] * c.vx[k] + c.vy[k] * c.vy[k]) / c.inv_mass[k] +
+                 0.5 * c.omega[k] * c.omega[k] / c.inv_inertia[k];
   const StrainEnergy s = strain_energy(*world_);
   e.initial_stored = e.kinetic + s.contacts + s.bonds;
   e.has_baseline = true;

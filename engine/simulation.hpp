@@ -62,6 +62,13 @@ struct DiscState {
 };
 
 // One wall: where it is, how it moves, what the discs do to it.
+struct ClumpState {
+  Real x = 0, y = 0, theta = 0;  // centre of mass, rotation since it was made
+  Real vx = 0, vy = 0, omega = 0;
+  Real mass = 0, inertia = 0;    // of the union of its discs, inertia about the centre of mass
+  std::vector<std::int64_t> members;  // the member discs' ids
+};
+
 struct WallState {
   WallInit init;           // name, current end points and velocity, stiffness, friction
   ServoSettings servo;
@@ -87,6 +94,12 @@ class Simulation {
   // Returns the id of the first; the others follow in order.
   std::int64_t add_particles(const DiscArrays& discs);
   Index add_wall(const WallInit& w);
+  // A rigid clump of overlapping discs (docs/physics.md "Clumps"): its mass and inertia
+  // from the union of the discs (overlaps counted once), its members added as discs that
+  // move with it, never in contact with each other. Returns the clump's index.
+  Index add_clump(const ClumpInit& c);
+  Index n_clumps() const;
+  ClumpState clump(Index k) const;
   void set_servo(Index wall, const ServoSettings& s);
   void set_wall_velocity(Index wall, Real vx, Real vy);
   void translate_wall(Index wall, Real dx, Real dy);

@@ -9,6 +9,7 @@
 #include "engine/instability.hpp"
 #include "engine/stepper.hpp"
 #include "engine/wall_motion.hpp"
+#include "kernels/clump_pass.hpp"
 #include "kernels/contact_pass.hpp"
 #include "kernels/features.hpp"
 #include "kernels/leapfrog.hpp"
@@ -72,9 +73,16 @@ std::int64_t step_loop(World& w, const ContactLaw<Model>& law_tables, std::int64
     const Real dt_v = w.dt_prev > 0 ? Real(0.5) * (w.dt_prev + w.dt) : w.dt;
     const StepConstants k{w.dt, dt_v, w.settings.damping, w.settings.gravity_x, w.settings.gravity_y,
                           w.particles.has_external_forces()};
-    const IntegrateResult ir = be.ordered_blocks<IntegrateResult>(pv.n, [=](Index begin, Index end) BPM_LOOP_BODY {
+    IntegrateResult ir = be.ordered_blocks<IntegrateResult>(pv.n, [=](Index begin, Index end) BPM_LOOP_BODY {
       return integrate_block<F>(pv, cv, wcv, g, k, begin, end);
     });
+    if (w.clumps.size() > 0) {
+      const ClumpView clv = w.clumps.view();
+      const ClumpMemberView cmv = w.clumps.members();
+      ir += be.ordered_blocks<IntegrateResult>(clv.n, [=](Index begin, Index end) BPM_LOOP_BODY {
+        return clump_block<F>(clv, cmv, pv, k, begin, end);
+      });
+    }
     const double wall_work = move_walls(w);
     t1 = clock_ticks();
     w.timers.integrate += t1 - t0;

@@ -50,7 +50,8 @@ void with_features(const FeatureSet& f, Fn&& fn) {
 void derive_features(World& w) {
   FeatureSet& f = w.features;
   f.bonds = w.intact_bonds > 0;
-  f.shear = f.bonds || law_has_friction(w.contact_law) || w.particles.has_external_forces();
+  // Clumps turn as bodies, and their members' contacts carry the torques that turn them.
+  f.shear = f.bonds || law_has_friction(w.contact_law) || w.particles.has_external_forces() || w.clumps.size() > 0;
   f.damping = w.settings.damping > 0;
   f.energy = w.settings.track_energy;
 }
@@ -118,6 +119,9 @@ void rebuild(World& w) {
   ++w.rebuilds_since_reorder;
   w.ref_rounding = w.search.rebuild(w.particles, w.contacts, w.wall_contacts, w.walls, w.skin, w.backend, reorder)
                        .ref_rounding;
+  // The clumps find their members again (a reorder moves the discs in the store).
+  const ClumpMemberView& cm = w.clumps.members();
+  for (Index e = 0; e < cm.n; ++e) cm.particle[e] = w.particles.index_of(cm.id[e]);
   w.need_rebuild = false;
   check_overlaps(w);
   ++w.timers.rebuilds;
@@ -142,6 +146,24 @@ Real estimate_timestep(World& w, bool count_candidates) {
             return MinReal{bonds ? critical_step2_body<Model, true>(pv, cv, wcv, wv, g, pl, wl, bl, query, q)
                                  : critical_step2_body<Model, false>(pv, cv, wcv, wv, g, pl, wl, bl, query, q)};
           });
+          // Each clump as one body (docs/physics.md "Clumps"): kt = sum of its members' kt_i,
+          // kr = sum (kr_i + kt_i a_i^2) with a_i = |r_i| + R_i, the longest lever a
+          // member's contact can have about the centre of mass.
+          const ClumpView cl = w.clumps.view();
+          const ClumpMemberView cm = w.clumps.members();
+          for (Index k = 0; k < cl.n; ++k) {
+            Real kt = 0, kr = 0;
+            for (Index e = cl.first[k]; e < cl.first[k] + cl.count[k]; ++e) {
+              const Index q = cm.particle[e];
+              const StiffnessSum s = bonds ? stiffness_sum_body<Model, true>(pv, cv, wcv, wv, g, pl, wl, bl, query, q)
+                                           : stiffness_sum_body<Model, false>(pv, cv, wcv, wv, g, pl, wl, bl, query, q);
+              const Real a = std::hypot(cm.dx[e], cm.dy[e]) + pv.radius[q];
+              kt += s.kt;
+              kr += s.kr + s.kt * a * a;
+            }
+            if (kt > 0) m.v = std::min(m.v, Real(1) / (cl.inv_mass[k] * kt));
+            if (kr > 0) m.v = std::min(m.v, Real(1) / (cl.inv_inertia[k] * kr));
+          }
           if (!(m.v < kHugeReal)) {
             // Nothing touches and nothing can before the next rebuild: take the step of a
             // disc on one contact with its own kind, so a first collision is resolved.

@@ -3,6 +3,7 @@
 // internals, so embedding programs, the C API and the Python module see only these.
 #pragma once
 #include <cstdint>
+#include <vector>
 #include <string>
 
 #include "kernels/config.hpp"
@@ -32,6 +33,13 @@ struct ParticleInit {
   Index material = 0;
   bool fixed = false;
   Real vx = 0, vy = 0, omega = 0;
+};
+
+// What Simulation::add_clump is given: the member discs (absolute positions) and the
+// clump's motion.
+struct ClumpInit {
+  std::vector<ParticleInit> members;  // x, y, radius, material (of the first); velocities ignored
+  Real vx = 0, vy = 0, omega = 0;     // of the clump (its centre of mass)
 };
 
 struct WallInit {

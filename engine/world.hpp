@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/backend.hpp"
+#include "engine/clump_store.hpp"
 #include "engine/contact_laws.hpp"
 #include "engine/contact_store.hpp"
 #include "engine/fields.hpp"
@@ -44,6 +45,7 @@ struct World {
   ContactStore contacts;
   WallContactStore wall_contacts;
   WallStore walls;
+  ClumpStore clumps;
   NeighborSearch search;
 
   // Derived once per run from the materials and walls (engine/contact_laws.hpp).

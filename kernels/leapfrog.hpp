@@ -94,7 +94,10 @@ BPM_HD inline void integrate_body(const ParticleView& p, const StepConstants& k,
   p.fx[q] = fx;
   p.fy[q] = fy;
   p.torque[q] = t;
-  const bool fixed = (p.flags[q] & kFlagFixed) != 0;
+  // A clump member keeps its velocity here too: its clump moves it (kernels/clump_pass.hpp),
+  // and the clump's energy terms stand for its members'.
+  const bool member = (p.flags[q] & kFlagClump) != 0;
+  const bool fixed = (p.flags[q] & (kFlagFixed | kFlagClump)) != 0;
   const Real vx0 = p.vx[q], vy0 = p.vy[q], w0 = p.omega[q];
   Real dfx = fx, dfy = fy, dt_ = t;
   if constexpr (F::kDamping) {
@@ -140,7 +143,7 @@ BPM_HD inline void integrate_body(const ParticleView& p, const StepConstants& k,
     if constexpr (kGravity) own_x -= k.gx / inv_m, own_y -= k.gy / inv_m;
     const Real driven = -(own_x * vx0 + own_y * vy0) * k.dt;
     kinetic += fixed ? Real(0) : kin;
-    boundary_work += fixed ? driven : work;
+    boundary_work += member ? Real(0) : fixed ? driven : work;
     damping_loss += fixed ? Real(0) : loss;
   }
   const Real stepx = vx1 * k.dt, stepy = vy1 * k.dt;

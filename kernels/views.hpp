@@ -9,6 +9,7 @@ namespace bpm {
 
 enum ParticleFlag : std::uint8_t {
   kFlagFixed = 1u << 0,  // velocity prescribed, not integrated from forces
+  kFlagClump = 1u << 1,  // member of a clump: moved by its clump (kernels/clump_pass.hpp)
 };
 
 struct ParticleView {
@@ -35,6 +36,34 @@ struct ParticleView {
   Real* fx_ext = nullptr;
   Real* fy_ext = nullptr;
   Real* torque_ext = nullptr;
+  // 1 + the index of the clump a disc belongs to (0: none, as rows start zeroed); null
+  // unless the run has clumps
+  // (engine/particle_store.hpp enable_clumps).
+  Index* clump = nullptr;
+};
+
+// Rigid clumps of discs (docs/physics.md "Clumps"): the body's pose and motion; its
+// members are rows [first, first + count) of ClumpMemberView.
+struct ClumpView {
+  Index n = 0;
+  Real* x = nullptr;  // centre of mass
+  Real* y = nullptr;
+  Real* theta = nullptr;
+  Real* vx = nullptr;  // mid-step velocities, as the discs'
+  Real* vy = nullptr;
+  Real* omega = nullptr;
+  Real* inv_mass = nullptr;
+  Real* inv_inertia = nullptr;  // about the centre of mass
+  Index* first = nullptr;
+  Index* count = nullptr;
+};
+
+struct ClumpMemberView {
+  Index n = 0;
+  std::int64_t* id = nullptr;  // the member disc's id
+  Index* particle = nullptr;   // its store index (refreshed at every neighbour rebuild)
+  Real* dx = nullptr;          // its centre relative to the centre of mass, body frame (theta = 0)
+  Real* dy = nullptr;
 };
 
 // Disc-disc contacts, sorted by (i, j) with i < j; one force slot per contact.

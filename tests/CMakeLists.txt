@@ -4,6 +4,7 @@ add_executable(bpm_tests
   analytic_validation_test.cpp
   binning_test.cpp
   column_registry_test.cpp
+  clump_test.cpp
   contact_law_test.cpp
   determinism_test.cpp
   energy_test.cpp

@@ -138,6 +138,12 @@ void save_checkpoint(const Simulation& sim, const std::string& path, const Check
     h5::write_table_columns(wall_contacts, w.wall_contacts.columns(), kColumnState);
     H5::Group walls = f.createGroup("/walls");
     h5::write_table_columns(walls, w.walls.columns(), kColumnState);
+    if (w.clumps.size() > 0) {
+      H5::Group clumps = f.createGroup("/clumps");
+      h5::write_table_columns(clumps, w.clumps.columns(), kColumnState);
+      H5::Group members = f.createGroup("/clump_members");
+      h5::write_table_columns(members, w.clumps.member_columns(), kColumnState);
+    }
     H5::Group cracks = f.createGroup("/cracks");
     h5::write_struct_table(cracks, w.cracks);
     if (extras && !extras->empty()) write_extras(f, *extras);
@@ -172,6 +178,7 @@ Simulation load_checkpoint(const std::string& path, int threads, bool convert_re
     h5::read_table_columns(f.openGroup("/walls"), w.walls.columns(), kColumnState, "checkpoint /walls");
     const H5::Group particles = f.openGroup("/particles");
     if (particles.nameExists("fx_ext")) w.particles.enable_external_forces();  // bound to the kernels' view
+    if (particles.nameExists("clump")) w.particles.enable_clumps();
     h5::read_table_columns(particles, w.particles.columns(), kColumnState, "checkpoint /particles");
     w.particles.restore_ids(h5::read_attribute<std::int64_t>(particles, "next_id"));
     h5::read_table_columns(f.openGroup("/contacts"), w.contacts.columns(), kColumnState, "checkpoint /contacts");
@@ -180,6 +187,13 @@ Simulation load_checkpoint(const std::string& path, int threads, bool convert_re
     h5::read_fields(f.openGroup("/state"), w);
     h5::read_fields(f.openGroup("/energy"), w.energy);
     w.cracks = h5::read_struct_table<Crack>(f.openGroup("/cracks"));
+    if (f.nameExists("/clumps")) {
+      h5::read_table_columns(f.openGroup("/clumps"), w.clumps.columns(), kColumnState, "checkpoint /clumps");
+      h5::read_table_columns(f.openGroup("/clump_members"), w.clumps.member_columns(), kColumnState,
+                             "checkpoint /clump_members");
+      const ClumpMemberView& cm = w.clumps.members();
+      for (Index e = 0; e < cm.n; ++e) cm.particle[e] = w.particles.index_of(cm.id[e]);
+    }
     restore(w);
     return sim;
   } catch (const H5::Exception& e) {
