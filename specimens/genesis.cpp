@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "engine/error.hpp"
+#include "kernels/rng.hpp"
 #include "measure.hpp"
 
 namespace bpm {
@@ -32,12 +34,40 @@ Index eliminate_floaters(Simulation& sim, const GenesisSpec& spec) {
 
 namespace {
 
+constexpr std::uint64_t kClumpStream = 0x636c756d70;  // "clump": its own stream of the seed
+
 void relax(Simulation& sim, const GenesisSpec& spec) {
   sim.step_until([&](Simulation& m) { return m.unbalanced_force_ratio() < spec.ufr_tolerance; },
                   spec.max_relax_steps, 100);
 }
 
 }  // namespace
+
+Index replace_by_clumps(Simulation& sim, Real fraction, std::uint64_t seed) {
+  if (!(fraction >= 0 && fraction <= 1))
+    fail_value("clump_fraction", fraction, "is not a fraction", "give 0 to 1, e.g. 0.3");
+  if (fraction == 0) return 0;
+  // The template: two equal discs of radius rho, centres rho apart, whose union has the
+  // replaced disc's area: pi R^2 = rho^2 (4 pi / 3 + sqrt(3) / 2).
+  constexpr double kPi = 3.14159265358979323846;
+  const double rho_over_r = std::sqrt(kPi / (4 * kPi / 3 + std::sqrt(3.0) / 2));
+  std::vector<std::int64_t> chosen;
+  for (std::int64_t id : sim.ids())
+    if (uniform01(hash_key(seed, static_cast<std::uint64_t>(id), 0, kClumpStream)) < fraction) chosen.push_back(id);
+  std::vector<ClumpInit> clumps;
+  for (std::int64_t id : chosen) {
+    const DiscState d = sim.disc(id);
+    const double angle = 2 * kPi * uniform01(hash_key(seed, static_cast<std::uint64_t>(id), 1, kClumpStream));
+    const double rho = rho_over_r * d.radius, hx = 0.5 * rho * std::cos(angle), hy = 0.5 * rho * std::sin(angle);
+    ClumpInit c;
+    c.members = {{.x = d.x - hx, .y = d.y - hy, .radius = rho, .material = d.material},
+                 {.x = d.x + hx, .y = d.y + hy, .radius = rho, .material = d.material}};
+    clumps.push_back(c);
+  }
+  sim.remove_particles(chosen);
+  for (const ClumpInit& c : clumps) sim.add_clump(c);
+  return static_cast<Index>(clumps.size());
+}
 
 GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index material) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -68,6 +98,9 @@ GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index mat
   // 1. vessel packing, friction 0.
   const Vessel vessel = pack_vessel(sim, vs);
   r.packed_count = sim.n_particles();
+  // 1b. clumps in place of a fraction of the discs, in the loose packing, so that steps
+  // 2 and 3 make the packing with them (a clump of two reaches further than its disc).
+  if (replace_by_clumps(sim, spec.clump_fraction, spec.seed) > 0) relax(sim, spec);
   // 2. isotropic stress.
   IsotropicSpec iso;
   iso.target = spec.isotropic_stress;
@@ -77,6 +110,7 @@ GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index mat
   r.isotropic_stress = install_isotropic_stress(sim, vessel, iso);
   // 3. floaters.
   r.floaters_left = spec.min_contacts > 0 ? eliminate_floaters(sim, spec) : 0;
+
   // 4. bonds, material friction, walls removed, relaxed.
   if (spec.install_bonds) {
     sim.step(1);  // contact forces of the current configuration, before bonding
@@ -89,8 +123,18 @@ GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index mat
   std::vector<std::int64_t> outside;
   const auto x = sim.column<Real>(Store::kParticles, "x"), y = sim.column<Real>(Store::kParticles, "y");
   const std::span<const std::int64_t> ids = sim.ids();
+  // A clump stays or goes whole, by its centre of mass.
+  std::vector<std::uint8_t> member(ids.size(), 0);
+  for (Index k = 0; k < sim.n_clumps(); ++k) {
+    const ClumpState c = sim.clump(k);
+    const bool out = !spec.shape.contains(c.x, c.y);
+    for (std::int64_t id : c.members) {
+      member[sim.index_of(id)] = 1;
+      if (out) outside.push_back(id);
+    }
+  }
   for (std::size_t k = 0; k < ids.size(); ++k)
-    if (!spec.shape.contains(x[k], y[k])) outside.push_back(ids[k]);
+    if (!member[k] && !spec.shape.contains(x[k], y[k])) outside.push_back(ids[k]);
   if (!outside.empty()) {
     sim.remove_particles(outside);
     relax(sim, spec);
@@ -103,6 +147,7 @@ GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index mat
   r.bonds = sim.intact_bonds();
   r.locked_in_stress = average_stress(sim, spec.shape.area()).trace() / 2;
   r.steps = sim.step_count();
+  r.clumps = sim.n_clumps();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -36,7 +36,15 @@ struct GenesisSpec {
   std::int64_t max_relax_steps = 30000;
   std::uint64_t seed = 1;
   bool install_bonds = true;
+  // Fraction of the discs replaced by a clump of two (docs/physics.md "Clumps": the
+  // paper's Brazilian disc), after the floaters are gone and before bonding.
+  Real clump_fraction = 0;
 };
+
+// Replaces each disc with probability `fraction` (keyed by its id and the seed) by a
+// clump of two overlapping discs of the same area and a random orientation; returns how
+// many clumps were made.
+Index replace_by_clumps(Simulation& sim, Real fraction, std::uint64_t seed);
 
 struct GenesisReport {
   Index expected_count = 0;     // N = A_vessel (1-n) / (pi <R^2>)
@@ -50,6 +58,7 @@ struct GenesisReport {
   double locked_in_stress = 0;  // mean stress of the free specimen, Pa
   double seconds = 0;
   std::int64_t steps = 0;
+  Index clumps = 0;             // clumps in the specimen at the end
 };
 
 // Genesis step 3: discs with fewer than spec.min_contacts contacts grow by

@@ -102,6 +102,14 @@ Extent disc_extent(const Simulation& sim) {
 double solid_fraction(const Simulation& sim, double area) {
   double solid = 0;
   for (Real r : sim.column<Real>(Store::kParticles, "radius")) solid += std::numbers::pi * r * r;
+  // A clump's members overlap: its solid is the union's, mass / (density t).
+  for (Index k = 0; k < sim.n_clumps(); ++k) {
+    const ClumpState c = sim.clump(k);
+    double members = 0;
+    for (std::int64_t id : c.members) members += std::numbers::pi * sim.disc(id).radius * sim.disc(id).radius;
+    const Material& m = sim.materials().at(sim.disc(c.members[0]).material);
+    solid += c.mass / (m.density * sim.settings().thickness) - members;
+  }
   return solid / area;
 }
 

@@ -64,3 +64,48 @@ TEST_CASE("build_specimen carves a disc and reports consistent figures", "[genes
   CHECK(r.porosity < 0.3);
   CHECK(std::isfinite(r.locked_in_stress));
 }
+
+TEST_CASE("genesis with clump_fraction: clumps of two of the discs' area, bonded to their neighbours", "[genesis][clump]") {
+  Settings s;
+  s.threads = 2;
+  Simulation sim(s);
+  const Index mat = sim.add_material(table1_concrete());
+  GenesisSpec g;
+  g.shape = Shape::rectangle(0.006, 0.006);
+  g.clump_fraction = 0.3;
+  const GenesisReport r = build_specimen(sim, g, mat);
+  REQUIRE(r.clumps == sim.n_clumps());
+  // About 30% of the discs became clumps (binomial: well within 4 standard deviations).
+  const double discs = sim.n_particles() - r.clumps;  // each clump has two members
+  const double fraction = r.clumps / discs;
+  CHECK(std::abs(fraction - 0.3) < 4 * std::sqrt(0.3 * 0.7 / discs));
+  const auto clump = sim.column<Index>(Store::kParticles, "clump");
+  const auto ci = sim.column<Index>(Store::kContacts, "i"), cj = sim.column<Index>(Store::kContacts, "j");
+  const auto state = sim.column<std::int32_t>(Store::kContacts, "bond_state");
+  Index bonded_members = 0;
+  for (std::size_t k = 0; k < ci.size(); ++k) {
+    // No contact, and so no bond, between two members of one clump.
+    CHECK_FALSE((clump[ci[k]] != 0 && clump[ci[k]] == clump[cj[k]]));
+    if (state[k] == kBondIntact && (clump[ci[k]] != 0 || clump[cj[k]] != 0)) ++bonded_members;
+  }
+  CHECK(bonded_members > r.clumps);  // the clumps are bonded into the specimen
+  for (Index k = 0; k < sim.n_clumps(); ++k) {
+    const ClumpState c = sim.clump(k);
+    REQUIRE(c.members.size() == 2);
+    // The union of the two members has the area of the disc it replaced: its radius is in
+    // [Rmin, Rmax], so the mass is m = rho t pi R^2 for such an R.
+    const double area = c.mass / (3000.0 * 1.0);
+    const double r_equiv = std::sqrt(area / 3.14159265358979323846);
+    CHECK(r_equiv >= 0.999 * g.rmin);
+    CHECK(r_equiv <= 1.001 * g.rmin * g.size_ratio * 1.0 + 0.3 * g.rmin);  // floaters may have grown
+    // Carved by its centre of mass; the relaxation after it moves the edge by up to about Rmin.
+    const Eigen::Vector2d lo = g.shape.lower(), hi = g.shape.upper();
+    CHECK(c.x > lo.x() - g.rmin);
+    CHECK(c.x < hi.x() + g.rmin);
+    CHECK(c.y > lo.y() - g.rmin);
+    CHECK(c.y < hi.y() + g.rmin);
+  }
+  CHECK(r.porosity > 0);
+  CHECK(r.porosity < 0.3);
+  CHECK(r.bonds == sim.intact_bonds());
+}

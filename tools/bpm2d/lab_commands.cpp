@@ -79,6 +79,10 @@ CLI::App* add_shortcut(CLI::App& app, const std::string& name, const std::string
   cmd->add_option("--history-every", o->history_every, "steps between history samples (100)")
       ->check(CLI::Range(1, 1000000000));
   cmd->add_option("--frames", o->frames, "frames over the test (40)")->check(CLI::Range(0, 100000));
+  if (test != "direct_shear")
+    cmd->add_option("--clump-fraction", o->clump_fraction,
+                    "fraction of the discs genesis replaces by clumps of two (0; the paper's Brazilian disc had clumps)")
+        ->check(CLI::Range(0.0, 1.0));
   add_output_flags(cmd, *r);
   cmd->callback([o, r, test, &exit_code] {
     if (r->threads >= 0) o->threads = r->threads;

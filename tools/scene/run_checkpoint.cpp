@@ -50,7 +50,8 @@ CheckpointExtras checkpoint_extras(const RunState& run, const TestState& test) {
                {"genesis.isotropic_stress", g.isotropic_stress},
                {"genesis.locked_in_stress", g.locked_in_stress},
                {"genesis.seconds", g.seconds},
-               {"genesis.steps", double(g.steps)}};
+               {"genesis.steps", double(g.steps)},
+               {"genesis.clumps", double(g.clumps)}};
   for (const auto& [k, v] : test.numbers) x.numbers.push_back({"test." + k, v});
   for (const auto& [k, v] : test.lists) x.lists.push_back({"test." + k, v});
   for (std::size_t c = 0; c < test.history.names().size(); ++c)
@@ -87,6 +88,7 @@ ResumePoint read_resume_point(const std::string& path, int threads) {
   g.locked_in_stress = x.number("genesis.locked_in_stress");
   g.seconds = x.number("genesis.seconds");
   g.steps = static_cast<std::int64_t>(x.number("genesis.steps"));
+  g.clumps = static_cast<Index>(x.number("genesis.clumps"));
   at.test.test = x.text("test");
   for (const auto& [k, v] : x.numbers)
     if (k.rfind("test.", 0) == 0) at.test.numbers.push_back({k.substr(5), v});

@@ -435,6 +435,7 @@ int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, con
                 {"seed", s.settings.seed},
                 {"genesis_steps", std::uint64_t(g.steps)},
                 {"genesis_floaters_left", std::uint64_t(g.floaters_left)}};
+  if (g.clumps > 0) out.counts.push_back({"clumps", std::uint64_t(g.clumps)});
   // Counts the lab test reports as numbers (bonds, cracks) are written as integers.
   for (const char* key : {"n_bonds_initial", "n_bonds_broken", "cracks_tensile", "cracks_shear"})
     for (const auto& [k, v] : result.summary)

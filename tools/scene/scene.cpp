@@ -88,6 +88,7 @@ void read_specimen(TableReader t, Scene& s) {
     g.stress_tolerance = t.quantity("stress_tolerance", Kind::kNone, g.stress_tolerance, 0, 1, true);
     g.min_contacts = static_cast<int>(t.integer("min_contacts", g.min_contacts, 0, 10));
     g.ufr_tolerance = t.quantity("ufr_tolerance", Kind::kNone, g.ufr_tolerance, 0, 1, true);
+    g.clump_fraction = t.quantity("clump_fraction", Kind::kNone, g.clump_fraction, 0, 1);
     g.rmin = rmin_for_particle_size(s.particle_size, s.size_meaning, g.size_ratio);
   }
   t.finish();

@@ -54,6 +54,7 @@ std::string shortcut_scene(const ShortcutOptions& o, const std::string& test) {
     s << "shape = \"notched_shear_box\"\nwidth = \"" << o.width_mm << " mm\"\nheight = \"" << o.height_mm << " mm\"\n";
   s << "particle_size = \"" << o.particle_size_mm << " mm\"\nsize_meaning = \""
     << (o.size_meaning == "mean-diameter" ? "mean_diameter" : "rmin") << "\"\n";
+  if (o.clump_fraction > 0) s << "clump_fraction = " << o.clump_fraction << "\n";
   s << "\n[test]\nkind = \"" << test << "\"\nplaten_velocity = \"" << o.velocity << " m/s\"\n";
   if (test == "biaxial") s << "confining_stress = \"" << o.confining_stress_mpa << " MPa\"\n";
   if (test == "direct_shear") s << "normal_stress = \"" << o.normal_stress_mpa << " MPa\"\n";

@@ -24,6 +24,7 @@ struct ShortcutOptions {
   double stop_fraction = -1, strain_limit = -1, displacement_limit_mm = -1;
   std::int64_t history_every = -1, frames = -1;
   std::string material_file;
+  double clump_fraction = 0;  // of the discs replaced by clumps of two (genesis)
 };
 
 // The shortcut's scene as TOML text (stored in run.h5 like any scene file);
