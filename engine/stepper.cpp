@@ -65,15 +65,21 @@ void derive_run_tables(World& w) {
   derive_features(w);
 }
 
-// The servo's K_c when no contact touches its wall: one contact's stiffness, that of the
-// first material's smallest disc at the deepest overlap a skin allows.
+// The servo's K_c when no contact touches its wall: one contact's stiffness, the stiffest
+// any material makes on that wall (the smallest gain, the stable choice) for the smallest
+// disc at the deepest overlap a skin allows. The law's wall table is [material][wall].
 void derive_servo_floors(World& w) {
   std::visit(
       [&](const auto& law) {
         using Model = typename std::decay_t<decltype(law)>::Type;
         const WallColumns& ws = w.walls.view();
-        for (Index k = 0; k < w.walls.size(); ++k)
-          ws.servo_floor[k] = Model::stiffness(law.walls[k], w.skin, Model::wall_radius(w.rmin)).kn;
+        const Index nw = w.walls.size(), nm = static_cast<Index>(w.materials.size());
+        for (Index k = 0; k < nw; ++k) {
+          Real floor = 0;
+          for (Index m = 0; m < nm; ++m)
+            floor = std::max(floor, Model::stiffness(law.walls[m * nw + k], w.skin, Model::wall_radius(w.rmin)).kn);
+          ws.servo_floor[k] = floor;
+        }
       },
       w.contact_law);
 }

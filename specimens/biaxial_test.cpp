@@ -123,6 +123,7 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
   const std::int64_t step0 = sim.step_count();
   const double time0 = sim.time();
   CrackCounter cracks;
+  cracks.start(sim);
   auto sample = [&](const BoxState& b) {
     std::vector<double> row = {double(sim.step_count()), sim.time(), (h0 - b.sep_y) / h0, (b.sep_x - w0) / w0,
                                (b.sep_x * b.sep_y) / (w0 * h0) - 1, b.sigma_1, b.sigma_3, b.sigma_1 - b.sigma_3,

@@ -10,10 +10,13 @@
 
 namespace bpm::lab_parts {
 
-// Counts cracks by type incrementally (the crack list only grows).
+// Counts cracks by type incrementally (the crack list only grows), from the start of the
+// test: bonds broken in genesis (its relaxation releases locked-in stress) are not the
+// test's cracks (issue #15 item 4).
 struct CrackCounter {
   std::size_t seen = 0;
   double tensile = 0, shear = 0;
+  void start(const Simulation& sim) { seen = sim.cracks().size(); }
   void update(const Simulation& sim) {
     const auto& c = sim.cracks();
     for (; seen < c.size(); ++seen) (c[seen].type == 0 ? tensile : shear) += 1;

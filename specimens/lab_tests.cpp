@@ -125,7 +125,7 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
       sim.set_wall_velocity(L.bottom, 0, s.platen_velocity);
       sim.set_wall_velocity(L.top, 0, -s.platen_velocity);
     }
-    // Lateral strain from the discs within two largest diameters of either side.
+    // Lateral strain from the discs within one largest diameter (2 Rmax) of either side.
     const auto px = sim.column<Real>(Store::kParticles, "x"), pr = sim.column<Real>(Store::kParticles, "radius");
     const auto pid = sim.ids();
     const Real rmax = *std::max_element(pr.begin(), pr.end());
@@ -139,6 +139,7 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
                          "cracks_shear", "platen_velocity"});
     start_energy(sim, s.track_energy, r.history);
     L.bonds0 = sim.intact_bonds();
+    L.cracks.start(sim);
     L.step0 = sim.step_count();
     L.time0 = sim.time();
     loading.mode = resolve_loading(loading, sim.n_particles(), /*proven=*/kind == PlatenKind::kUcs);
@@ -297,6 +298,7 @@ LabResult run_direct_shear(Simulation& sim, const ShearTestSpec& s, const Sample
   const double time0 = sim.time();
   const double yb0 = sim.wall(bottom).init.y0, yt0 = sim.wall(top).init.y0;
   CrackCounter cracks;
+  cracks.start(sim);
   double peak = 0, peak_disp = 0, sn_sum = 0, sn_dev = 0;
   std::int64_t samples = 0;
   while (true) {

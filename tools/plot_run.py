@@ -159,13 +159,20 @@ def pattern(out, h5, summary):
                 (ejected, "" if ejected == 1 else "s"))
     c = h5["cracks"] if "cracks" in h5 else None
     if c is not None and len(c["x"]):
-        segs = {0: [], 1: []}
-        for cx, cy, a, ln, t in zip(c["x"][:] * mm, c["y"][:] * mm, c["angle"][:], c["length"][:] * mm, c["type"][:]):
+        # The test's cracks by type; bonds broken before it (genesis relaxing its locked-in
+        # stress) apart, in a light colour (issue #15 item 4).
+        start = int(h5["history"]["step"][0]) if "step" in h5["history"] and len(h5["history"]["step"]) else -1
+        segs = {0: [], 1: [], "genesis": []}
+        for cx, cy, a, ln, t, st in zip(c["x"][:] * mm, c["y"][:] * mm, c["angle"][:], c["length"][:] * mm,
+                                        c["type"][:], c["step"][:]):
             dx, dy = 0.5 * ln * math.cos(a), 0.5 * ln * math.sin(a)
-            segs[int(t)].append([(cx - dx, cy - dy), (cx + dx, cy + dy)])
+            segs[int(t) if st > start else "genesis"].append([(cx - dx, cy - dy), (cx + dx, cy + dy)])
         ax.add_collection(LineCollection(segs[0], colors="black", linewidths=1.0,
                                          label="tensile cracks (%d)" % len(segs[0])))
         ax.add_collection(LineCollection(segs[1], colors="red", linewidths=1.0, label="shear cracks (%d)" % len(segs[1])))
+        if segs["genesis"]:
+            ax.add_collection(LineCollection(segs["genesis"], colors="tab:orange", linewidths=0.6,
+                                             label="broken in genesis (%d)" % len(segs["genesis"])))
     hist = h5["history"]
     test = summary.get("test", "")
     if test in ("ucs", "brazilian", "biaxial") and "axial_strain" in hist and len(hist["axial_strain"]):

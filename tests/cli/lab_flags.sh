@@ -37,5 +37,21 @@ msg=$("$bin" ucs $small --material typo.toml --out x 2>&1); rc=$?
 mkdir -p moved/bin moved/share && cp "$bin" moved/bin/ && cp -r "$(dirname "$bin")/../share/bpm2d" moved/share/
 env -u BPM2D_DATA_DIR moved/bin/bpm2d ucs --width 3 --height 6 --quiet --out moved_run >/dev/null 2>&1
 [[ -s moved_run/stress_strain.png && -s moved_run/failure_pattern.png ]] || { echo "FAIL moved tree: no pictures"; fails=$((fails + 1)); }
+# Issue #15 item 4: bonds broken in genesis are not the test's cracks. With 3 MPa bonds
+# the relaxation of genesis breaks hundreds; the summary's crack counts are the test's
+# own (they equal n_bonds_broken), and run.h5 keeps every break, genesis's included.
+sed -e 's/50 MPa/3 MPa/g' -e 's/"5 MPa"/"0.3 MPa"/g' "$src/specimens/materials/table1_concrete.toml" > weak_bonds.toml
+"$bin" ucs --width 6 --height 12 --material weak_bonds.toml --quiet --no-pictures --out genesis_cracks >/dev/null 2>&1
+"$py" - genesis_cracks <<'PY' || { echo "FAIL genesis cracks counted"; fails=$((fails + 1)); }
+import json, sys, h5py
+d = sys.argv[1]
+s = json.load(open(d + "/summary.json"))
+with h5py.File(d + "/run.h5", "r") as f:
+    start = f["history/step"][0]
+    steps = f["cracks/step"][:]
+genesis = int((steps <= start).sum())
+assert genesis > 10, genesis
+assert s["cracks_tensile"] + s["cracks_shear"] == s["n_bonds_broken"] == len(steps) - genesis, (s, genesis)
+PY
 echo "$fails failed"
 [[ $fails -eq 0 ]]
