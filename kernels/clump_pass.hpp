@@ -1,7 +1,8 @@
 // Rigid clumps (docs/physics.md "Clumps"). The integrator has left each member disc
-// where its last velocity takes it, with its net force (gravity and external forces
-// included) in p.fx, p.fy, p.torque; this pass sums those to the clump's centre of
-// mass, F = sum F_i, M = sum (M_i + r_i x F_i), applies local damping to the body
+// where its last velocity takes it, with its net force (external forces included,
+// gravity not) in p.fx, p.fy, p.torque; this pass sums those to the clump's centre of
+// mass, F = sum F_i + m g, M = sum (M_i + r_i x F_i) (gravity acts at the centre of
+// mass), applies local damping to the body
 // (F_k <- F_k - alpha |F_k| sign(V_k), as for a disc), advances the body by leapfrog,
 // V += F / m dt_v, omega += M / I dt_v, X += V dt, theta += omega dt, and then places
 // every member with it: x_i = X + R(theta) d_i, v_i = V + omega x r_i, omega_i = omega.
@@ -35,6 +36,9 @@ BPM_HD inline void clump_body(const ClumpView& c, const ClumpMemberView& m, cons
     }
   }
   const Real inv_m = c.inv_mass[q], inv_i = c.inv_inertia[q];
+  // Gravity acts at the centre of mass (the integrator left it out of the members' forces).
+  fx += k.gx / inv_m;
+  fy += k.gy / inv_m;
   const Real vx0 = c.vx[q], vy0 = c.vy[q], w0 = c.omega[q];
   Real dfx = fx, dfy = fy, dt_ = t;
   if constexpr (F::kDamping) {

@@ -76,9 +76,13 @@ BPM_HD inline void integrate_body(const ParticleView& p, const StepConstants& k,
                                   Real& kinetic, Real& boundary_work, Real& max_disp2, Real& max_jump) {
   const Real inv_m = p.inv_mass[q];
   Real fx = p.fx[q], fy = p.fy[q], t = p.torque[q];
+  // A clump member keeps its velocity here too: its clump moves it (kernels/clump_pass.hpp),
+  // gravity acting at the clump's centre of mass, and the clump's energy terms stand for
+  // its members'.
+  const bool member = (p.flags[q] & kFlagClump) != 0;
   if constexpr (kGravity) {
-    fx += k.gx / inv_m;
-    fy += k.gy / inv_m;
+    fx += member ? Real(0) : k.gx / inv_m;
+    fy += member ? Real(0) : k.gy / inv_m;
   }
   // External forces act like gravity: on the net force, their work counted at the
   // velocity they produce (exact for a force constant over the step).
@@ -94,9 +98,6 @@ BPM_HD inline void integrate_body(const ParticleView& p, const StepConstants& k,
   p.fx[q] = fx;
   p.fy[q] = fy;
   p.torque[q] = t;
-  // A clump member keeps its velocity here too: its clump moves it (kernels/clump_pass.hpp),
-  // and the clump's energy terms stand for its members'.
-  const bool member = (p.flags[q] & kFlagClump) != 0;
   const bool fixed = (p.flags[q] & (kFlagFixed | kFlagClump)) != 0;
   const Real vx0 = p.vx[q], vy0 = p.vy[q], w0 = p.omega[q];
   Real dfx = fx, dfy = fy, dt_ = t;

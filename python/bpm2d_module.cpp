@@ -208,13 +208,40 @@ PYBIND11_MODULE(bpm2d, m) {
           py::arg("vy") = 0)
       .def("set_wall_velocity", &Simulation::set_wall_velocity)
       .def(
+          "add_clump",
+          [](Simulation& sim, const std::vector<Real>& xs, const std::vector<Real>& ys, const std::vector<Real>& rs,
+             Index material, Real vx, Real vy, Real omega) {
+            if (xs.size() != ys.size() || xs.size() != rs.size())
+              throw Error("add_clump: x, y and radius differ in length; give one value per member disc");
+            ClumpInit c;
+            for (std::size_t k = 0; k < xs.size(); ++k)
+              c.members.push_back({.x = xs[k], .y = ys[k], .radius = rs[k], .material = material});
+            c.vx = vx, c.vy = vy, c.omega = omega;
+            return sim.add_clump(c);
+          },
+          py::arg("x"), py::arg("y"), py::arg("radius"), py::arg("material") = 0, py::arg("vx") = 0,
+          py::arg("vy") = 0, py::arg("omega") = 0,
+          "a rigid clump of overlapping discs (m, m/s, rad/s); returns its index")
+      .def("n_clumps", &Simulation::n_clumps)
+      .def(
+          "clump",
+          [](const Simulation& sim, Index k) {
+            const ClumpState c = sim.clump(k);
+            py::dict d;
+            d["x"] = c.x, d["y"] = c.y, d["theta"] = c.theta, d["vx"] = c.vx, d["vy"] = c.vy, d["omega"] = c.omega;
+            d["mass"] = c.mass, d["inertia"] = c.inertia, d["members"] = c.members;
+            return d;
+          },
+          py::arg("index"), "a clump's pose, motion, mass, inertia and member ids")
+      .def(
           "install_bonds", [](Simulation& sim, Real max_gap) { return sim.install_bonds({.max_gap = max_gap}); },
           py::arg("max_gap") = 0)
       .def(
           "build_specimen",
           [](Simulation& sim, const std::string& shape, double width, double height, double diameter, Real rmin,
-             std::uint64_t seed, bool bonds) {
+             std::uint64_t seed, bool bonds, double clump_fraction) {
             GenesisSpec g;
+            g.clump_fraction = clump_fraction;
             if (shape == "rectangle") g.shape = Shape::rectangle(width, height);
             else if (shape == "disc") g.shape = Shape::disc(diameter, diameter / 2, diameter / 2);
             else throw Error("shape = \"" + shape + "\": use \"rectangle\" (width, height) or \"disc\" (diameter)");
@@ -226,10 +253,12 @@ PYBIND11_MODULE(bpm2d, m) {
             py::dict d;
             d["particles"] = r.particles, d["bonds"] = r.bonds, d["porosity"] = r.porosity;
             d["steps"] = r.steps, d["seconds"] = r.seconds, d["floaters_left"] = r.floaters_left;
+            d["clumps"] = r.clumps;
             return d;
           },
           py::arg("shape") = "rectangle", py::arg("width") = 0.025, py::arg("height") = 0.05,
           py::arg("diameter") = 0.054, py::arg("rmin") = 0.27e-3, py::arg("seed") = 1, py::arg("bonds") = true,
+          py::arg("clump_fraction") = 0,
           "PFC2D genesis of a bonded specimen (Table 1 unless a material was added)")
       .def("step", &Simulation::step, py::arg("steps"), py::call_guard<py::gil_scoped_release>())
       .def(

@@ -142,3 +142,20 @@ def test_biaxial_from_python_and_a_reused_folder(tmp_path):
         bpm2d.biaxial(width=6, height=12, seed=2, threads=1, confining_stress=2, out=out)
     again = bpm2d.biaxial(width=6, height=12, seed=2, threads=1, confining_stress=2, out=out, overwrite=True)
     assert again["peak_stress_pa"] == r["peak_stress_pa"]
+
+
+def test_a_clump_from_python_falls_as_one_body():
+    # A lopsided three-disc clump under gravity, alone: its centre of mass falls as
+    # g t^2 / 2 and it does not turn (gravity acts at the centre of mass).
+    sim = bpm2d.Simulation(damping=0, gravity_y=-9.81)
+    sim.add_material(bpm2d.table1_concrete())
+    k = sim.add_clump(x=[0.0, 0.0015, 0.0004], y=[0.0, 0.0, 0.0012], radius=[0.001, 0.0006, 0.0008])
+    sim.add_discs(x=[1.0], y=[1.0], radius=[0.001])  # a free disc far away
+    c0 = sim.clump(k)
+    assert len(c0["members"]) == 3 and c0["mass"] > 0 and c0["inertia"] > 0
+    sim.step(1000)
+    c1 = sim.clump(k)
+    t = sim.time
+    assert abs(c1["vy"] + 9.81 * t) < 1e-9
+    assert abs((c1["y"] - c0["y"]) + 0.5 * 9.81 * t * t) < 2e-3 * 0.5 * 9.81 * t * t
+    assert c1["omega"] == 0 and c1["x"] == c0["x"]
