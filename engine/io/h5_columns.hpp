@@ -31,7 +31,7 @@ inline H5::DSetCreatPropList compressed(int rank, const hsize_t* dims) {
   chunk[0] = std::min<hsize_t>(dims[0], std::max<hsize_t>(1, 65536 / row));
   prop.setChunk(rank, chunk);
   prop.setShuffle();
-  prop.setDeflate(4);
+  prop.setDeflate(1);
   return prop;
 }
 
@@ -117,7 +117,7 @@ inline void append_series(H5::Group& g, const std::string& name, const double* d
     H5::DSetCreatPropList prop;
     prop.setChunk(1, chunk);
     prop.setShuffle();
-    prop.setDeflate(4);
+    prop.setDeflate(1);
     ds = g.createDataSet(name, type, H5::DataSpace(1, dims, maxdims), prop);
     write_string_attribute(ds, "units", units);
     write_string_attribute(ds, "description", description);
