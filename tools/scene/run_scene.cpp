@@ -178,15 +178,21 @@ void check_checkpoint_options(const scene::Scene& s, const RunOptions& opt, bool
                 ": a paused run needs somewhere to save its state; give --checkpoint FILE (or --until-stop)");
   if (!opt.checkpoint.empty()) check_writable_file_path("--checkpoint", opt.checkpoint);
 }
-}  // namespace
 
-int run_scene(scene::Scene s, const RunOptions& opt) {
+// The command line's overrides of a scene (threads, extra outputs), then the checks on
+// its checkpoint options.
+void apply_run_options(scene::Scene& s, const RunOptions& opt, bool resume) {
   if (opt.threads >= 0) s.settings.threads = opt.threads;
   s.output.vtp = s.output.vtp || opt.vtp || opt.vtp_ascii;
   s.output.vtp_ascii = s.output.vtp_ascii || opt.vtp_ascii;
   s.output.vdb = s.output.vdb || opt.vdb;
   if (opt.no_pictures) s.output.pictures = false;
-  check_checkpoint_options(s, opt, false);
+  check_checkpoint_options(s, opt, resume);
+}
+}  // namespace
+
+int run_scene(scene::Scene s, const RunOptions& opt) {
+  apply_run_options(s, opt, false);
   const OutputFolder folder(opt.out_dir.empty() ? "out/" + s.test : opt.out_dir, opt.overwrite);
   const std::string& dir = folder.path();
 
@@ -231,16 +237,10 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   return run_test(sim, s, g, dir, opt, nullptr);
 }
 
-int resume_run(const std::string& checkpoint, const RunOptions& opt_in) {
-  ResumePoint at = read_resume_point(checkpoint, opt_in.threads);
-  RunOptions opt = opt_in;
+int resume_run(const std::string& checkpoint, const RunOptions& opt) {
+  ResumePoint at = read_resume_point(checkpoint, opt.threads);
   scene::Scene s = scene::parse_scene(at.scene_text, at.scene_file);
-  if (opt.threads >= 0) s.settings.threads = opt.threads;
-  s.output.vtp = s.output.vtp || opt.vtp || opt.vtp_ascii;
-  s.output.vtp_ascii = s.output.vtp_ascii || opt.vtp_ascii;
-  s.output.vdb = s.output.vdb || opt.vdb;
-  if (opt.no_pictures) s.output.pictures = false;
-  check_checkpoint_options(s, opt, true);
+  apply_run_options(s, opt, true);
   const OutputFolder folder(opt.out_dir.empty() ? "out/" + s.test : opt.out_dir, opt.overwrite);
   if (!opt.quiet)
     std::fprintf(stderr, "bpm2d: resuming the %s test at step %lld from %s\n", s.test.c_str(),
