@@ -115,7 +115,11 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
                            ->check(CLI::PositiveNumber);
   resume->add_flag("--until-stop", *until_stop, "run to the test's own stop (the default)")->excludes(steps);
   add_output_flags(resume, *resume_opt);
-  resume->callback([resume_opt, resume_path, &exit_code] { exit_code = resume_run(*resume_path, *resume_opt); });
+  // The callback holds every flag variable: CLI11 writes them while parsing, after this
+  // function returned (an --until-stop held by nobody was a use after free, found by ASan).
+  resume->callback([resume_opt, resume_path, until_stop, &exit_code] {
+    exit_code = resume_run(*resume_path, *resume_opt);
+  });
 
   auto check_path = std::make_shared<std::string>();
   CLI::App* check = app.add_subcommand("check", "Validate a scene file without running it");
