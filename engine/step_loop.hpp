@@ -27,7 +27,10 @@ std::int64_t step_loop(World& w, const ContactLaw<Model>& law_tables, std::int64
   const PairTableView<ParallelBond::Pair> bonds = w.bond_law.view();
   for (std::int64_t s = 0; s < n_steps; ++s) {
     const bool rebuilt = w.need_rebuild;
-    if (rebuilt) rebuild(w);
+    if (rebuilt) {
+      rebuild(w);
+      check_step_taken(w);
+    }
     const std::uint64_t step_start = clock_ticks();
     std::uint64_t t0 = step_start;
     const ParticleView pv = w.particles.view();

@@ -4,6 +4,7 @@
 #include "engine/stepper.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <sstream>
 #include <type_traits>
@@ -141,6 +142,15 @@ void rebuild(World& w) {
   w.timers.rebuild += clock_ticks() - t0;
 }
 
+void check_step_taken(const World& w) {
+  // No stiffness anywhere (contact_model "none", nothing bonded and no wall of its own
+  // stiffness in reach): no step is stable or unstable, so none is chosen.
+  if (!(w.dt < kHugeReal))
+    throw Error("time step: no disc touches anything with a stiffness (contact_model \"none\" with no bond and no "
+                "wall kn in reach), so there is no stable step to take; bond the discs, give the walls kn, use "
+                "another contact_model, or set [run] fixed_timestep");
+}
+
 Real estimate_timestep(World& w, bool count_candidates) {
   const StiffnessQuery query{count_candidates, w.skin};
   const bool bonds = w.intact_bonds > 0;
@@ -184,6 +194,8 @@ Real estimate_timestep(World& w, bool count_candidates) {
         });
       },
       w.contact_law);
+  // Nothing has a stiffness, not even a first contact (contact_model "none"): no step.
+  if (!(min_dt2 < kHugeReal)) return std::numeric_limits<Real>::infinity();
   return w.settings.timestep_factor * std::sqrt(min_dt2);
 }
 
@@ -218,6 +230,7 @@ void restore(World& w) {
 
 void step(World& w, std::int64_t n) {
   if (!w.prepared) prepare(w);
+  if (n > 0) check_step_taken(w);
   while (n > 0) {
     const std::int64_t done = std::visit(
         [&](const auto& law) {

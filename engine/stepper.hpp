@@ -19,6 +19,8 @@ void step(World& w, std::int64_t n);
 // contacts within the skin count as touching (kernels/timestep.hpp).
 Real estimate_timestep(World& w, bool count_candidates);
 void rebuild(World& w);
+// Throws bpm::Error when the step is not finite: nothing has a stiffness to take one from.
+void check_step_taken(const World& w);
 // After a checkpoint load: derive laws, features and indices without a rebuild, so
 // the restarted run continues exactly where the saved one stood.
 void restore(World& w);

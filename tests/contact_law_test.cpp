@@ -126,8 +126,11 @@ TEST_CASE("contact_model none: overlapping discs carry no force; a bond still pu
     CHECK(none[1] < 0.01);
   }
   {
-    // Unbonded, overlapping, with the time step from a wall: no force between the discs.
-    Simulation sim(s);
+    // Unbonded and overlapping: no force between the discs (a fixed step: nothing here
+    // has a stiffness to take one from).
+    Settings fixed = s;
+    fixed.fixed_timestep = 1e-7;
+    Simulation sim(fixed);
     sim.add_material(m);
     sim.add_particle({.x = -r + 5e-6, .y = 0, .radius = r});
     sim.add_particle({.x = r - 5e-6, .y = 0, .radius = r});
@@ -146,5 +149,13 @@ TEST_CASE("contact_model none: overlapping discs carry no force; a bond still pu
     const Index w = sim.add_wall({.name = "floor", .x0 = -1, .y0 = 0, .x1 = 1, .y1 = 0, .kn = 1e8});
     sim.step(1);
     CHECK(std::abs(std::abs(sim.wall(w).fy) - 100.0) < 1e-6);
+  }
+  {
+    // A lone unbonded disc under "none" has no stiffness to take a step from: a clear
+    // error naming the fixes, not an astronomical step.
+    Simulation sim(s);
+    sim.add_material(m);
+    sim.add_particle({.x = 0, .y = 0, .radius = r});
+    CHECK_THROWS_WITH(sim.step(1), Catch::Contains("no stable step") && Catch::Contains("fixed_timestep"));
   }
 }
