@@ -22,7 +22,7 @@ HistoryColumnInfo history_column_info(const std::string& name) {
       {"force_bottom", {"N", "magnitude of the discs' force on the bottom platen", false}},
       {"force_left", {"N", "magnitude of the discs' force on the left wall", false}},
       {"force_right", {"N", "magnitude of the discs' force on the right wall", false}},
-      {"kinetic_energy", {"J", "kinetic energy of the free discs (translation and rotation) at the last half step", false}},
+      {"kinetic_energy", {"J", "kinetic energy of the free discs and clumps (translation and rotation) at the last half step", false}},
       {"intact_bonds", {"", "parallel bonds still intact", true}},
       {"cracks", {"", "cracks (broken bonds) since the start of the run", true}},
       {"cracks_tensile", {"", "bonds broken in tension since the start of the test", true}},

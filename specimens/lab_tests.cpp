@@ -18,8 +18,13 @@ double kinetic_energy(const Simulation& sim) {
   const auto flags = sim.column<std::uint8_t>(Store::kParticles, "flags");
   double e = 0;
   for (std::size_t q = 0; q < vx.size(); ++q) {
-    if (flags[q] & kFlagFixed) continue;
+    if (flags[q] & (kFlagFixed | kFlagClump)) continue;
     e += 0.5 * (vx[q] * vx[q] + vy[q] * vy[q]) / inv_mass[q] + 0.5 * omega[q] * omega[q] / inv_inertia[q];
+  }
+  // A clump's is its body's, M V^2 / 2 + I omega^2 / 2 (its members move with it).
+  for (Index k = 0; k < sim.n_clumps(); ++k) {
+    const ClumpState c = sim.clump(k);
+    e += 0.5 * c.mass * (c.vx * c.vx + c.vy * c.vy) + 0.5 * c.inertia * c.omega * c.omega;
   }
   return e;
 }

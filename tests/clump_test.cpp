@@ -8,6 +8,7 @@
 
 #include "engine/clump_store.hpp"
 #include "engine/io/checkpoint.hpp"
+#include "specimens/lab_tests.hpp"
 #include "helpers.hpp"
 
 using namespace bpm;
@@ -79,6 +80,9 @@ TEST_CASE("a free clump spun and thrown keeps its momenta, its shape and its ene
   CHECK(std::abs(distance(a.members[0], a.members[2]) - d02) < 1e-15);
   const EnergyTally e = sim.energy();
   CHECK(std::abs(e.kinetic - e.initial_stored) <= 1e-12 * e.initial_stored);
+  // The lab tests' kinetic energy (the loading control reads it) is the body's too.
+  const double body = 0.5 * b.mass * (b.vx * b.vx + b.vy * b.vy) + 0.5 * b.inertia * b.omega * b.omega;
+  CHECK(std::abs(kinetic_energy(sim) - body) <= 1e-12 * body);
   // Its members move with it: v_i = V + omega x r_i.
   const Snapshot sn = sim.snapshot();
   const Index m = sim.index_of(b.members[2]);
