@@ -124,7 +124,7 @@ if(BPM_REAL_FLOAT)
 endif()
 
 set(BPM_PUBLIC_ENGINE_HEADERS
-  engine/column_types.hpp engine/error.hpp engine/material.hpp engine/model_list.hpp
+  engine/column_types.hpp engine/error.hpp engine/fields.hpp engine/material.hpp engine/model_list.hpp
   engine/simulation.hpp engine/types.hpp engine/version.hpp)
 set(BPM_PUBLIC_IO_HEADERS
   engine/io/checkpoint.hpp engine/io/packing_file.hpp engine/io/run_file.hpp

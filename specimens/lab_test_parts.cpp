@@ -27,6 +27,23 @@ double interpolate_at(const std::vector<double>& x, const std::vector<double>& y
   return NAN;
 }
 
+}  // namespace bpm::lab_parts
+
+namespace bpm {
+
+template <>
+std::span<const Field<lab_parts::CrackCounter>> fields_of<lab_parts::CrackCounter>() {
+  using C = lab_parts::CrackCounter;
+  static const Field<C> f[] = {{"seen", &C::seen, "", "cracks of the run already counted"},
+                               {"tensile", &C::tensile, "", "tensile cracks of the test"},
+                               {"shear", &C::shear, "", "shear cracks of the test"}};
+  return f;
+}
+
+}  // namespace bpm
+
+namespace bpm::lab_parts {
+
 SecantModuli secant_moduli(const std::vector<double>& strain, const std::vector<double>& stress,
                            const std::vector<double>& lateral, std::size_t peak_row, double peak, double from,
                            double to) {

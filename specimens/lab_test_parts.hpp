@@ -14,7 +14,7 @@ namespace bpm::lab_parts {
 // test: bonds broken in genesis (its relaxation releases locked-in stress) are not the
 // test's cracks (issue #15 item 4).
 struct CrackCounter {
-  std::size_t seen = 0;
+  std::uint64_t seen = 0;  // (its field list: lab_test_parts.cpp, for test checkpoints)
   double tensile = 0, shear = 0;
   void start(const Simulation& sim) { seen = sim.cracks().size(); }
   void update(const Simulation& sim) {

@@ -37,7 +37,8 @@ using namespace lab_parts;
 enum class PlatenKind { kUcs, kBrazilian };
 
 // Everything the platen test carries from one sample to the next: a checkpoint between
-// two samples holds it (TestState), and a resumed test continues from it exactly.
+// two samples holds it (TestState), and a resumed test continues from it exactly. The
+// scalars go through field lists (its own below, CrackCounter's, LoadingControl::State's).
 struct PlatenLoop {
   Index top = 0, bottom = 0;
   double width = 0, height = 0, lateral0 = 0;
@@ -47,48 +48,55 @@ struct PlatenLoop {
   double time0 = 0;
   CrackCounter cracks;
   LoadingControl::State control;
-  double loading_mode = 0;
-  double peak = 0, peak_strain = 0, fast_end_strain = NAN;
-  std::size_t peak_row = 0;
+  Index loading_mode = 0;
+  double peak = 0, peak_strain = 0;
+  std::uint64_t peak_row = 0;
+  bool fast_phase_ended = false;  // the loading control came back to the test's rate
+  double fast_end_strain = 0;     // at this axial strain
 
-  TestState save(const char* test, const History& h) const {
-    TestState st{test,
-                 {{"top", double(top)}, {"bottom", double(bottom)}, {"width", width}, {"height", height},
-                  {"lateral0", lateral0}, {"bonds0", double(bonds0)}, {"step0", double(step0)}, {"time0", time0},
-                  {"cracks_seen", double(cracks.seen)}, {"cracks_tensile", cracks.tensile},
-                  {"cracks_shear", cracks.shear}, {"control_velocity", control.velocity},
-                  {"control_done", control.done}, {"control_samples", control.samples},
-                  {"control_ended_at", control.ended_at}, {"loading_mode", loading_mode}, {"peak", peak},
-                  {"peak_strain", peak_strain}, {"peak_row", double(peak_row)},
-                  {"fast_phase_ended", std::isfinite(fast_end_strain) ? 1.0 : 0.0},
-                  {"fast_end_strain", std::isfinite(fast_end_strain) ? fast_end_strain : 0.0}},
-                 {{"left", left}, {"right", right}},
-                 h};
-    return st;
-  }
-  void restore(const TestState& st) {
-    top = static_cast<Index>(st.number("top"));
-    bottom = static_cast<Index>(st.number("bottom"));
-    width = st.number("width");
-    height = st.number("height");
-    lateral0 = st.number("lateral0");
-    bonds0 = static_cast<Index>(st.number("bonds0"));
-    step0 = static_cast<std::int64_t>(st.number("step0"));
-    time0 = st.number("time0");
-    cracks.seen = static_cast<std::size_t>(st.number("cracks_seen"));
-    cracks.tensile = st.number("cracks_tensile");
-    cracks.shear = st.number("cracks_shear");
-    control = {st.number("control_velocity"), st.number("control_done"), st.number("control_samples"),
-               st.number("control_ended_at")};
-    loading_mode = st.number("loading_mode");
-    peak = st.number("peak");
-    peak_strain = st.number("peak_strain");
-    peak_row = static_cast<std::size_t>(st.number("peak_row"));
-    fast_end_strain = st.number("fast_phase_ended") != 0 ? st.number("fast_end_strain") : NAN;
-    left = st.list("left");
-    right = st.list("right");
-  }
+  TestState save(const char* test, const History& h) const;
+  void restore(const TestState& st);
 };
+
+}  // namespace
+
+template <>
+std::span<const Field<PlatenLoop>> fields_of<PlatenLoop>() {
+  using L = PlatenLoop;
+  static const Field<L> f[] = {{"top", &L::top},
+                               {"bottom", &L::bottom},
+                               {"width", &L::width},
+                               {"height", &L::height},
+                               {"lateral0", &L::lateral0},
+                               {"bonds0", &L::bonds0},
+                               {"step0", &L::step0},
+                               {"time0", &L::time0},
+                               {"loading_mode", &L::loading_mode},
+                               {"peak", &L::peak},
+                               {"peak_strain", &L::peak_strain},
+                               {"peak_row", &L::peak_row},
+                               {"fast_phase_ended", &L::fast_phase_ended},
+                               {"fast_end_strain", &L::fast_end_strain}};
+  return f;
+}
+
+namespace {
+
+TestState PlatenLoop::save(const char* test, const History& h) const {
+  TestState st{test, {}, {{"left", left}, {"right", right}}, h};
+  put_fields(st, "", *this);
+  put_fields(st, "cracks.", cracks);
+  put_fields(st, "control.", control);
+  return st;
+}
+
+void PlatenLoop::restore(const TestState& st) {
+  get_fields(st, "", *this);
+  get_fields(st, "cracks.", cracks);
+  get_fields(st, "control.", control);
+  left = st.list("left");
+  right = st.list("right");
+}
 
 LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind kind,
                           const SampleObserver& observe, const TestCheckpoints* checkpoints) {
@@ -113,7 +121,7 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
       throw Error("checkpoint: holds a " + from->test + " test, not a " + test + " test; resume it with its own scene");
     L.restore(*from);
     r.history = from->history;
-    loading.mode = static_cast<Loading>(static_cast<int>(L.loading_mode));
+    loading.mode = static_cast<Loading>(L.loading_mode);
   } else {
     const Extent e = disc_extent(sim);
     L.width = e.xmax - e.xmin;
@@ -148,7 +156,7 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
     L.step0 = sim.step_count();
     L.time0 = sim.time();
     loading.mode = resolve_loading(loading, sim.n_particles(), /*proven=*/kind == PlatenKind::kUcs);
-    L.loading_mode = static_cast<int>(loading.mode);
+    L.loading_mode = static_cast<Index>(loading.mode);
   }
   const double width = L.width, height = L.height;
   const Index top = L.top, bottom = L.bottom, bonds0 = L.bonds0;
@@ -186,7 +194,10 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
       sim.set_wall_velocity(bottom, 0, control.velocity());
       sim.set_wall_velocity(top, 0, -control.velocity());
     }
-    if (was_fast && !control.fast_phase()) L.fast_end_strain = strain;
+    if (was_fast && !control.fast_phase()) {
+      L.fast_phase_ended = true;
+      L.fast_end_strain = strain;
+    }
     if (stress > L.peak) {
       L.peak = stress;
       L.peak_strain = strain;
@@ -211,7 +222,7 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
       }
     }
   }
-  const double peak = L.peak, peak_strain = L.peak_strain, fast_end_strain = L.fast_end_strain;
+  const double peak = L.peak, peak_strain = L.peak_strain;
   const std::size_t peak_row = L.peak_row;
   const CrackCounter& cracks = L.cracks;
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -235,7 +246,7 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
   add_common_summary(r, sim, bonds0, sim.step_count() - step0, sim.time() - time0, wall_s, cracks);
   r.summary.push_back({"loading_quasi_static", loading.mode == Loading::kQuasiStatic ? 1.0 : 0.0});
   // Where the platens came back to the test's rate (absent at constant rate).
-  if (std::isfinite(fast_end_strain)) r.summary.push_back({"fast_phase_end_strain", fast_end_strain});
+  if (L.fast_phase_ended) r.summary.push_back({"fast_phase_end_strain", L.fast_end_strain});
   return r;
 }
 

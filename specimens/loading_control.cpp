@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/error.hpp"
+#include "engine/fields.hpp"
 
 namespace bpm {
 
@@ -67,6 +68,16 @@ bool LoadingControl::update(const LoadingSample& s) {
   const Real fastest = spec_.max_speedup * test_velocity_;
   velocity_ = quiet ? std::min(fastest, 2 * velocity_) : std::max(test_velocity_, Real(0.5) * velocity_);
   return velocity_ != before;
+}
+
+template <>
+std::span<const Field<LoadingControl::State>> fields_of<LoadingControl::State>() {
+  using S = LoadingControl::State;
+  static const Field<S> f[] = {{"velocity", &S::velocity, "m/s", "platen speed now"},
+                               {"done", &S::done, "", "1 once the fast phase ended"},
+                               {"samples", &S::samples, "", "samples seen"},
+                               {"ended_at", &S::ended_at, "", "sample at which the fast phase ended (-1: not yet)"}};
+  return f;
 }
 
 }  // namespace bpm

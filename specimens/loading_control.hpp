@@ -52,7 +52,8 @@ class LoadingControl {
   long ended_at_sample() const { return ended_at_; }
   // Called after every sample; returns true when the platen speed changed.
   bool update(const LoadingSample& s);
-  // What it carries between samples (a checkpoint of a test holds it).
+  // What it carries between samples (a checkpoint of a test holds it; its field list is
+  // in loading_control.cpp).
   struct State {
     double velocity = 0, done = 0, samples = 0, ended_at = -1;
   };

@@ -6,9 +6,11 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
+#include "engine/fields.hpp"
 #include "specimens/lab_result.hpp"
 
 namespace bpm {
@@ -22,6 +24,25 @@ struct TestState {
   double number(const std::string& name) const;
   const std::vector<std::int64_t>& list(const std::string& name) const;
 };
+
+// A struct's numeric fields (its field list, engine/fields.hpp) as numbers of a state,
+// named prefix + field, and back: a test lists what it carries once, not by hand twice.
+template <class S>
+void put_fields(TestState& st, const std::string& prefix, const S& s) {
+  for_each_field(s, [&](const Field<S>& f, const auto& v) {
+    if constexpr (!std::is_same_v<std::decay_t<decltype(v)>, std::string>)
+      st.numbers.push_back({prefix + f.name, static_cast<double>(v)});
+  });
+}
+
+template <class S>
+void get_fields(const TestState& st, const std::string& prefix, S& s) {
+  for_each_field(s, [&](const Field<S>& f, auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, bool>) v = st.number(prefix + f.name) != 0;
+    else if constexpr (!std::is_same_v<T, std::string>) v = static_cast<T>(st.number(prefix + f.name));
+  });
+}
 
 // What a test does with its state after a sample (the stop rules said go on).
 enum class SampleAction { kContinue, kSave, kSaveAndPause };

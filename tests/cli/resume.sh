@@ -16,15 +16,23 @@ mapfile -t mid < <(ls "$d"/final_step*.h5)
 "$bin" resume "${mid[0]}" --steps 25000 --checkpoint "$d/paused.h5" --out "$d/leg1" --no-pictures --quiet
 grep -q '"status": "paused"' "$d/leg1/summary.json"
 "$bin" resume "$d/paused.h5" --until-stop --out "$d/leg2" --no-pictures --quiet
+# Quasi-static loading carries its controller's state (speed, fast phase) across too.
+# (the first checkpoint, 6000 steps in, is taken while the platens still move fast)
+"$bin" "${ucs[@]}" --loading quasi_static --out "$d/qs" --checkpoint "$d/qs.h5" --checkpoint-every 6000
+mapfile -t qs_mid < <(ls "$d"/qs_step*.h5)
+"$bin" resume "${qs_mid[0]}" --out "$d/qs_resumed" --no-pictures --quiet
 
 "$py" - "$d" <<'PY'
 import json, os, sys
 import h5py, numpy as np
 d = sys.argv[1]
-straight = json.load(open(os.path.join(d, "straight", "summary.json")))
-assert straight["status"] == "completed" and straight["peak_stress_pa"] > 0
 timing = {"wall_time_s", "particle_steps_per_s"}
-for run, threads in (("resumed", 1), ("leg2", straight["threads"])):
+for base, run, threads in (("straight", "resumed", 1), ("straight", "leg2", None), ("qs", "qs_resumed", None)):
+    straight = json.load(open(os.path.join(d, base, "summary.json")))
+    assert straight["status"] == "completed" and straight["peak_stress_pa"] > 0
+    threads = threads or straight["threads"]
+    if base == "qs":  # the controller's state is in play: it ran fast, then came back
+        assert straight["loading_quasi_static"] is True and "fast_phase_end_strain" in straight, straight
     s = json.load(open(os.path.join(d, run, "summary.json")))
     assert set(s) == set(straight), (run, set(s) ^ set(straight))
     for k, v in straight.items():
@@ -32,7 +40,7 @@ for run, threads in (("resumed", 1), ("leg2", straight["threads"])):
             continue
         expect = threads if k == "threads" else v
         assert s[k] == expect, (run, k, s[k], expect)
-    with h5py.File(os.path.join(d, "straight", "run.h5"), "r") as a, h5py.File(os.path.join(d, run, "run.h5"), "r") as b:
+    with h5py.File(os.path.join(d, base, "run.h5"), "r") as a, h5py.File(os.path.join(d, run, "run.h5"), "r") as b:
         assert sorted(a["history"].keys()) == sorted(b["history"].keys())
         for k in a["history"].keys():
             assert np.array_equal(a["history"][k][:], b["history"][k][:]), (run, k)
