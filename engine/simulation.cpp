@@ -154,8 +154,9 @@ Index Simulation::add_clump(const ClumpInit& c) {
     const Index i = ps.index_of(id);
     pv.flags[i] |= kFlagClump;
     pv.clump[i] = k + 1;
-    // Each member carries an equal share of the body's mass and inertia: the step
-    // estimate of a member then bounds the body's (docs/physics.md "Clumps").
+    // Each member carries an equal share of the body's mass and inertia, so that its disc
+    // columns hold sensible values (the first-collision step of a run where nothing
+    // touches reads them); the body's motion, step and energy use the clump's own.
     pv.inv_mass[i] = n / mass;
     pv.inv_inertia[i] = n / inertia;
     ids.push_back(id);

@@ -61,7 +61,7 @@ struct DiscState {
   bool fixed = false;
 };
 
-// One wall: where it is, how it moves, what the discs do to it.
+// One clump: its pose and motion, mass and inertia, and its member discs.
 struct ClumpState {
   Real x = 0, y = 0, theta = 0;  // centre of mass, rotation since it was made
   Real vx = 0, vy = 0, omega = 0;
@@ -69,6 +69,7 @@ struct ClumpState {
   std::vector<std::int64_t> members;  // the member discs' ids
 };
 
+// One wall: where it is, how it moves, what the discs do to it.
 struct WallState {
   WallInit init;           // name, current end points and velocity, stiffness, friction
   ServoSettings servo;

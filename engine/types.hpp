@@ -3,8 +3,8 @@
 // internals, so embedding programs, the C API and the Python module see only these.
 #pragma once
 #include <cstdint>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "kernels/config.hpp"
 

@@ -8,8 +8,6 @@
 // every member with it: x_i = X + R(theta) d_i, v_i = V + omega x r_i, omega_i = omega.
 // The body's energy terms replace the members' (which the integrator leaves out).
 #pragma once
-#include <cmath>
-
 #include "leapfrog.hpp"
 #include "math.hpp"
 #include "views.hpp"
@@ -20,7 +18,7 @@ template <class F>
 BPM_HD inline void clump_body(const ClumpView& c, const ClumpMemberView& m, const ParticleView& p,
                               const StepConstants& k, Index q, IntegrateResult& r) {
   const Real th0 = c.theta[q];
-  const Real c0 = std::cos(th0), s0 = std::sin(th0);
+  const Real c0 = k_cos(th0), s0 = k_sin(th0);
   Real fx = Real(0), fy = Real(0), t = Real(0), ex = Real(0), ey = Real(0), et = Real(0);
   const Index first = c.first[q], last = first + c.count[q];
   for (Index e = first; e < last; ++e) {
@@ -65,7 +63,7 @@ BPM_HD inline void clump_body(const ClumpView& c, const ClumpMemberView& m, cons
                          k_abs(t) * k_sign(w0) * (w0 + w1)) *
                         k.dt_v;
   }
-  const Real c1 = std::cos(th1), s1 = std::sin(th1);
+  const Real c1 = k_cos(th1), s1 = k_sin(th1);
   for (Index e = first; e < last; ++e) {
     const Index i = m.particle[e];
     const Real rx0 = c0 * m.dx[e] - s0 * m.dy[e], ry0 = s0 * m.dx[e] + c0 * m.dy[e];

@@ -92,7 +92,7 @@ BPM_HD inline Real critical_step2_body(const ParticleView& p, const ContactView&
                                        const WallTableView<typename Model::Pair>& wall_law,
                                        const PairTableView<ParallelBond::Pair>& bonds,
                                        const StiffnessQuery& query, Index q) {
-  // A clump member's step is its clump's (engine/stepper.cpp clump_step2).
+  // A clump member's step is its clump's (engine/stepper.cpp estimate_timestep).
   if (p.flags[q] & kFlagClump) return kHugeReal;
   const StiffnessSum s =
       stiffness_sum_body<Model, kBonds>(p, c, wc, walls, g, law, wall_law, bonds, query, q);

@@ -37,8 +37,7 @@ struct ParticleView {
   Real* fy_ext = nullptr;
   Real* torque_ext = nullptr;
   // 1 + the index of the clump a disc belongs to (0: none, as rows start zeroed); null
-  // unless the run has clumps
-  // (engine/particle_store.hpp enable_clumps).
+  // unless the run has clumps (engine/particle_store.hpp enable_clumps).
   Index* clump = nullptr;
 };
 

@@ -110,7 +110,6 @@ GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index mat
   r.isotropic_stress = install_isotropic_stress(sim, vessel, iso);
   // 3. floaters.
   r.floaters_left = spec.min_contacts > 0 ? eliminate_floaters(sim, spec) : 0;
-
   // 4. bonds, material friction, walls removed, relaxed.
   if (spec.install_bonds) {
     sim.step(1);  // contact forces of the current configuration, before bonding

@@ -37,7 +37,7 @@ struct GenesisSpec {
   std::uint64_t seed = 1;
   bool install_bonds = true;
   // Fraction of the discs replaced by a clump of two (docs/physics.md "Clumps": the
-  // paper's Brazilian disc), after the floaters are gone and before bonding.
+  // paper's Brazilian disc), right after the vessel packing (step 1).
   Real clump_fraction = 0;
 };
 

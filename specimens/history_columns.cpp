@@ -44,7 +44,7 @@ HistoryColumnInfo history_column_info(const std::string& name) {
     if (tail == "_fx" || tail == "_fy")
       return {"N", "force of the discs on wall " + name.substr(5, name.size() - 8) + ", " + tail.substr(2), false};
   }
-  return {"", "not documented", false, false};
+  return {"", "not documented", false};
 }
 
 }  // namespace bpm

@@ -103,6 +103,12 @@ inline std::string read_string_attribute(const H5::H5Object& obj, const std::str
   return v;
 }
 
+// The `units` and `description` attributes every object of run.h5 carries.
+inline void describe(H5::H5Object& obj, const std::string& units, const std::string& description) {
+  write_string_attribute(obj, "units", units);
+  write_string_attribute(obj, "description", description);
+}
+
 // Appends values to an extendible 1-D dataset, creating it on first use (chunked and
 // compressed) with its units and description; `integer` stores the values as int64
 // (counts and steps: exact in the doubles they are sampled as).
@@ -119,8 +125,7 @@ inline void append_series(H5::Group& g, const std::string& name, const double* d
     prop.setShuffle();
     prop.setDeflate(1);
     ds = g.createDataSet(name, type, H5::DataSpace(1, dims, maxdims), prop);
-    write_string_attribute(ds, "units", units);
-    write_string_attribute(ds, "description", description);
+    describe(ds, units, description);
   } else {
     ds = g.openDataSet(name);
     ds.getSpace().getSimpleExtentDims(&old);
@@ -137,11 +142,6 @@ inline void append_series(H5::Group& g, const std::string& name, const double* d
   }
   std::vector<std::int64_t> whole(data, data + n);
   ds.write(whole.data(), type, mem, file);
-}
-
-inline void describe(H5::H5Object& obj, const std::string& units, const std::string& description) {
-  write_string_attribute(obj, "units", units);
-  write_string_attribute(obj, "description", description);
 }
 
 }  // namespace bpm::h5

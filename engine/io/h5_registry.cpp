@@ -42,8 +42,7 @@ void write_column_data(H5::Group& g, const ColumnInfo& info, const ColumnData& d
   const hsize_t dims[1] = {n};
   H5::DataSet ds = g.createDataSet(info.name, file_type(info.type), H5::DataSpace(1, dims),
                                    compress ? compressed(1, dims) : H5::DSetCreatPropList());
-  write_string_attribute(ds, "units", info.unit);
-  write_string_attribute(ds, "description", info.description);
+  describe(ds, info.unit, info.description);
   write_attribute<std::int64_t>(ds, "column_flags", info.flags);
   if (n == 0) return;
   if (info.type == ColumnType::kString) {

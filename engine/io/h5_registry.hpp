@@ -97,8 +97,7 @@ void write_struct_table(H5::Group& g, const std::vector<S>& rows) {
       else if constexpr (std::is_same_v<T, bool>) write_vector(g, f.name, std::vector<std::uint8_t>{});
       else write_vector(g, f.name, std::vector<T>{});
       H5::DataSet ds = g.openDataSet(f.name);
-      write_string_attribute(ds, "units", f.unit);
-      write_string_attribute(ds, "description", f.description);
+      describe(ds, f.unit, f.description);
     });
     return;
   }
@@ -113,8 +112,7 @@ void write_struct_table(H5::Group& g, const std::vector<S>& rows) {
         }, f.member);
       write_vector(g, f.name, col);
       H5::DataSet ds = g.openDataSet(f.name);
-      write_string_attribute(ds, "units", f.unit);
-      write_string_attribute(ds, "description", f.description);
+      describe(ds, f.unit, f.description);
     }
   });
 }

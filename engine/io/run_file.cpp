@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "engine/error.hpp"
+#include "engine/io/frame_geometry.hpp"
 #include "engine/io/h5_registry.hpp"
 #include "engine/io/output_file.hpp"
 
@@ -92,17 +93,6 @@ void write_rows_described(H5::Group& g, const std::string& name, const std::vect
   h5::describe(ds, units, description);
 }
 
-// (a, b, 0) rows from two columns of any real type.
-template <class A>
-std::vector<A> xyz(std::span<const A> a, std::span<const A> b) {
-  std::vector<A> out(3 * a.size(), A(0));
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    out[3 * k] = a[k];
-    out[3 * k + 1] = b[k];
-  }
-  return out;
-}
-
 // The walls of a frame: their registry columns (ends, velocity, force) and the 2-node
 // segments XDMF draws.
 void write_frame_walls(H5::Group& frame, const Simulation& sim) {
@@ -160,19 +150,10 @@ void write_frame_cracks(H5::Group& frame, const Simulation& sim) {
   if (sim.cracks().empty()) return;
   H5::Group g = frame.createGroup("cracks");
   h5::describe(g, "", "the cracks formed up to this frame as line segments (the first n_cracks rows of /cracks)");
-  std::vector<double> points;
-  std::vector<std::int64_t> segments;
-  std::vector<std::int32_t> type;
-  for (const Crack& c : sim.cracks()) {
-    const double hx = 0.5 * c.length * std::cos(c.angle), hy = 0.5 * c.length * std::sin(c.angle);
-    const auto k = static_cast<std::int64_t>(points.size() / 3);
-    points.insert(points.end(), {c.x - hx, c.y - hy, 0, c.x + hx, c.y + hy, 0});
-    segments.insert(segments.end(), {k, k + 1});
-    type.push_back(c.type);
-  }
-  write_rows_described(g, "points", points, 3, "m", "crack segment ends (x, y, 0), two rows per crack");
-  write_rows_described(g, "segments", segments, 2, "", "rows of points joined by each crack: the XDMF topology");
-  write_described(g, "type", type, "", "0 tensile, 1 shear");
+  const CrackSegments c = crack_segments(sim.cracks());
+  write_rows_described(g, "points", c.points, 3, "m", "crack segment ends (x, y, 0), two rows per crack");
+  write_rows_described(g, "segments", c.ends, 2, "", "rows of points joined by each crack: the XDMF topology");
+  write_described(g, "type", c.type, "", "0 tensile, 1 shear");
 }
 
 }  // namespace
@@ -200,9 +181,7 @@ void RunFile::write_frame(const Simulation& sim) {
                          "centre (x, y, 0): x and y as a vector, the geometry XDMF readers take");
     write_rows_described(g, "velocity", xyz(real("vx"), real("vy")), 3, "m/s", "velocity (vx, vy, 0) at the last half step");
     write_rows_described(g, "force", xyz(single("fx"), single("fy")), 3, "N", "unbalanced force (fx, fy, 0) of the last step");
-    std::vector<std::int64_t> vertex(sim.n_particles());
-    for (std::size_t k = 0; k < vertex.size(); ++k) vertex[k] = static_cast<std::int64_t>(k);
-    write_described(g, "vertex", vertex, "", "0 .. n-1: one vertex per disc, the polyvertex topology XDMF readers need");
+    write_described(g, "vertex", iota64(sim.n_particles()), "", "0 .. n-1: one vertex per disc, the polyvertex topology XDMF readers need");
     write_frame_walls(g, sim);
     write_frame_pairs(g, sim);
     write_frame_cracks(g, sim);
@@ -245,7 +224,6 @@ void RunFile::write_bonds_and_cracks(const Simulation& sim) {
     h5::describe(cr, "", "every bond break in order (a crack: the bond's line segment at the break)");
     h5::write_string_attribute(cr, "type_codes", "0 tensile, 1 shear");
     h5::write_struct_table(cr, sim.cracks());
-
   });
 }
 

@@ -1,13 +1,14 @@
 #include "vtp_writer.hpp"
 
 #include <bit>
-#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
+#include "engine/io/frame_geometry.hpp"
 #include "engine/io/output_file.hpp"
 
 namespace bpm {
@@ -25,10 +26,22 @@ struct VtkArray {
   std::string ascii;
 };
 
+// VTK's name of the values' type, so an array's type attribute cannot disagree with its
+// bytes (a float build writes its Real columns as Float32).
 template <class T>
-VtkArray make_array(std::string section, std::string name, const char* type, int components,
-                    const std::vector<T>& values) {
-  VtkArray a{std::move(section), std::move(name), type, components, {}, {}};
+constexpr const char* vtk_type() {
+  if constexpr (std::is_same_v<T, double>) return "Float64";
+  else if constexpr (std::is_same_v<T, float>) return "Float32";
+  else if constexpr (std::is_same_v<T, std::int64_t>) return "Int64";
+  else {
+    static_assert(std::is_same_v<T, std::int32_t>, "a VTK array of doubles, floats, int64 or int32");
+    return "Int32";
+  }
+}
+
+template <class T>
+VtkArray make_array(std::string section, std::string name, int components, const std::vector<T>& values) {
+  VtkArray a{std::move(section), std::move(name), vtk_type<T>(), components, {}, {}};
   a.bytes.resize(values.size() * sizeof(T));
   if (!values.empty()) std::memcpy(a.bytes.data(), values.data(), a.bytes.size());
   std::ostringstream os;
@@ -88,46 +101,31 @@ void VtpSeries::write_frame(const Simulation& sim) {
   std::snprintf(cracks, sizeof cracks, "cracks_%06zu.vtp", entries_.size());
   auto col = [&](const char* name) { return sim.column<Real>(Store::kParticles, name); };
   auto col32 = [&](const char* name) { return sim.column<Real32>(Store::kParticles, name); };
-  const auto x = col("x"), y = col("y"), radius = col("radius"), vx = col("vx"), vy = col("vy");
-  const auto fx = col32("fx"), fy = col32("fy");
-  const auto id = sim.ids();
   const std::size_t n = static_cast<std::size_t>(sim.n_particles());
   {
-    std::vector<double> p(3 * n), v(3 * n), r(n);
-    std::vector<float> f(3 * n);
-    std::vector<std::int64_t> ids(id.begin(), id.end()), conn(n), offsets(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      p[3 * k] = x[k], p[3 * k + 1] = y[k], p[3 * k + 2] = 0;
-      v[3 * k] = vx[k], v[3 * k + 1] = vy[k], v[3 * k + 2] = 0;
-      f[3 * k] = fx[k], f[3 * k + 1] = fy[k], f[3 * k + 2] = 0;
-      r[k] = radius[k];
-      conn[k] = static_cast<std::int64_t>(k);
-      offsets[k] = static_cast<std::int64_t>(k + 1);
-    }
+    const auto radius = col("radius");
+    const auto id = sim.ids();
+    std::vector<std::int64_t> offsets = iota64(n);
+    for (std::int64_t& o : offsets) ++o;
     write_piece(folder_ + "/" + discs, format_, n, n, 0,
-                {make_array("Points", "position", "Float64", 3, p), make_array("PointData", "radius", "Float64", 1, r),
-                 make_array("PointData", "velocity", "Float64", 3, v), make_array("PointData", "force", "Float32", 3, f),
-                 make_array("PointData", "id", "Int64", 1, ids), make_array("Verts", "connectivity", "Int64", 1, conn),
-                 make_array("Verts", "offsets", "Int64", 1, offsets)});
+                {make_array("Points", "position", 3, xyz(col("x"), col("y"))),
+                 make_array("PointData", "radius", 1, std::vector<Real>(radius.begin(), radius.end())),
+                 make_array("PointData", "velocity", 3, xyz(col("vx"), col("vy"))),
+                 make_array("PointData", "force", 3, xyz(col32("fx"), col32("fy"))),
+                 make_array("PointData", "id", 1, std::vector<std::int64_t>(id.begin(), id.end())),
+                 make_array("Verts", "connectivity", 1, iota64(n)),
+                 make_array("Verts", "offsets", 1, offsets)});
   }
   {
-    const auto& cr = sim.cracks();
-    const std::size_t m = cr.size();
-    std::vector<double> p;
-    std::vector<std::int32_t> type;
-    std::vector<std::int64_t> conn, offsets;
-    for (std::size_t k = 0; k < m; ++k) {
-      const Crack& c = cr[k];
-      const double hx = 0.5 * c.length * std::cos(c.angle), hy = 0.5 * c.length * std::sin(c.angle);
-      p.insert(p.end(), {c.x - hx, c.y - hy, 0, c.x + hx, c.y + hy, 0});
-      type.push_back(c.type);
-      conn.insert(conn.end(), {std::int64_t(2 * k), std::int64_t(2 * k + 1)});
-      offsets.push_back(std::int64_t(2 * (k + 1)));
-    }
+    const CrackSegments c = crack_segments(sim.cracks());
+    const std::size_t m = c.type.size();
+    std::vector<std::int64_t> offsets;
+    for (std::size_t k = 0; k < m; ++k) offsets.push_back(std::int64_t(2 * (k + 1)));
     write_piece(folder_ + "/" + cracks, format_, 2 * m, 0, m,
-                {make_array("Points", "position", "Float64", 3, p), make_array("CellData", "type", "Int32", 1, type),
-                 make_array("Lines", "connectivity", "Int64", 1, conn),
-                 make_array("Lines", "offsets", "Int64", 1, offsets)});
+                {make_array("Points", "position", 3, c.points),
+                 make_array("CellData", "type", 1, c.type),
+                 make_array("Lines", "connectivity", 1, c.ends),
+                 make_array("Lines", "offsets", 1, offsets)});
   }
   entries_.push_back({sim.time(), discs, cracks});
 }

@@ -2,12 +2,14 @@
 // every contact model, so the build breaks the day a kernel stops being device-clean.
 // Nothing here runs.
 #include "kernels/cell_sort.hpp"
+#include "kernels/clump_pass.hpp"
 #include "kernels/contact_pass.hpp"
 #include "kernels/energy.hpp"
 #include "kernels/features.hpp"
 #include "kernels/hertz_contact.hpp"
 #include "kernels/leapfrog.hpp"
 #include "kernels/linear_contact.hpp"
+#include "kernels/no_contact.hpp"
 #include "kernels/parallel_bond.hpp"
 #include "kernels/rng.hpp"
 #include "kernels/segment_wall.hpp"
@@ -62,6 +64,16 @@ __global__ void energy_kernel(ContactView c, ParticleView p, PairTableView<typen
   if (k < c.n) out[k] = contact_strain_energy_body<Model>(c, p, law, bonds, k);
 }
 
+template <class F>
+__global__ void clump_kernel(ClumpView c, ClumpMemberView m, ParticleView p, StepConstants k, IntegrateResult* out) {
+  const Index q = blockIdx.x * blockDim.x + threadIdx.x;
+  if (q < c.n) {
+    IntegrateResult r;
+    clump_body<F>(c, m, p, k, q, r);
+    out[q] = r;
+  }
+}
+
 __global__ void cell_kernel(GridSpec g, const Real* x, const Real* y, Index n, Index* cell) {
   const Index q = blockIdx.x * blockDim.x + threadIdx.x;
   if (q < n) cell[q] = cell_of(g, x[q], y[q]);
@@ -96,9 +108,12 @@ using Bonded = Features<true, true, true, true>;
 
 BPM_INSTANTIATE_MODEL(LinearContact)
 BPM_INSTANTIATE_MODEL(HertzContact)
+BPM_INSTANTIATE_MODEL(NoContact)
 
 template __global__ void integrate_kernel<Bonded>(ParticleView, ContactView, WallContactView, GatherView,
                                                   StepConstants, IntegrateResult*);
+template __global__ void clump_kernel<Bonded>(ClumpView, ClumpMemberView, ParticleView, StepConstants,
+                                              IntegrateResult*);
 template __global__ void integrate_kernel<Plain>(ParticleView, ContactView, WallContactView, GatherView,
                                                  StepConstants, IntegrateResult*);
 
