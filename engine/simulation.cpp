@@ -278,6 +278,9 @@ Index Simulation::index_checked(std::int64_t id, const char* what) const {
 void Simulation::set_radius(std::int64_t id, Real radius) {
   const Index k = index_checked(id, "set_radius id");
   require_positive("particle radius", radius, "give the radius in m");
+  if (world_->particles.view().flags[k] & kFlagClump)
+    fail_value("set_radius id", id, "is a member of a clump, which is rigid",
+               "scale the whole assembly with scale_radii, or give a disc that is not in a clump");
   const Material& m = world_->materials[world_->particles.view().material[k]];
   world_->particles.set_radius(k, radius, m.density, world_->settings.thickness);
   world_->need_rebuild = true;
@@ -288,8 +291,30 @@ void Simulation::scale_radii(Real factor) {
   ParticleStore& ps = world_->particles;
   const ParticleView& p = ps.view();
   for (Index k = 0; k < ps.size(); ++k) {
+    if (p.flags[k] & kFlagClump) continue;
     const Material& m = world_->materials[p.material[k]];
     ps.set_radius(k, p.radius[k] * factor, m.density, world_->settings.thickness);
+  }
+  // A clump grows as a similar body about its centre of mass: member radii and offsets
+  // by the factor, mass by its square, inertia by its fourth power (docs/physics.md
+  // "Clumps"), the members placed at their new offsets.
+  const ClumpView& c = world_->clumps.view();
+  const ClumpMemberView& cm = world_->clumps.members();
+  for (Index q = 0; q < c.n; ++q) {
+    c.inv_mass[q] /= factor * factor;
+    c.inv_inertia[q] /= factor * factor * factor * factor;
+    const Real cs = std::cos(c.theta[q]), sn = std::sin(c.theta[q]);
+    const Real n = static_cast<Real>(c.count[q]);
+    for (Index e = c.first[q]; e < c.first[q] + c.count[q]; ++e) {
+      const Index i = ps.index_of(cm.id[e]);
+      cm.dx[e] *= factor;
+      cm.dy[e] *= factor;
+      p.radius[i] *= factor;
+      p.x[i] = c.x[q] + cs * cm.dx[e] - sn * cm.dy[e];
+      p.y[i] = c.y[q] + sn * cm.dx[e] + cs * cm.dy[e];
+      p.inv_mass[i] = n * c.inv_mass[q];
+      p.inv_inertia[i] = n * c.inv_inertia[q];
+    }
   }
   world_->need_rebuild = true;
 }

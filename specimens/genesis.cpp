@@ -21,8 +21,10 @@ Index eliminate_floaters(Simulation& sim, const GenesisSpec& spec) {
     const std::vector<int> count = contacts_per_disc(sim);
     std::vector<std::int64_t> floaters;
     const std::span<const std::int64_t> ids = sim.ids();
+    // A clump's members cannot grow alone (a clump is rigid): clumps are left as they are.
+    const auto flags = sim.column<std::uint8_t>(Store::kParticles, "flags");
     for (Index k = 0; k < sim.n_particles(); ++k)
-      if (count[k] < spec.min_contacts) floaters.push_back(ids[k]);
+      if (count[k] < spec.min_contacts && !(flags[k] & kFlagClump)) floaters.push_back(ids[k]);
     left = static_cast<Index>(floaters.size());
     if (left == 0 || pass == spec.max_floater_passes) break;
     for (std::int64_t id : floaters) sim.set_radius(id, sim.disc(id).radius * (1 + spec.floater_growth));

@@ -171,6 +171,8 @@ TEST_CASE("a disc hitting a two-disc clump off its centre: the rigid-body impuls
   CHECK(std::abs(v_disc - (v - J / m)) < 0.01 * v);
   // The clump's mass is its two discs', as no area overlaps.
   CHECK(std::abs(c.mass - 2 * m) < 1e-3 * m);
+  // A member cannot be resized alone (the clump is rigid).
+  CHECK_THROWS_WITH(sim.set_radius(c.members[0], 2 * r), Catch::Contains("member of a clump"));
 }
 
 TEST_CASE("a clump survives a checkpoint bit for bit", "[clump]") {

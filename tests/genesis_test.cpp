@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "engine/clump_store.hpp"
 #include "specimens/genesis.hpp"
 #include "specimens/measure.hpp"
 
@@ -92,12 +93,22 @@ TEST_CASE("genesis with clump_fraction: clumps of two of the discs' area, bonded
   for (Index k = 0; k < sim.n_clumps(); ++k) {
     const ClumpState c = sim.clump(k);
     REQUIRE(c.members.size() == 2);
-    // The union of the two members has the area of the disc it replaced: its radius is in
-    // [Rmin, Rmax], so the mass is m = rho t pi R^2 for such an R.
-    const double area = c.mass / (3000.0 * 1.0);
-    const double r_equiv = std::sqrt(area / 3.14159265358979323846);
-    CHECK(r_equiv >= 0.999 * g.rmin);
-    CHECK(r_equiv <= 1.001 * g.rmin * g.size_ratio * 1.0 + 0.3 * g.rmin);  // floaters may have grown
+    // Its mass, inertia and centre are still those of its members' union, after genesis
+    // scaled the packing's radii (step 2) with the clump in it.
+    std::vector<ParticleInit> members;
+    for (std::int64_t id : c.members) {
+      const DiscState d = sim.disc(id);
+      members.push_back({.x = d.x, .y = d.y, .radius = d.radius});
+    }
+    const UnionProperties u = union_of_discs(members);
+    const double rho_t = 3000.0 * 1.0;  // Table 1 density, unit thickness
+    CHECK(std::abs(c.mass / rho_t - u.area) < 1e-3 * u.area);
+    CHECK(std::abs(c.inertia / rho_t - u.polar) < 3e-3 * u.polar);
+    CHECK(std::hypot(c.x - u.cx, c.y - u.cy) < 1e-3 * members[0].radius);
+    // Two equal members, centres one member radius apart (the template, scaled).
+    CHECK(std::abs(members[0].radius - members[1].radius) < 1e-12);
+    CHECK(std::abs(std::hypot(members[0].x - members[1].x, members[0].y - members[1].y) - members[0].radius) <
+          1e-9 * members[0].radius);
     // Carved by its centre of mass; the relaxation after it moves the edge by up to about Rmin.
     const Eigen::Vector2d lo = g.shape.lower(), hi = g.shape.upper();
     CHECK(c.x > lo.x() - g.rmin);
