@@ -20,6 +20,8 @@ add_library(bpm_engine STATIC
   particle_store.cpp
   simulation.cpp
   stepper.cpp
+  stepper_periodic.cpp
+  periodic_cell.cpp
   thread_pool.cpp
   wall_motion.cpp
   wall_store.cpp

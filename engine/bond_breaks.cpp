@@ -18,12 +18,13 @@ void record_cracks(World& w, Real dt_inc) {
     const std::int32_t kind = st & ~std::int32_t(kBondJustBroken);
     c.bond_state[k] = kind;
     const Index a = c.i[k], b = c.j[k];
-    const Real dx = p.x[b] - p.x[a], dy = p.y[b] - p.y[a];
+    Real dx, dy;
+    pair_branch(p, a, b, dx, dy);  // the minimum image in a periodic cell
     const PairGeometry g = pair_geometry(dx, dy, std::sqrt(dx * dx + dy * dy), p.radius[a], p.radius[b]);
     const BondGeometry bg = ParallelBond::geometry(bonds.of(p, a, b), p.radius[a], p.radius[b]);
     Crack cr;
-    cr.x = p.x[a] + g.arm_a * g.nx;
-    cr.y = p.y[a] + g.arm_a * g.ny;
+    cr.x = wrap_into(p.x[a] + g.arm_a * g.nx, p.box.lx, p.box.inv_lx);
+    cr.y = wrap_into(p.y[a] + g.arm_a * g.ny, p.box.ly, p.box.inv_ly);
     cr.angle = std::atan2(g.ny, g.nx) + 0.5 * std::numbers::pi;
     cr.length = 2 * bg.rbar;
     cr.type = kind == kBondBrokenTension ? 0 : 1;
@@ -33,8 +34,9 @@ void record_cracks(World& w, Real dt_inc) {
     cr.id_b = p.id[b];
     // Redo the failing increment (positions and velocities are as the contact pass saw them).
     const BondForces before{c.bfn[k], c.bfs[k], c.bm[k]};
-    const PairIncrement inc =
-        pair_increment(g, p.vx[b] - p.vx[a], p.vy[b] - p.vy[a], p.omega[a], p.omega[b], dt_inc);
+    Real dvx = p.vx[b] - p.vx[a], dvy = p.vy[b] - p.vy[a];
+    add_affine_velocity(p.box, dx, dy, dvx, dvy);
+    const PairIncrement inc = pair_increment(g, dvx, dvy, p.omega[a], p.omega[b], dt_inc);
     const BondForces at = bond_update(bg, before, inc.dun, inc.dus, inc.dtheta);
     cr.energy = bond_released_energy(bg, before, at);
     w.energy.broken_bonds += cr.energy;

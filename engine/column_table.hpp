@@ -102,7 +102,7 @@ template <class View>
 class ColumnTable {
  public:
   ColumnTable() = default;
-  ColumnTable(const ColumnTable& o) : size_(o.size_) {
+  ColumnTable(const ColumnTable& o) : view_(o.view_), size_(o.size_) {
     for (const Entry& e : o.entries_) entries_.push_back({e.column->clone(), e.bind});
     rebind();
   }
@@ -133,6 +133,9 @@ class ColumnTable {
 
   Index size() const { return size_; }
   const View& view() const { return view_; }
+  // Sets the view's periodic box (a view member that is no column; ParticleView only).
+  template <class Box>
+  void set_box(const Box& b) { view_.box = b; }
   std::size_t column_count() const { return entries_.size(); }
   AnyColumn& column(std::size_t k) { return *entries_[k].column; }
   const AnyColumn& column(std::size_t k) const { return *entries_[k].column; }
@@ -206,7 +209,10 @@ class ColumnTable {
     std::function<void(View&, void*)> bind;
   };
   void rebind() {
-    view_ = View{};
+    View fresh{};
+    // A view's member that is no column (the particles' periodic box) survives.
+    if constexpr (requires { fresh.box; }) fresh.box = view_.box;
+    view_ = fresh;
     view_.n = size_;
     for (Entry& e : entries_)
       if (e.bind) e.bind(view_, e.column->data());

@@ -11,6 +11,18 @@ namespace bpm {
 void NeighborSearch::bin(const ParticleStore& store, Real cutoff) {
   const Index n = store.size();
   const ParticleView& p = store.view();
+  if (p.box.on()) {
+    // A periodic cell: bins tile [0, lx) x [0, ly) exactly, each at least a cutoff wide
+    // (the engine has checked there are three or more across, engine/periodic_cell.cpp).
+    grid_.x0 = grid_.y0 = 0;
+    grid_.nx = std::max<Index>(static_cast<Index>(p.box.lx / cutoff), 1);
+    grid_.ny = std::max<Index>(static_cast<Index>(p.box.ly / cutoff), 1);
+    grid_.inv_cell = grid_.nx * p.box.inv_lx;
+    grid_.inv_cell_y = grid_.ny * p.box.inv_ly;
+    grid_.periodic = true;
+    fill_bins(p);
+    return;
+  }
   Real xmin = p.x[0], xmax = p.x[0], ymin = p.y[0], ymax = p.y[0];
   for (Index k = 1; k < n; ++k) {
     xmin = std::min(xmin, p.x[k]);
@@ -27,9 +39,15 @@ void NeighborSearch::bin(const ParticleStore& store, Real cutoff) {
   const Real cell = std::max({cutoff, std::sqrt(area / std::max<Real>(n, 1)), span / (4 * std::max<Real>(n, 1))});
   grid_.x0 = xmin;
   grid_.y0 = ymin;
-  grid_.inv_cell = Real(1) / cell;
+  grid_.inv_cell = grid_.inv_cell_y = Real(1) / cell;
   grid_.nx = static_cast<Index>((xmax - xmin) / cell) + 1;
   grid_.ny = static_cast<Index>((ymax - ymin) / cell) + 1;
+  grid_.periodic = false;
+  fill_bins(p);
+}
+
+void NeighborSearch::fill_bins(const ParticleView& p) {
+  const Index n = p.n;
   const Index cells = grid_.nx * grid_.ny;
   // Counting sort: count, prefix sum, fill (stable, so equal cells keep index order).
   cell_of_.resize(n);
@@ -72,16 +90,24 @@ void NeighborSearch::find_pairs(const ParticleStore& p, Real skin, const Backend
   const GridSpec g = grid_;
   // Two members of one clump never touch as a contact (docs/physics.md "Clumps").
   const Index* clump = p.view().clump;
-  // Visits every candidate b > a of particle a in the 3x3 cells around it.
+  const PeriodicBox box = p.view().box;
+  // Visits every candidate b > a of particle a in the 3x3 cells around it; in a periodic
+  // cell the bins wrap and the pair's gap is its minimum image's (three or more bins
+  // across, so the nine are distinct and no pair is found twice).
   auto visit = [=](Index a, auto&& emit) {
     const Index cx = cell[a] % g.nx, cy = cell[a] / g.nx;
-    for (Index yy = std::max<Index>(cy - 1, 0); yy <= std::min<Index>(cy + 1, g.ny - 1); ++yy)
-      for (Index xx = std::max<Index>(cx - 1, 0); xx <= std::min<Index>(cx + 1, g.nx - 1); ++xx) {
-        const Index c = yy * g.nx + xx;
+    const Index y_lo = g.periodic ? cy - 1 : std::max<Index>(cy - 1, 0);
+    const Index y_hi = g.periodic ? cy + 1 : std::min<Index>(cy + 1, g.ny - 1);
+    const Index x_lo = g.periodic ? cx - 1 : std::max<Index>(cx - 1, 0);
+    const Index x_hi = g.periodic ? cx + 1 : std::min<Index>(cx + 1, g.nx - 1);
+    for (Index yy = y_lo; yy <= y_hi; ++yy)
+      for (Index xx = x_lo; xx <= x_hi; ++xx) {
+        const Index c = ((yy + g.ny) % g.ny) * g.nx + (xx + g.nx) % g.nx;
         for (Index m = start[c]; m < start[c + 1]; ++m) {
           const Index b = items[m];
-          if (b > a && within_skin(x[b] - x[a], y[b] - y[a], r[a], r[b], skin) &&
-              !(clump && clump[a] != 0 && clump[a] == clump[b]))
+          Real dx = x[b] - x[a], dy = y[b] - y[a];
+          min_image(box, dx, dy);
+          if (b > a && within_skin(dx, dy, r[a], r[b], skin) && !(clump && clump[a] != 0 && clump[a] == clump[b]))
             emit(b);
         }
       }
@@ -208,6 +234,17 @@ void NeighborSearch::find_wall_pairs(const ParticleStore& p, WallContactStore& o
   old.build_index(n);
 }
 
+void NeighborSearch::wrap_positions(ParticleStore& particles, const Backend& backend) {
+  // Every disc back into the cell, so the bins hold them all; its contacts see the
+  // same minimum images (to rounding) and keep their history.
+  const ParticleView p = particles.view();
+  const PeriodicBox b = p.box;
+  backend.parallel_for(p.n, [=](Index q) {
+    p.x[q] = wrap_into(p.x[q], b.lx, b.inv_lx);
+    p.y[q] = wrap_into(p.y[q], b.ly, b.inv_ly);
+  });
+}
+
 std::size_t NeighborSearch::capacity_bytes() const {
   std::size_t b = next_.capacity_bytes() + next_walls_.capacity_bytes();
   for (const Column<Index>* c : {&cell_of_, &cell_start_, &cell_items_, &cell_count_, &cell_fill_, &cand_count_,
@@ -226,6 +263,7 @@ RebuildStats NeighborSearch::rebuild(ParticleStore& particles, ContactStore& con
   if (n == 0) return stats;
   const Real* radius = particles.view().radius;
   const Real rmax = *std::max_element(radius, radius + n);
+  if (particles.view().box.on()) wrap_positions(particles, backend);
   bin(particles, 2 * rmax + skin);
   if (reorder) {
     reorder_store(particles, contacts, wall_contacts);

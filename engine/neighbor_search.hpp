@@ -34,6 +34,8 @@ class NeighborSearch {
 
  private:
   void bin(const ParticleStore& particles, Real cutoff);
+  void fill_bins(const ParticleView& p);  // the counting sort into grid_
+  static void wrap_positions(ParticleStore& particles, const Backend& backend);
   void reorder_store(ParticleStore& particles, ContactStore& contacts,
                      WallContactStore& wall_contacts);
   void find_pairs(const ParticleStore& particles, Real skin, const Backend& backend);

@@ -15,6 +15,7 @@
 #include "engine/fast_clock.hpp"
 #include "engine/stepper.hpp"
 #include "engine/world.hpp"
+#include "kernels/pair_kinematics.hpp"
 #include "kernels/parallel_bond.hpp"
 #include "kernels/rng.hpp"
 
@@ -115,6 +116,44 @@ std::int64_t Simulation::add_particle(const ParticleInit& p) {
   world_->need_rebuild = true;
   return world_->particles.add(p, m.density, world_->settings.thickness);
 }
+
+void Simulation::set_periodic_cell(Real lx, Real ly) {
+  if (lx == 0 && ly == 0) {  // no cell
+    world_->cell = PeriodicCell{};
+  } else {
+    require_positive("periodic cell lx", lx, "give the cell's length along x in m (0, 0 removes the cell)");
+    require_positive("periodic cell ly", ly, "give the cell's length along y in m (0, 0 removes the cell)");
+    PeriodicCell& c = world_->cell;
+    c.lx = lx;
+    c.ly = ly;
+    c.rate_x = c.rate_y = 0;
+    c.has_sums = false;
+  }
+  world_->particles.columns().set_box(box_of(world_->cell));
+  world_->need_rebuild = true;
+  invalidate();
+}
+
+void Simulation::set_cell_control(int axis, const CellAxisControl& a) {
+  if (axis != 0 && axis != 1) fail_value("periodic cell axis", axis, "is not an axis", "use 0 (x) or 1 (y)");
+  if (!world_->cell.on())
+    fail_value("periodic cell control", axis, "has no cell to control", "call set_periodic_cell(lx, ly) first");
+  const std::string name = std::string("periodic cell ") + (axis == 0 ? "x" : "y");
+  if (a.mode != CellControl::kStrainRate && a.mode != CellControl::kStress)
+    fail_value(name + " mode", int(a.mode), "is not a control", "use strain-rate (0) or stress (1) control");
+  if (!finite(a.strain_rate) || std::abs(a.strain_rate) >= 1 / Real(1e-12))
+    fail_value(name + " strain_rate", a.strain_rate, "is not a finite rate", "give a strain rate in 1/s");
+  if (!finite(a.stress)) fail_value(name + " stress", a.stress, "is not finite", "give a stress in Pa");
+  if (a.mode == CellControl::kStress) {
+    require_positive(name + " max_strain_rate", a.max_strain_rate,
+                     "give the stress servo's largest strain rate in 1/s, e.g. 0.5");
+    if (!(a.gain_factor > 0 && a.gain_factor <= 1))
+      fail_value(name + " gain_factor", a.gain_factor, "is outside (0, 1]", "use 0.5 (the default)");
+  }
+  set_axis(world_->cell, axis, a);
+}
+
+PeriodicCellState Simulation::periodic_cell() const { return cell_state(world_->cell); }
 
 Index Simulation::add_clump(const ClumpInit& c) {
   if (c.members.empty()) fail_value("clump members", 0, "are none", "give the discs of the clump (two or more)");
@@ -380,7 +419,9 @@ Index Simulation::install_bonds(const BondInstallOptions& opt) {
   for (Index k = 0; k < c.n; ++k) {
     if (c.bond_state[k] == kBondIntact) continue;
     const Index a = c.i[k], b = c.j[k];
-    const Real gap = std::hypot(p.x[b] - p.x[a], p.y[b] - p.y[a]) - p.radius[a] - p.radius[b];
+    Real dx, dy;
+    pair_branch(p, a, b, dx, dy);
+    const Real gap = std::hypot(dx, dy) - p.radius[a] - p.radius[b];
     if (gap > opt.max_gap) continue;
     const std::int64_t lo = std::min(p.id[a], p.id[b]), hi = std::max(p.id[a], p.id[b]);
     if (opt.pairs && !wanted.erase({lo, hi})) continue;

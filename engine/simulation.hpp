@@ -101,6 +101,12 @@ class Simulation {
   Index add_clump(const ClumpInit& c);
   Index n_clumps() const;
   ClumpState clump(Index k) const;
+  // A periodic cell [0, lx) x [0, ly) (docs/physics.md "Periodic cell"): no walls, the
+  // discs' images tile the plane, contacts and bonds cross its sides. (0, 0) removes it.
+  // Each axis (0: x, 1: y) is strain-rate or stress controlled; strain rate 0 at first.
+  void set_periodic_cell(Real lx, Real ly);
+  void set_cell_control(int axis, const CellAxisControl& control);
+  PeriodicCellState periodic_cell() const;
   void set_servo(Index wall, const ServoSettings& s);
   void set_wall_velocity(Index wall, Real vx, Real vy);
   void translate_wall(Index wall, Real dx, Real dy);

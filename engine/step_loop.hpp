@@ -7,6 +7,7 @@
 #include "engine/bond_breaks.hpp"
 #include "engine/fast_clock.hpp"
 #include "engine/instability.hpp"
+#include "engine/periodic_cell.hpp"
 #include "engine/stepper.hpp"
 #include "engine/wall_motion.hpp"
 #include "kernels/clump_pass.hpp"
@@ -19,7 +20,10 @@ namespace bpm {
 
 // Returns the steps taken (fewer than n when the last bond broke: the caller goes on
 // with the bond-free loop).
-template <class Model, class F>
+// kPeriodic: the run has a periodic cell (engine/periodic_cell.hpp): minimum-image pairs,
+// the cell's servo between the force pass and the integration, the affine deformation
+// after it. No walls and no clumps then.
+template <class Model, class F, bool kPeriodic = false>
 std::int64_t step_loop(World& w, const ContactLaw<Model>& law_tables, std::int64_t n_steps) {
   const Backend& be = w.backend;
   const PairTableView<typename Model::Pair> law = law_tables.pair_view();
@@ -41,12 +45,13 @@ std::int64_t step_loop(World& w, const ContactLaw<Model>& law_tables, std::int64
     const Real dt_inc = w.dt_prev > 0 ? w.dt_prev : w.dt;
 
     const ContactPassResult cres = be.ordered_blocks<ContactPassResult>(cv.n, [=](Index begin, Index end) BPM_LOOP_BODY {
-      return disc_contact_block<Model, F>(cv, pv, law, bonds, dt_inc, begin, end);
+      return disc_contact_block<Model, F, kPeriodic>(cv, pv, law, bonds, dt_inc, begin, end);
     });
     std::uint64_t t1 = clock_ticks();
     w.timers.forces += t1 - t0;
     t0 = t1;
     Real wall_slip = 0;
+    if constexpr (kPeriodic) cell_servo(w, cres.cell, w.dt);
     if (wcv.n > 0) {
       auto wall = [=](Index k) BPM_LOOP_BODY { return wall_contact_body<Model, F>(wcv, pv, wv, wall_law, dt_inc, k); };
       if constexpr (F::kEnergy && F::kShear) {
@@ -87,6 +92,7 @@ std::int64_t step_loop(World& w, const ContactLaw<Model>& law_tables, std::int64
       });
     }
     const double wall_work = move_walls(w);
+    if constexpr (kPeriodic) deform_cell(w, w.dt);
     t1 = clock_ticks();
     w.timers.integrate += t1 - t0;
     // Steps without a rebuild are alike: the governor compares them across modes.

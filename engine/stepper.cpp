@@ -11,6 +11,7 @@
 
 #include "engine/error.hpp"
 #include "engine/instability.hpp"
+#include "engine/feature_dispatch.hpp"
 #include "engine/step_loop.hpp"
 #include "kernels/timestep.hpp"
 
@@ -24,27 +25,6 @@ struct MinReal {
     return *this;
   }
 };
-
-template <class Fn>
-void with_bool(bool b, Fn&& fn) {
-  if (b) fn(std::true_type{});
-  else fn(std::false_type{});
-}
-
-// fn(Features<...>{}) for the run's switches; bonds imply shear.
-template <class Fn>
-void with_features(const FeatureSet& f, Fn&& fn) {
-  auto rest = [&](auto shear, auto bonds) {
-    with_bool(f.damping, [&](auto damping) {
-      with_bool(f.energy, [&](auto energy) {
-        fn(Features<decltype(shear)::value, decltype(bonds)::value, decltype(damping)::value,
-                    decltype(energy)::value>{});
-      });
-    });
-  };
-  if (f.bonds) rest(std::true_type{}, std::true_type{});
-  else with_bool(f.shear, [&](auto shear) { rest(shear, std::false_type{}); });
-}
 
 // The run's switches come from the scene (damping, energy, external torques, which
 // need rotation) and the law (friction, bonds).
@@ -204,6 +184,11 @@ void prepare(World& w) {
   if (w.particles.size() == 0) throw Error("particles: none defined; add particles before stepping");
   derive_run_tables(w);
   if (w.skin <= 0 || w.settings.skin > 0) w.skin = w.settings.skin > 0 ? w.settings.skin : Real(0.2) * w.rmin;
+  if (w.cell.on()) {
+    const ParticleView& p = w.particles.view();
+    check_periodic_scene(w, 2 * *std::max_element(p.radius, p.radius + p.n) + w.skin);
+  }
+  w.particles.columns().set_box(box_of(w.cell));
   derive_servo_floors(w);
   rebuild(w);
   if (w.settings.fixed_timestep > 0) {
@@ -221,6 +206,7 @@ void prepare(World& w) {
 }
 
 void restore(World& w) {
+  w.particles.columns().set_box(box_of(w.cell));
   derive_run_tables(w);
   derive_servo_floors(w);
   w.contacts.build_index(w.particles.size());
@@ -232,7 +218,7 @@ void step(World& w, std::int64_t n) {
   if (!w.prepared) prepare(w);
   if (n > 0) check_step_taken(w);
   while (n > 0) {
-    const std::int64_t done = std::visit(
+    const std::int64_t done = w.cell.on() ? step_periodic(w, n) : std::visit(
         [&](const auto& law) {
           using Model = typename std::decay_t<decltype(law)>::Type;
           std::int64_t taken = 0;

@@ -15,6 +15,8 @@ void prepare(World& w);
 // Advances n steps (prepares first if needed): the one verb for advancing time.
 // Throws bpm::RunFailure when the run goes unstable.
 void step(World& w, std::int64_t n);
+// The steps of a run with a periodic cell (engine/stepper_periodic.cpp); returns the steps taken.
+std::int64_t step_periodic(World& w, std::int64_t n);
 // The spec's critical-step estimate times the safety factor; with count_candidates,
 // contacts within the skin count as touching (kernels/timestep.hpp).
 Real estimate_timestep(World& w, bool count_candidates);

@@ -62,6 +62,30 @@ struct ServoSettings {
   Real max_speed = 1.0;    // m/s
 };
 
+// How one axis of a periodic cell moves (docs/physics.md "Periodic cell").
+enum class CellControl : std::int32_t {
+  kStrainRate = 0,  // the cell's length changes at strain_rate
+  kStress = 1,      // a servo holds the Love-Weber stress on the axis at `stress`
+};
+
+struct CellAxisControl {
+  CellControl mode = CellControl::kStrainRate;
+  Real strain_rate = 0;      // 1/s, d(ln l)/dt, > 0 extends (kStrainRate)
+  Real stress = 0;           // Pa, compression positive: the servo's target (kStress)
+  Real max_strain_rate = 0;  // 1/s, > 0: the largest |rate| the servo takes (kStress)
+  Real gain_factor = 0.5;    // alpha_c: the share of the stress error closed per step (kStress)
+};
+
+// A periodic cell as a program reads it.
+struct PeriodicCellState {
+  bool on = false;
+  Real lx = 0, ly = 0;                  // the cell's lengths, m
+  Real stress_xx = 0, stress_yy = 0, stress_xy = 0;  // Love-Weber stress of the last step, Pa, compression positive
+  Real stiffness_x = 0, stiffness_y = 0;  // affine stiffness d sigma / d eps of the last step, Pa
+  Real rate_x = 0, rate_y = 0;          // strain rates of the last step, 1/s
+  CellAxisControl x, y;
+};
+
 // One bond break (docs/physics.md "Cracks").
 struct Crack {
   double x = 0, y = 0;   // contact point

@@ -41,6 +41,35 @@ std::span<const Field<World>> fields_of<World>() {
 }
 
 template <>
+std::span<const Field<PeriodicCell>> fields_of<PeriodicCell>() {
+  using C = PeriodicCell;
+  static const Field<C> f[] = {
+      {"lx", &C::lx, "m", "cell length x"},
+      {"ly", &C::ly, "m", "cell length y"},
+      {"x_mode", &C::x_mode, "", "x control: 0 strain rate, 1 stress"},
+      {"y_mode", &C::y_mode, "", "y control: 0 strain rate, 1 stress"},
+      {"x_strain_rate", &C::x_strain_rate, "1/s", "x strain rate (strain-rate control)"},
+      {"y_strain_rate", &C::y_strain_rate, "1/s", "y strain rate (strain-rate control)"},
+      {"x_stress", &C::x_stress, "Pa", "x target stress, compression positive (stress control)"},
+      {"y_stress", &C::y_stress, "Pa", "y target stress, compression positive (stress control)"},
+      {"x_max_rate", &C::x_max_rate, "1/s", "x servo's largest strain rate"},
+      {"y_max_rate", &C::y_max_rate, "1/s", "y servo's largest strain rate"},
+      {"x_gain", &C::x_gain, "1", "x servo gain factor"},
+      {"y_gain", &C::y_gain, "1", "y servo gain factor"},
+      {"rate_x", &C::rate_x, "1/s", "x strain rate of the last step"},
+      {"rate_y", &C::rate_y, "1/s", "y strain rate of the last step"},
+      {"sxx", &C::sxx, "Pa", "Love-Weber stress xx, compression positive"},
+      {"syy", &C::syy, "Pa", "Love-Weber stress yy, compression positive"},
+      {"sxy", &C::sxy, "Pa", "Love-Weber stress xy"},
+      {"kxx", &C::kxx, "Pa", "affine stiffness x"},
+      {"kyy", &C::kyy, "Pa", "affine stiffness y"},
+      {"work_sx", &C::work_sx, "N m", "last sum f_x d_x (cell work trapezoid)"},
+      {"work_sy", &C::work_sy, "N m", "last sum f_y d_y (cell work trapezoid)"},
+      {"has_sums", &C::has_sums, "", "work_sx, work_sy are set"}};
+  return f;
+}
+
+template <>
 std::span<const Field<EnergyTally>> fields_of<EnergyTally>() {
   using E = EnergyTally;
   static const Field<E> f[] = {

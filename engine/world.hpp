@@ -14,15 +14,11 @@
 #include "engine/material.hpp"
 #include "engine/neighbor_search.hpp"
 #include "engine/particle_store.hpp"
+#include "engine/periodic_cell.hpp"
 #include "engine/types.hpp"
 #include "engine/wall_store.hpp"
 
 namespace bpm {
-
-
-
-
-
 // Phase times in clock ticks (engine/fast_clock.hpp), read as PhaseTimers in seconds.
 struct PhaseTicks {
   std::uint64_t rebuild = 0, forces = 0, walls = 0, bonds = 0, integrate = 0;
@@ -46,6 +42,7 @@ struct World {
   WallContactStore wall_contacts;
   WallStore walls;
   ClumpStore clumps;
+  PeriodicCell cell;  // lx = 0: none (engine/periodic_cell.hpp)
   NeighborSearch search;
 
   // Derived once per run from the materials and walls (engine/contact_laws.hpp).

@@ -7,8 +7,10 @@ namespace bpm {
 
 struct GridSpec {
   Real x0 = 0, y0 = 0;  // lower-left corner
-  Real inv_cell = 1;    // 1 / cell size
+  Real inv_cell = 1;    // 1 / cell size along x
+  Real inv_cell_y = 1;  // along y (a periodic cell's bins tile it exactly, so they need not be square)
   Index nx = 1, ny = 1;
+  bool periodic = false;  // the grid wraps: bins nx - 1 and 0 are neighbours (and ny - 1, 0)
 };
 
 BPM_HD inline Index cell_coord(Real v, Real origin, Real inv_cell, Index n) {
@@ -19,7 +21,7 @@ BPM_HD inline Index cell_coord(Real v, Real origin, Real inv_cell, Index n) {
 // Row-major cell index; sorting particles by it is the space-filling order the
 // store is reordered along (rows of cells a few discs wide).
 BPM_HD inline Index cell_of(const GridSpec& g, Real x, Real y) {
-  return cell_coord(y, g.y0, g.inv_cell, g.ny) * g.nx + cell_coord(x, g.x0, g.inv_cell, g.nx);
+  return cell_coord(y, g.y0, g.inv_cell_y, g.ny) * g.nx + cell_coord(x, g.x0, g.inv_cell, g.nx);
 }
 
 // Candidate test: a pair is kept if its gap is below the skin, so every contact

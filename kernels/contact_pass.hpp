@@ -10,12 +10,28 @@
 
 namespace bpm {
 
+// A periodic cell's sums over its contacts (A times the Love-Weber stress, A times the
+// affine stiffness); zero without a cell.
+struct CellSums {
+  Real sxx = 0, syy = 0, sxy = 0, kxx = 0, kyy = 0;
+  BPM_HD CellSums& operator+=(const CellSums& o) {
+    sxx += o.sxx;
+    syy += o.syy;
+    sxy += o.sxy;
+    kxx += o.kxx;
+    kyy += o.kyy;
+    return *this;
+  }
+};
+
 struct ContactPassResult {
   Real slip_loss = 0;
   Index breaks = 0;
+  CellSums cell;
   BPM_HD ContactPassResult& operator+=(const ContactPassResult& o) {
     slip_loss += o.slip_loss;
     breaks += o.breaks;
+    cell += o.cell;
     return *this;
   }
 };
@@ -32,13 +48,19 @@ BPM_HD inline void clear_contact_slot(const ContactView& c, Index k) {
 // GPU warp does not diverge. Contacts that are open and unbonded come out with a zero
 // slot and their shear history dropped, its spring energy counted as slip loss. The
 // step's slip loss is added to `slip`; a bond that fails is flagged kBondJustBroken.
-template <class Model, class F, bool kOneMaterial = false>
+//
+// kPeriodic: the pair's branch vector is its minimum image in the cell, its relative
+// velocity has the cell's affine part (kernels/periodic_box.hpp), and the contact adds
+// its share of the Love-Weber stress and of the cell's affine stiffness to `cell`
+// (docs/physics.md "Periodic cell").
+template <class Model, class F, bool kOneMaterial = false, bool kPeriodic = false>
 BPM_HD inline void disc_contact_body(const ContactView& c, const ParticleView& p,
                                      const PairTableView<typename Model::Pair>& law,
                                      const PairTableView<ParallelBond::Pair>& bonds, Real dt, Index k,
-                                     Real& slip) {
+                                     Real& slip, CellSums& cell) {
   const Index a = c.i[k], b = c.j[k];
-  const Real dx = p.x[b] - p.x[a], dy = p.y[b] - p.y[a];
+  Real dx = p.x[b] - p.x[a], dy = p.y[b] - p.y[a];
+  if constexpr (kPeriodic) min_image(p.box, dx, dy);
   const Real ra = p.radius[a], rb = p.radius[b];
   const Real d2 = dx * dx + dy * dy;
   bool bonded = false;
@@ -51,8 +73,9 @@ BPM_HD inline void disc_contact_body(const ContactView& c, const ParticleView& p
   const Real overlap = touching ? g.overlap : Real(0);  // the laws see no negative overlap
   Real fn = Real(0), fs = Real(0), moment = Real(0);
   if constexpr (F::kShear) {
-    const PairIncrement inc =
-        pair_increment(g, p.vx[b] - p.vx[a], p.vy[b] - p.vy[a], p.omega[a], p.omega[b], dt);
+    Real dvx = p.vx[b] - p.vx[a], dvy = p.vy[b] - p.vy[a];
+    if constexpr (kPeriodic) add_affine_velocity(p.box, dx, dy, dvx, dvy);
+    const PairIncrement inc = pair_increment(g, dvx, dvy, p.omega[a], p.omega[b], dt);
     const Real fs_old = c.fs[k];
     const ContactForce cf = Model::force(law_ab, overlap, radius, fs_old, inc.dus);
     // A contact that stops touching drops its shear history; the spring's energy goes
@@ -84,14 +107,39 @@ BPM_HD inline void disc_contact_body(const ContactView& c, const ParticleView& p
     fn = touching ? Model::normal_force(law_ab, overlap, radius) : Real(0);
   }
   const Real sx = -g.ny, sy = g.nx;
-  c.fx[k] = active ? fn * g.nx + fs * sx : Real(0);
-  c.fy[k] = active ? fn * g.ny + fs * sy : Real(0);
+  const Real fx = active ? fn * g.nx + fs * sx : Real(0);
+  const Real fy = active ? fn * g.ny + fs * sy : Real(0);
+  c.fx[k] = fx;
+  c.fy[k] = fy;
+  if constexpr (kPeriodic) {
+    // Love-Weber: sigma_ij A = sum f_i d_j, f on B, d = xB - xA (compression positive).
+    cell.sxx += fx * dx;
+    cell.syy += fy * dy;
+    cell.sxy += fx * dy;
+    // Affine stiffness d sigma_xx / d eps_x = sum d_x^2 (kn n_x^2 + ks n_y^2) / A (and y):
+    // the stress controller's gain. The contact's tangent and the bond's springs.
+    Real kn = Real(0), ks = Real(0);
+    if (touching) {
+      const ContactStiffness ck = Model::stiffness(law_ab, overlap, radius);
+      kn = ck.kn;
+      ks = ck.ks;
+    }
+    if constexpr (F::kBonds) {
+      const BondGeometry bg = ParallelBond::geometry(bonds.template row<kOneMaterial>(p, a, b), ra, rb);
+      kn += bonded ? bg.kn_area : Real(0);
+      ks += bonded ? bg.ks_area : Real(0);
+    }
+    const Real nx2 = g.nx * g.nx, ny2 = g.ny * g.ny;
+    cell.kxx += dx * dx * (kn * nx2 + ks * ny2);
+    cell.kyy += dy * dy * (kn * ny2 + ks * nx2);
+  }
   c.ti[k] = active ? -g.arm_a * fs - moment : Real(0);
   c.tj[k] = active ? -g.arm_b * fs + moment : Real(0);
 }
 
-// The contacts [begin, end) of one chunk, vectorised; the chunk's slip loss and breaks.
-template <class Model, class F>
+// The contacts [begin, end) of one chunk, vectorised; the chunk's slip loss and breaks
+// (and with kPeriodic its cell sums).
+template <class Model, class F, bool kPeriodic = false>
 BPM_HD inline ContactPassResult disc_contact_block(const ContactView& c, const ParticleView& p,
                                                    const PairTableView<typename Model::Pair>& law,
                                                    const PairTableView<ParallelBond::Pair>& bonds,
@@ -103,19 +151,36 @@ BPM_HD inline ContactPassResult disc_contact_block(const ContactView& c, const P
   const PairTableView<typename Model::Pair> lv = law;
   const PairTableView<ParallelBond::Pair> bv = bonds;
   Real slip = Real(0);
-  if (lv.n_materials == 1) {
-    BPM_SIMD(reduction(+ : slip))
-    for (Index k = begin; k < end; ++k) disc_contact_body<Model, F, true>(cv, pv, lv, bv, dt, k, slip);
+  ContactPassResult out;
+  if constexpr (kPeriodic) {
+    // Scalars for the reductions (a struct member cannot be an OpenMP reduction).
+    Real sxx = 0, syy = 0, sxy = 0, kxx = 0, kyy = 0;
+    BPM_SIMD(reduction(+ : slip, sxx, syy, sxy, kxx, kyy))
+    for (Index k = begin; k < end; ++k) {
+      CellSums s;
+      disc_contact_body<Model, F, false, true>(cv, pv, lv, bv, dt, k, slip, s);
+      sxx += s.sxx;
+      syy += s.syy;
+      sxy += s.sxy;
+      kxx += s.kxx;
+      kyy += s.kyy;
+    }
+    out.cell = CellSums{sxx, syy, sxy, kxx, kyy};
   } else {
-    BPM_SIMD(reduction(+ : slip))
-    for (Index k = begin; k < end; ++k) disc_contact_body<Model, F, false>(cv, pv, lv, bv, dt, k, slip);
+    CellSums unused;  // never written without a cell
+    if (lv.n_materials == 1) {
+      BPM_SIMD(reduction(+ : slip))
+      for (Index k = begin; k < end; ++k) disc_contact_body<Model, F, true>(cv, pv, lv, bv, dt, k, slip, unused);
+    } else {
+      BPM_SIMD(reduction(+ : slip))
+      for (Index k = begin; k < end; ++k) disc_contact_body<Model, F, false>(cv, pv, lv, bv, dt, k, slip, unused);
+    }
   }
   // Breaks counted from the flags, after the loop (GCC 12 mis-vectorises an integer
   // reduction next to the double one: counts came out as garbage).
   Index breaks = 0;
   if constexpr (F::kBonds)
     for (Index k = begin; k < end; ++k) breaks += (cv.bond_state[k] & kBondJustBroken) != 0;
-  ContactPassResult out;
   out.slip_loss = slip;
   out.breaks = breaks;
   return out;

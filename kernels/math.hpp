@@ -18,6 +18,8 @@ BPM_HD inline double k_cos(double v) { return ::cos(v); }
 BPM_HD inline float k_cos(float v) { return ::cosf(v); }
 BPM_HD inline double k_sin(double v) { return ::sin(v); }
 BPM_HD inline float k_sin(float v) { return ::sinf(v); }
+BPM_HD inline double k_floor(double v) { return ::floor(v); }
+BPM_HD inline float k_floor(float v) { return ::floorf(v); }
 BPM_HD inline double k_abs(double v) { return ::fabs(v); }
 BPM_HD inline float k_abs(float v) { return ::fabsf(v); }
 BPM_HD inline Real k_min(Real a, Real b) { return a < b ? a : b; }

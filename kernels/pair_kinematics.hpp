@@ -3,6 +3,7 @@
 // every contact model, the bond, the energy terms and the crack records.
 #pragma once
 #include "math.hpp"
+#include "views.hpp"
 
 namespace bpm {
 
@@ -27,10 +28,17 @@ BPM_HD inline PairGeometry pair_geometry(Real dx, Real dy, Real dist, Real ra, R
   return g;
 }
 
-// Overlap U = RA + RB - |xB - xA| of discs a and b of a view with x, y and radius.
-template <class View>
-BPM_HD inline Real pair_overlap(const View& p, Index a, Index b) {
-  const Real dx = p.x[b] - p.x[a], dy = p.y[b] - p.y[a];
+// Branch vector xB - xA of discs a and b: the minimum image in a periodic cell.
+BPM_HD inline void pair_branch(const ParticleView& p, Index a, Index b, Real& dx, Real& dy) {
+  dx = p.x[b] - p.x[a];
+  dy = p.y[b] - p.y[a];
+  min_image(p.box, dx, dy);
+}
+
+// Overlap U = RA + RB - |xB - xA| of discs a and b.
+BPM_HD inline Real pair_overlap(const ParticleView& p, Index a, Index b) {
+  Real dx, dy;
+  pair_branch(p, a, b, dx, dy);
   return p.radius[a] + p.radius[b] - k_sqrt(dx * dx + dy * dy);
 }
 

@@ -4,6 +4,7 @@
 // Every view of the engine is here: no kernel includes a pass to get a view.
 #pragma once
 #include "config.hpp"
+#include "periodic_box.hpp"
 
 namespace bpm {
 
@@ -39,6 +40,8 @@ struct ParticleView {
   // 1 + the index of the clump a disc belongs to (0: none, as rows start zeroed); null
   // unless the run has clumps (engine/particle_store.hpp enable_clumps).
   Index* clump = nullptr;
+  // The periodic cell (all zero without one): not a column, kept across rebinds.
+  PeriodicBox box;
 };
 
 // Rigid clumps of discs (docs/physics.md "Clumps"): the body's pose and motion; its

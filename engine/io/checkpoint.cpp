@@ -144,6 +144,10 @@ void save_checkpoint(const Simulation& sim, const std::string& path, const Check
       H5::Group members = f.createGroup("/clump_members");
       h5::write_table_columns(members, w.clumps.member_columns(), kColumnState);
     }
+    if (w.cell.on()) {
+      H5::Group cell = f.createGroup("/cell");
+      h5::write_fields(cell, w.cell);
+    }
     H5::Group cracks = f.createGroup("/cracks");
     h5::write_struct_table(cracks, w.cracks);
     if (extras && !extras->empty()) write_extras(f, *extras);
@@ -194,6 +198,7 @@ Simulation load_checkpoint(const std::string& path, int threads, bool convert_re
       const ClumpMemberView& cm = w.clumps.members();
       for (Index e = 0; e < cm.n; ++e) cm.particle[e] = w.particles.index_of(cm.id[e]);
     }
+    if (f.nameExists("/cell")) h5::read_fields(f.openGroup("/cell"), w.cell);
     restore(w);
     return sim;
   } catch (const H5::Exception& e) {

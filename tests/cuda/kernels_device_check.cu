@@ -18,14 +18,16 @@
 
 namespace bpm {
 
-template <class Model, class F>
+template <class Model, class F, bool kPeriodic>
 __global__ void contact_kernel(ContactView c, ParticleView p, PairTableView<typename Model::Pair> law,
                                PairTableView<ParallelBond::Pair> bonds, Real dt, ContactPassResult* out) {
   const Index k = blockIdx.x * blockDim.x + threadIdx.x;
   if (k < c.n) {
     Real slip = 0;
-    disc_contact_body<Model, F>(c, p, law, bonds, dt, k, slip);
+    CellSums cell;
+    disc_contact_body<Model, F, false, kPeriodic>(c, p, law, bonds, dt, k, slip, cell);
     out[k].slip_loss = slip;
+    out[k].cell = cell;
     out[k].breaks = (c.bond_state[k] & kBondJustBroken) != 0;
   }
 }
@@ -89,12 +91,15 @@ using Frictional = Features<true, false, true, true>;
 using Bonded = Features<true, true, true, true>;
 
 #define BPM_INSTANTIATE_MODEL(M)                                                                         \
-  template __global__ void contact_kernel<M, Plain>(ContactView, ParticleView, PairTableView<M::Pair>,  \
-                                                    PairTableView<ParallelBond::Pair>, Real,             \
-                                                    ContactPassResult*);                                 \
-  template __global__ void contact_kernel<M, Bonded>(ContactView, ParticleView, PairTableView<M::Pair>, \
-                                                     PairTableView<ParallelBond::Pair>, Real,            \
-                                                     ContactPassResult*);                                \
+  template __global__ void contact_kernel<M, Plain, false>(ContactView, ParticleView, PairTableView<M::Pair>, \
+                                                           PairTableView<ParallelBond::Pair>, Real,      \
+                                                           ContactPassResult*);                          \
+  template __global__ void contact_kernel<M, Bonded, false>(ContactView, ParticleView, PairTableView<M::Pair>, \
+                                                            PairTableView<ParallelBond::Pair>, Real,     \
+                                                            ContactPassResult*);                         \
+  template __global__ void contact_kernel<M, Bonded, true>(ContactView, ParticleView, PairTableView<M::Pair>, \
+                                                           PairTableView<ParallelBond::Pair>, Real,      \
+                                                           ContactPassResult*);                          \
   template __global__ void wall_kernel<M, Plain>(WallContactView, ParticleView, WallView,               \
                                                  WallTableView<M::Pair>, Real, Real*);                   \
   template __global__ void wall_kernel<M, Frictional>(WallContactView, ParticleView, WallView,          \
