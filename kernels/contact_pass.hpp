@@ -57,10 +57,10 @@ template <class Model, class F, bool kOneMaterial = false, bool kPeriodic = fals
 BPM_HD inline void disc_contact_body(const ContactView& c, const ParticleView& p,
                                      const PairTableView<typename Model::Pair>& law,
                                      const PairTableView<ParallelBond::Pair>& bonds, Real dt, Index k,
-                                     Real& slip, CellSums& cell) {
+                                     Real& slip, CellSums& cell, const PeriodicBox& box = {}) {
   const Index a = c.i[k], b = c.j[k];
   Real dx = p.x[b] - p.x[a], dy = p.y[b] - p.y[a];
-  if constexpr (kPeriodic) min_image(p.box, dx, dy);
+  if constexpr (kPeriodic) min_image(box, dx, dy);
   const Real ra = p.radius[a], rb = p.radius[b];
   const Real d2 = dx * dx + dy * dy;
   bool bonded = false;
@@ -74,7 +74,7 @@ BPM_HD inline void disc_contact_body(const ContactView& c, const ParticleView& p
   Real fn = Real(0), fs = Real(0), moment = Real(0);
   if constexpr (F::kShear) {
     Real dvx = p.vx[b] - p.vx[a], dvy = p.vy[b] - p.vy[a];
-    if constexpr (kPeriodic) add_affine_velocity(p.box, dx, dy, dvx, dvy);
+    if constexpr (kPeriodic) add_affine_velocity(box, dx, dy, dvx, dvy);
     const PairIncrement inc = pair_increment(g, dvx, dvy, p.omega[a], p.omega[b], dt);
     const Real fs_old = c.fs[k];
     const ContactForce cf = Model::force(law_ab, overlap, radius, fs_old, inc.dus);
@@ -137,6 +137,29 @@ BPM_HD inline void disc_contact_body(const ContactView& c, const ParticleView& p
   c.tj[k] = active ? -g.arm_b * fs + moment : Real(0);
 }
 
+// The periodic cell's loop: every argument a local value (a view or box read through a
+// reference may alias the slots written, and the loop then runs unvectorised).
+template <class Model, class F, bool kOneMaterial>
+BPM_HD inline CellSums periodic_contact_loop(const ContactView cv, const ParticleView pv,
+                                             const PairTableView<typename Model::Pair> lv,
+                                             const PairTableView<ParallelBond::Pair> bv, const PeriodicBox box, Real dt,
+                                             Index begin, Index end, Real& slip_out) {
+  // Scalars for the reductions (a struct member cannot be an OpenMP reduction).
+  Real slip = 0, sxx = 0, syy = 0, sxy = 0, kxx = 0, kyy = 0;
+  BPM_SIMD(reduction(+ : slip, sxx, syy, sxy, kxx, kyy))
+  for (Index k = begin; k < end; ++k) {
+    CellSums s;
+    disc_contact_body<Model, F, kOneMaterial, true>(cv, pv, lv, bv, dt, k, slip, s, box);
+    sxx += s.sxx;
+    syy += s.syy;
+    sxy += s.sxy;
+    kxx += s.kxx;
+    kyy += s.kyy;
+  }
+  slip_out += slip;
+  return CellSums{sxx, syy, sxy, kxx, kyy};
+}
+
 // The contacts [begin, end) of one chunk, vectorised; the chunk's slip loss and breaks
 // (and with kPeriodic its cell sums).
 template <class Model, class F, bool kPeriodic = false>
@@ -153,19 +176,9 @@ BPM_HD inline ContactPassResult disc_contact_block(const ContactView& c, const P
   Real slip = Real(0);
   ContactPassResult out;
   if constexpr (kPeriodic) {
-    // Scalars for the reductions (a struct member cannot be an OpenMP reduction).
-    Real sxx = 0, syy = 0, sxy = 0, kxx = 0, kyy = 0;
-    BPM_SIMD(reduction(+ : slip, sxx, syy, sxy, kxx, kyy))
-    for (Index k = begin; k < end; ++k) {
-      CellSums s;
-      disc_contact_body<Model, F, false, true>(cv, pv, lv, bv, dt, k, slip, s);
-      sxx += s.sxx;
-      syy += s.syy;
-      sxy += s.sxy;
-      kxx += s.kxx;
-      kyy += s.kyy;
-    }
-    out.cell = CellSums{sxx, syy, sxy, kxx, kyy};
+    out.cell = lv.n_materials == 1
+                   ? periodic_contact_loop<Model, F, true>(cv, pv, lv, bv, pv.box, dt, begin, end, slip)
+                   : periodic_contact_loop<Model, F, false>(cv, pv, lv, bv, pv.box, dt, begin, end, slip);
   } else {
     CellSums unused;  // never written without a cell
     if (lv.n_materials == 1) {

@@ -1,6 +1,7 @@
 # Specimen genesis, shapes and the lab tests: part of bpm2d::engine.
 target_sources(bpm_engine PRIVATE
   biaxial_test.cpp
+  periodic_biaxial.cpp
   genesis.cpp
   lab_result.cpp
   lab_test_parts.cpp

@@ -71,8 +71,91 @@ Index replace_by_clumps(Simulation& sim, Real fraction, std::uint64_t seed) {
   return static_cast<Index>(clumps.size());
 }
 
-GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index material) {
+namespace {
+
+// Both axes of the cell servo-controlled to `stress`, until both are within the
+// tolerance and the assembly is at rest (checked every 100 steps); the stress reached.
+Real servo_cell_to(Simulation& sim, const GenesisSpec& spec, Real stress, std::int64_t max_steps) {
+  CellAxisControl c;
+  c.mode = CellControl::kStress;
+  c.stress = stress;
+  c.max_strain_rate = spec.cell_strain_per_step / sim.timestep();
+  sim.set_cell_control(0, c);
+  sim.set_cell_control(1, c);
+  // Close to the target: within the tolerance of it, or (a target of zero) of the
+  // genesis stress.
+  const Real band = spec.stress_tolerance * (stress > 0 ? stress : spec.isotropic_stress);
+  auto settled = [&](Simulation& m) {
+    const PeriodicCellState s = m.periodic_cell();
+    return std::abs(s.stress_xx - stress) <= band && std::abs(s.stress_yy - stress) <= band &&
+           m.unbalanced_force_ratio() < spec.ufr_tolerance;
+  };
+  sim.step_until(settled, max_steps, 100);
+  const PeriodicCellState s = sim.periodic_cell();
+  return 0.5 * (s.stress_xx + s.stress_yy);
+}
+
+GenesisReport build_periodic_specimen(Simulation& sim, const GenesisSpec& spec, Index material) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (spec.clump_fraction > 0)
+    fail_value("clump_fraction", spec.clump_fraction, "is not supported in a periodic cell yet",
+               "use clump_fraction = 0 with a periodic cell, or a walled specimen");
+  if (!(spec.cell_strain_per_step > 0 && spec.cell_strain_per_step <= 0.01))
+    fail_value("cell_strain_per_step", spec.cell_strain_per_step, "must be in (0, 0.01]", "use 1e-4");
+  GenesisReport r;
+  const Eigen::Vector2d lo = spec.shape.lower(), hi = spec.shape.upper();
+  VesselSpec vs;
+  vs.width = hi.x() - lo.x();
+  vs.height = hi.y() - lo.y();
+  vs.rmin = spec.rmin;
+  vs.size_ratio = spec.size_ratio;
+  vs.porosity = spec.porosity;
+  vs.seed = spec.seed;
+  vs.material = material;
+  vs.ufr_tolerance = spec.ufr_tolerance;
+  vs.max_equilibrium_steps = spec.max_relax_steps;
+  const Real mu = sim.materials().at(material).friction;
+  r.expected_count = disc_count_for(vs.width * vs.height, spec.porosity, spec.rmin, spec.rmin * spec.size_ratio);
+  // 1. packing in the cell at rest, friction 0.
+  pack_periodic_cell(sim, vs);
+  r.packed_count = sim.n_particles();
+  // 2. isotropic stress: the cell's servo, both axes.
+  r.isotropic_stress = servo_cell_to(sim, spec, spec.isotropic_stress, 10 * spec.max_relax_steps);
+  const PeriodicCellState c2 = sim.periodic_cell();
+  const Real band = spec.stress_tolerance * spec.isotropic_stress;
+  if (std::abs(c2.stress_xx - spec.isotropic_stress) > band || std::abs(c2.stress_yy - spec.isotropic_stress) > band)
+    throw RunFailure("genesis: the periodic cell's servo did not reach isotropic_stress = " +
+                     std::to_string(spec.isotropic_stress) + " Pa (sigma_xx " + std::to_string(c2.stress_xx) +
+                     ", sigma_yy " + std::to_string(c2.stress_yy) +
+                     " Pa); raise max_relax_steps or cell_strain_per_step, or check the material's moduli");
+  // 3. floaters, the cell held at its size (as the vessel's walls are: a servo would
+  // give way to the growing floaters and leave them loose).
+  CellAxisControl hold;
+  sim.set_cell_control(0, hold);
+  sim.set_cell_control(1, hold);
+  r.floaters_left = spec.min_contacts > 0 ? eliminate_floaters(sim, spec) : 0;
+  // 4. bonds, material friction, the cell's stress released (the walls' removal), relaxed.
+  if (spec.install_bonds) {
+    sim.step(1);
+    sim.install_bonds({.max_gap = spec.bond_gap});
+  }
+  sim.set_friction(material, mu);
+  servo_cell_to(sim, spec, 0, spec.max_relax_steps);
+  // 5. nothing to carve: the cell is the specimen.
+  const PeriodicCellState c = sim.periodic_cell();
+  r.particles = sim.n_particles();
+  r.porosity = 1 - solid_fraction(sim, c.lx * c.ly);
+  r.coordination = sim.mean_coordination();
+  r.bonds = sim.intact_bonds();
+  r.locked_in_stress = 0.5 * (c.stress_xx + c.stress_yy);
+  r.steps = sim.step_count();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace
+
+GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index material) {
   if (!(spec.isotropic_stress > 0))
     fail_value("isotropic_stress", spec.isotropic_stress, "must be positive", "give Pa, e.g. 0.1e6");
   if (spec.min_contacts < 0)
@@ -80,6 +163,8 @@ GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index mat
   if (sim.n_particles() != 0)
     fail_value("simulation particles", sim.n_particles(), "are already present",
                "build the specimen into an empty simulation");
+  if (spec.periodic) return build_periodic_specimen(sim, spec, material);
+  const auto t0 = std::chrono::steady_clock::now();
   GenesisReport r;
   const Eigen::Vector2d lo = spec.shape.lower(), hi = spec.shape.upper();
   VesselSpec vs;

@@ -39,6 +39,12 @@ struct GenesisSpec {
   // Fraction of the discs replaced by a clump of two (docs/physics.md "Clumps": the
   // paper's Brazilian disc), right after the vessel packing (step 1).
   Real clump_fraction = 0;
+  // A periodic cell instead of a vessel (docs/physics.md "Periodic cell"): the shape's
+  // bounding box becomes the cell [0, width) x [0, height); steps 2 and 4 servo the
+  // cell's stress (to isotropic_stress, then to zero) instead of scaling radii and
+  // removing walls, and nothing is carved. No clumps.
+  bool periodic = false;
+  Real cell_strain_per_step = 1e-4;  // periodic: the cell servo's largest strain in one step
 };
 
 // Replaces each disc with probability `fraction` (keyed by its id and the seed) by a

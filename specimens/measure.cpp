@@ -20,6 +20,20 @@ struct Discs {
         r(sim.column<Real>(Store::kParticles, "radius")) {}
 };
 
+// Branch vectors xB - xA, the minimum image in a periodic cell (engine/periodic_cell.hpp).
+struct Branch {
+  PeriodicBox box;
+  explicit Branch(const Simulation& sim) {
+    const PeriodicCellState c = sim.periodic_cell();
+    if (c.on) box = {c.lx, c.ly, 1 / c.lx, 1 / c.ly, 0, 0};
+  }
+  Eigen::Vector2d operator()(const Discs& p, Index a, Index b) const {
+    Real dx = p.x[b] - p.x[a], dy = p.y[b] - p.y[a];
+    min_image(box, dx, dy);
+    return {dx, dy};
+  }
+};
+
 struct Pairs {
   std::span<const Index> i, j;
   explicit Pairs(const Simulation& sim)
@@ -31,11 +45,12 @@ struct Pairs {
 std::vector<int> contacts_per_disc(const Simulation& sim) {
   const Discs p(sim);
   const Pairs c(sim);
+  const Branch branch(sim);
   const auto bond = sim.column<std::int32_t>(Store::kContacts, "bond_state");
   std::vector<int> count(p.x.size(), 0);
   for (std::size_t k = 0; k < c.i.size(); ++k) {
     const Index a = c.i[k], b = c.j[k];
-    const double d = std::hypot(p.x[b] - p.x[a], p.y[b] - p.y[a]);
+    const double d = branch(p, a, b).norm();
     if (bond[k] == kBondIntact || d < p.r[a] + p.r[b]) {
       ++count[a];
       ++count[b];
@@ -56,11 +71,12 @@ std::vector<int> contacts_per_disc(const Simulation& sim) {
 Eigen::Matrix2d average_stress(const Simulation& sim, double area) {
   const Discs p(sim);
   const Pairs c(sim);
+  const Branch branch(sim);
   const auto fx = sim.column<Real32>(Store::kContacts, "fx"), fy = sim.column<Real32>(Store::kContacts, "fy");
   Eigen::Matrix2d s = Eigen::Matrix2d::Zero();
   for (std::size_t k = 0; k < c.i.size(); ++k) {
     const Index a = c.i[k], b = c.j[k];
-    const Eigen::Vector2d l(p.x[b] - p.x[a], p.y[b] - p.y[a]);
+    const Eigen::Vector2d l = branch(p, a, b);
     const Eigen::Vector2d f(fx[k], fy[k]);  // force on b
     s += f * l.transpose();
   }
@@ -71,12 +87,13 @@ Eigen::Matrix2d average_stress(const Simulation& sim, double area) {
 Eigen::Matrix2d circle_stress(const Simulation& sim, double cx, double cy, double r) {
   const Discs p(sim);
   const Pairs c(sim);
+  const Branch branch(sim);
   const auto fx = sim.column<Real32>(Store::kContacts, "fx"), fy = sim.column<Real32>(Store::kContacts, "fy");
   Eigen::Matrix2d s = Eigen::Matrix2d::Zero();
   for (std::size_t k = 0; k < c.i.size(); ++k) {
     if (fx[k] == 0 && fy[k] == 0) continue;  // a candidate that is not touching
     const Index a = c.i[k], b = c.j[k];
-    const Eigen::Vector2d l(p.x[b] - p.x[a], p.y[b] - p.y[a]);
+    const Eigen::Vector2d l = branch(p, a, b);
     const double dist = l.norm();
     // Contact point on the line of centres, the overlap shared equally (as the kernels).
     const double arm_a = p.r[a] - 0.5 * (p.r[a] + p.r[b] - dist);

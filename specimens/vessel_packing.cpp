@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/error.hpp"
+#include "kernels/periodic_box.hpp"
 #include "kernels/rng.hpp"
 #include "kernels/segment_wall.hpp"
 
@@ -51,38 +52,57 @@ void validate(const VesselSpec& s) {
 
 }  // namespace
 
-Vessel pack_vessel(Simulation& sim, const VesselSpec& s) {
-  validate(s);
+namespace {
+
+// The radii, uniform in [Rmin, Rmax] from the counter-based generator (the same specimen
+// for a seed, anywhere), largest first so that the placement converges.
+std::vector<Real> draw_radii(const VesselSpec& s) {
   const Real rmax = s.rmin * s.size_ratio;
   const Index n = std::max<Index>(1, disc_count_for(s.width * s.height, s.porosity, s.rmin, rmax));
-  // Radii from the counter-based generator: the same specimen for a seed, anywhere.
   std::vector<Real> radius(n);
   for (Index k = 0; k < n; ++k)
     radius[k] = s.rmin + (rmax - s.rmin) * uniform01(hash_key(s.seed, k, 0, 11));
-  std::sort(radius.begin(), radius.end(), std::greater<>());  // big first: placement converges
-  // Random sequential placement at the reduced radius, rejected on overlap, using a
-  // hash grid of cell >= the largest placed diameter.
+  std::sort(radius.begin(), radius.end(), std::greater<>());
+  return radius;
+}
+
+// Random sequential placement at the reduced radius, rejected on overlap, using a hash
+// grid of cell >= the largest placed diameter. Inside a vessel each disc lies within
+// the box; in a periodic cell anywhere in it, overlaps checked across its sides (the
+// grid wraps; under three cells across, every placed disc is checked).
+void place_discs(const VesselSpec& s, const std::vector<Real>& radius, bool periodic, std::vector<Real>& px,
+                 std::vector<Real>& py) {
+  const Index n = static_cast<Index>(radius.size());
   const Real scale = s.placement_scale;
-  const Real cell = 2 * rmax * scale;
-  const Index gx = std::max<Index>(1, static_cast<Index>(s.width / cell));
-  const Index gy = std::max<Index>(1, static_cast<Index>(s.height / cell));
+  const Real cell = 2 * s.rmin * s.size_ratio * scale;
+  Index gx = std::max<Index>(1, static_cast<Index>(s.width / cell));
+  Index gy = std::max<Index>(1, static_cast<Index>(s.height / cell));
+  if (periodic && (gx < 3 || gy < 3)) gx = gy = 1;
+  const bool wrap = periodic && gx > 1;
+  const PeriodicBox box = periodic ? PeriodicBox{s.width, s.height, 1 / s.width, 1 / s.height, 0, 0} : PeriodicBox{};
   std::vector<std::vector<Index>> grid(static_cast<std::size_t>(gx) * gy);
-  std::vector<Real> px(n), py(n);
+  px.assign(n, 0);
+  py.assign(n, 0);
   std::uint64_t draw = 0;
   for (Index k = 0; k < n; ++k) {
     const Real r = radius[k] * scale;
+    const Real margin = periodic ? 0 : r;
     bool placed = false;
     for (int attempt = 0; attempt < 20000 && !placed; ++attempt, ++draw) {
-      const Real x = s.x0 + r + (s.width - 2 * r) * uniform01(hash_key(s.seed, draw, 1, 12));
-      const Real y = s.y0 + r + (s.height - 2 * r) * uniform01(hash_key(s.seed, draw, 2, 12));
-      const Index cx = std::clamp<Index>(static_cast<Index>((x - s.x0) / cell), 0, gx - 1);
-      const Index cy = std::clamp<Index>(static_cast<Index>((y - s.y0) / cell), 0, gy - 1);
+      const Real x = s.x0 + margin + (s.width - 2 * margin) * uniform01(hash_key(s.seed, draw, 1, 12));
+      const Real y = s.y0 + margin + (s.height - 2 * margin) * uniform01(hash_key(s.seed, draw, 2, 12));
+      const Index cx = std::clamp<Index>(static_cast<Index>((x - s.x0) / s.width * gx), 0, gx - 1);
+      const Index cy = std::clamp<Index>(static_cast<Index>((y - s.y0) / s.height * gy), 0, gy - 1);
       bool free = true;
-      for (Index yy = std::max<Index>(cy - 1, 0); yy <= std::min<Index>(cy + 1, gy - 1) && free; ++yy)
-        for (Index xx = std::max<Index>(cx - 1, 0); xx <= std::min<Index>(cx + 1, gx - 1) && free; ++xx)
-          for (Index o : grid[yy * gx + xx]) {
+      const Index y_lo = wrap ? cy - 1 : std::max<Index>(cy - 1, 0), y_hi = wrap ? cy + 1 : std::min<Index>(cy + 1, gy - 1);
+      const Index x_lo = wrap ? cx - 1 : std::max<Index>(cx - 1, 0), x_hi = wrap ? cx + 1 : std::min<Index>(cx + 1, gx - 1);
+      for (Index yy = y_lo; yy <= y_hi && free; ++yy)
+        for (Index xx = x_lo; xx <= x_hi && free; ++xx)
+          for (Index o : grid[((yy + gy) % gy) * gx + (xx + gx) % gx]) {
             const Real rr = r + radius[o] * scale;
-            if ((px[o] - x) * (px[o] - x) + (py[o] - y) * (py[o] - y) < rr * rr) {
+            Real dx = px[o] - x, dy = py[o] - y;
+            min_image(box, dx, dy);
+            if (dx * dx + dy * dy < rr * rr) {
               free = false;
               break;
             }
@@ -97,14 +117,15 @@ Vessel pack_vessel(Simulation& sim, const VesselSpec& s) {
       fail_value("placement_scale", scale, "leaves no room to place the discs",
                  "lower placement_scale or raise porosity");
   }
-  sim.set_friction(s.material, 0);
-  for (Index k = 0; k < n; ++k)
-    sim.add_particle({.x = px[k], .y = py[k], .radius = radius[k] * scale, .material = s.material});
-  const Vessel v = add_vessel(sim, s.x0, s.y0, s.width, s.height);
-  // Expand to full size in stages, so overlaps grow gently and no disc is pushed
-  // through a wall. A stage may grow the largest disc by at most 0.1 Rmin: at wide size
-  // ratios a bigger jump buries the small discs past what one step can resolve (the
-  // stability stress test found this at ratio 10). At the study's 1.56 that is 8 stages.
+}
+
+// Expands the placed discs to full size in stages, so overlaps grow gently and no disc
+// is pushed through a wall, then cycles to equilibrium. A stage may grow the largest disc
+// by at most 0.1 Rmin: at wide size ratios a bigger jump buries the small discs past what
+// one step can resolve (the stability stress test found this at ratio 10). At the
+// study's 1.56 that is 8 stages.
+void expand_to_full_size(Simulation& sim, const VesselSpec& s) {
+  const Real scale = s.placement_scale;
   const double growth = 1 - std::exp(std::log(scale) / std::max(1, s.expansion_stages));
   const int stages = std::max(
       s.expansion_stages,
@@ -118,7 +139,39 @@ Vessel pack_vessel(Simulation& sim, const VesselSpec& s) {
   }
   sim.step_until([&](Simulation& m) { return m.unbalanced_force_ratio() < s.ufr_tolerance; },
                   s.max_equilibrium_steps, 100);
+}
+
+void add_discs(Simulation& sim, const VesselSpec& s, const std::vector<Real>& radius, const std::vector<Real>& px,
+               const std::vector<Real>& py) {
+  sim.set_friction(s.material, 0);
+  for (std::size_t k = 0; k < radius.size(); ++k)
+    sim.add_particle({.x = px[k], .y = py[k], .radius = radius[k] * s.placement_scale, .material = s.material});
+}
+
+}  // namespace
+
+Vessel pack_vessel(Simulation& sim, const VesselSpec& s) {
+  validate(s);
+  const std::vector<Real> radius = draw_radii(s);
+  std::vector<Real> px, py;
+  place_discs(s, radius, false, px, py);
+  add_discs(sim, s, radius, px, py);
+  const Vessel v = add_vessel(sim, s.x0, s.y0, s.width, s.height);
+  expand_to_full_size(sim, s);
   return v;
+}
+
+void pack_periodic_cell(Simulation& sim, const VesselSpec& s) {
+  validate(s);
+  if (s.x0 != 0 || s.y0 != 0)
+    fail_value("periodic cell corner", std::to_string(s.x0) + ", " + std::to_string(s.y0), "is not the origin",
+               "a periodic cell spans [0, width) x [0, height): give x0 = y0 = 0");
+  const std::vector<Real> radius = draw_radii(s);
+  std::vector<Real> px, py;
+  place_discs(s, radius, true, px, py);
+  sim.set_periodic_cell(s.width, s.height);  // at rest while the discs grow, like a vessel
+  add_discs(sim, s, radius, px, py);
+  expand_to_full_size(sim, s);
 }
 
 Real mean_wall_stress(const Simulation& sim, const Vessel& v) {

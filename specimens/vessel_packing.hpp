@@ -38,6 +38,10 @@ Vessel add_vessel(Simulation& sim, Real x0, Real y0, Real width, Real height);
 // Places the discs and expands them to full size; returns the vessel. The material's
 // friction is set to 0 while packing and left at 0 (bonding restores it).
 Vessel pack_vessel(Simulation& sim, const VesselSpec& spec);
+// The same in a periodic cell [0, width) x [0, height) instead of a vessel: placement
+// anywhere in the cell (overlaps checked across its sides), the cell at rest while
+// the discs grow (docs/physics.md "Periodic cell").
+void pack_periodic_cell(Simulation& sim, const VesselSpec& spec);
 
 // Mean compressive stress on the vessel walls, Pa: normal force / (length t).
 Real mean_wall_stress(const Simulation& sim, const Vessel& v);

@@ -25,7 +25,7 @@ __global__ void contact_kernel(ContactView c, ParticleView p, PairTableView<type
   if (k < c.n) {
     Real slip = 0;
     CellSums cell;
-    disc_contact_body<Model, F, false, kPeriodic>(c, p, law, bonds, dt, k, slip, cell);
+    disc_contact_body<Model, F, false, kPeriodic>(c, p, law, bonds, dt, k, slip, cell, p.box);
     out[k].slip_loss = slip;
     out[k].cell = cell;
     out[k].breaks = (c.bond_state[k] & kBondJustBroken) != 0;

@@ -63,6 +63,7 @@ int run_biaxial_set(const ShortcutOptions& o, const RunOptions& r, const std::ve
                                   "--timestep-factor", number(o.timestep_factor), "--loading", o.constant_rate ? "constant" : o.loading,
                                   "--threads", std::to_string(o.threads), "--out", sub, "--quiet"};
     if (!o.material_file.empty()) a.insert(a.end(), {"--material", o.material_file});
+    if (o.periodic) a.push_back("--periodic");
     if (o.stop_fraction >= 0) a.insert(a.end(), {"--stop-fraction", number(o.stop_fraction)});
     if (o.strain_limit >= 0) a.insert(a.end(), {"--strain-limit", number(o.strain_limit)});
     if (o.history_every >= 0) a.insert(a.end(), {"--history-every", std::to_string(o.history_every)});

@@ -164,6 +164,8 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
                 "confining stress, MPa (0); a list (0,2,5,10) runs the set and fits a Mohr-Coulomb envelope")
       ->delimiter(',')
       ->check(CLI::Range(0.0, 1e4));
+  x->add_flag("--periodic", bx->periodic,
+              "in a periodic cell of --width x --height (no platens, no side walls; genesis in the cell)");
   x->add_option("--jobs", *bx_jobs, "runs of a set at once (0: one per core)")->check(CLI::NonNegativeNumber);
   x->callback([bx, bx_run, bx_list, bx_jobs, &exit_code] {
     if (bx_run->threads >= 0) bx->threads = bx_run->threads;

@@ -23,6 +23,7 @@
 #include "engine/version.hpp"
 #include "specimens/history_columns.hpp"
 #include "specimens/measure.hpp"
+#include "specimens/periodic_biaxial.hpp"
 #include "tools/scene/output_folder.hpp"
 #include "tools/scene/progress.hpp"
 #include "tools/scene/run_checkpoint.hpp"
@@ -352,7 +353,7 @@ int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, con
     else if (s.test == "biaxial") {
       BiaxialTestSpec b = s.biaxial;
       b.platen = s.platen;
-      result = run_biaxial(sim, b, observe);
+      result = s.shape == "periodic_cell" ? run_periodic_biaxial(sim, b, observe) : run_biaxial(sim, b, observe);
     }
     else if (s.test == "direct_shear") result = run_direct_shear(sim, s.shear, observe);
     else {

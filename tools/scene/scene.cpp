@@ -45,9 +45,10 @@ void read_material(TableReader t, Material& m) {
 void read_specimen(TableReader t, Scene& s) {
   if (!t.present())
     throw Error(s.file + ": [specimen] is missing; add a [specimen] table (shape = \"rectangle\", ...)");
-  s.shape = t.required_text("shape", {"rectangle", "disc", "notched_shear_box", "polygon", "file"});
+  s.shape = t.required_text("shape", {"rectangle", "disc", "notched_shear_box", "polygon", "periodic_cell", "file"});
   GenesisSpec& g = s.genesis;
-  if (s.shape == "rectangle") {
+  g.periodic = s.shape == "periodic_cell";
+  if (s.shape == "rectangle" || s.shape == "periodic_cell") {
     s.width = t.required_quantity("width", Kind::kLength, 0, 100, true);
     s.height = t.required_quantity("height", Kind::kLength, 0, 100, true);
   } else if (s.shape == "disc") {
@@ -89,6 +90,13 @@ void read_specimen(TableReader t, Scene& s) {
     g.min_contacts = static_cast<int>(t.integer("min_contacts", g.min_contacts, 0, 10));
     g.ufr_tolerance = t.quantity("ufr_tolerance", Kind::kNone, g.ufr_tolerance, 0, 1, true);
     g.clump_fraction = t.quantity("clump_fraction", Kind::kNone, g.clump_fraction, 0, 1);
+    if (g.periodic) {
+      g.cell_strain_per_step =
+          t.quantity("cell_strain_per_step", Kind::kNone, g.cell_strain_per_step, 0, 0.01, true);
+      if (g.clump_fraction > 0)
+        t.fail("clump_fraction", std::to_string(g.clump_fraction), "is not supported in a periodic cell yet",
+               "remove it, or use a walled shape");
+    }
     g.rmin = rmin_for_particle_size(s.particle_size, s.size_meaning, g.size_ratio);
   }
   t.finish();
@@ -228,7 +236,7 @@ void read_output(TableReader t, Scene& s) {
 }  // namespace
 
 Shape Scene::target_shape() const {
-  if (shape == "rectangle") return Shape::rectangle(width, height);
+  if (shape == "rectangle" || shape == "periodic_cell") return Shape::rectangle(width, height);
   if (shape == "disc") return Shape::disc(diameter, diameter / 2, diameter / 2);
   if (shape == "notched_shear_box") return Shape::notched_shear_box(width, height, notch_width, notch_depth);
   if (shape == "polygon") return Shape::polygon(outline);
@@ -274,11 +282,17 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   read_run(TableReader(top.subtable("run"), "run", name), s);
   read_output(TableReader(top.subtable("output"), "output", name), s);
   top.finish();
-  if (s.test == "biaxial" && s.shape != "rectangle" && s.shape != "file")
-    throw Error(name + ": [test] kind = \"biaxial\" needs [specimen] shape = \"rectangle\" (or a packing file)");
+  if (s.test == "biaxial" && s.shape != "rectangle" && s.shape != "periodic_cell" && s.shape != "file")
+    throw Error(name + ": [test] kind = \"biaxial\" needs [specimen] shape = \"rectangle\" or \"periodic_cell\" (or a "
+                "packing file)");
+  if (s.shape == "periodic_cell" && s.test != "biaxial" && s.test != "none")
+    throw Error(name + ": [specimen] shape = \"periodic_cell\" takes [test] kind = \"biaxial\" (confining_stress = 0 "
+                "is its uniaxial test) or \"none\"; the " + s.test + " test needs platens: use a walled shape");
+  if (s.shape == "periodic_cell" && !s.walls.empty())
+    throw Error(name + ": [[walls]] with [specimen] shape = \"periodic_cell\": a periodic cell has no walls; remove them");
   if (s.test == "direct_shear" && s.shape != "notched_shear_box")
     throw Error(name + ": [test] kind = \"direct_shear\" needs [specimen] shape = \"notched_shear_box\"");
-  if (s.shape == "rectangle" || s.shape == "notched_shear_box" || s.shape == "disc") {
+  if (s.shape == "rectangle" || s.shape == "periodic_cell" || s.shape == "notched_shear_box" || s.shape == "disc") {
     // The specimen must hold at least one of its largest discs across.
     const double dmax = 2 * s.genesis.rmin * s.genesis.size_ratio;
     const double smallest = s.shape == "disc" ? s.diameter : std::min(s.width, s.height);

@@ -48,7 +48,8 @@ std::string shortcut_scene(const ShortcutOptions& o, const std::string& test) {
   s << "# made by `bpm2d " << test << "` from its flags\n";
   if (!o.material_file.empty()) s << material_table(o.material_file);
   s << "[specimen]\n";
-  if (test == "ucs" || test == "biaxial") s << "shape = \"rectangle\"\nwidth = \"" << o.width_mm << " mm\"\nheight = \"" << o.height_mm << " mm\"\n";
+  if (test == "ucs" || test == "biaxial")
+    s << "shape = \"" << (o.periodic ? "periodic_cell" : "rectangle") << "\"\nwidth = \"" << o.width_mm << " mm\"\nheight = \"" << o.height_mm << " mm\"\n";
   if (test == "brazilian") s << "shape = \"disc\"\ndiameter = \"" << o.diameter_mm << " mm\"\n";
   if (test == "direct_shear")
     s << "shape = \"notched_shear_box\"\nwidth = \"" << o.width_mm << " mm\"\nheight = \"" << o.height_mm << " mm\"\n";

@@ -25,6 +25,7 @@ struct ShortcutOptions {
   std::int64_t history_every = -1, frames = -1;
   std::string material_file;
   double clump_fraction = 0;  // of the discs replaced by clumps of two (genesis)
+  bool periodic = false;      // biaxial: in a periodic cell of width x height (docs/physics.md "Periodic cell")
 };
 
 // The shortcut's scene as TOML text (stored in run.h5 like any scene file);

@@ -1,0 +1,159 @@
+#include "periodic_biaxial.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "engine/error.hpp"
+#include "lab_test_parts.hpp"
+#include "measure.hpp"
+
+namespace bpm {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace lab_parts;
+
+CellAxisControl stress_axis(double stress, double max_rate) {
+  CellAxisControl c;
+  c.mode = CellControl::kStress;
+  c.stress = Real(stress);
+  c.max_strain_rate = Real(max_rate);
+  return c;
+}
+
+CellAxisControl rate_axis(double rate) {
+  CellAxisControl c;
+  c.mode = CellControl::kStrainRate;
+  c.strain_rate = Real(rate);
+  return c;
+}
+
+}  // namespace
+
+LabResult run_periodic_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObserver& observe) {
+  const PlatenTestSpec& p = s.platen;
+  validate_platen(p);
+  if (!(s.confining_stress >= 0 && s.confining_stress <= 1e10))
+    fail_value("confining_stress", s.confining_stress, "must be in [0, 1e10] Pa", "give Pa, e.g. 5e6");
+  if (!sim.periodic_cell().on)
+    throw Error("periodic biaxial test: the simulation has no periodic cell; build a periodic specimen "
+                "([specimen] shape = \"periodic_cell\") or use the walled biaxial test");
+  if (sim.n_particles() == 0) throw Error("specimen: no discs; build a specimen first");
+  const auto t0 = Clock::now();
+  const double s3 = s.confining_stress;
+  const PeriodicCellState start = sim.periodic_cell();
+  const double max_rate_x = 2 * s.servo_max_speed / start.lx, max_rate_y = 2 * s.servo_max_speed / start.ly;
+
+  // 1. Consolidation.
+  std::int64_t consolidation_steps = 0;
+  if (s3 > 0) {
+    sim.set_cell_control(0, stress_axis(s3, max_rate_x));
+    sim.set_cell_control(1, stress_axis(s3, max_rate_y));
+    const std::int64_t begin = sim.step_count();
+    int settled = 0;
+    while (settled < 5 && sim.step_count() - begin < s.max_consolidation_steps) {
+      sim.step(p.history_interval);
+      const PeriodicCellState c = sim.periodic_cell();
+      const double worst = std::max(std::abs(c.stress_xx - s3), std::abs(c.stress_yy - s3));
+      settled = worst <= s.servo_tolerance * s3 ? settled + 1 : 0;
+    }
+    if (settled < 5)
+      fail_value("confining_stress", s3, "was not reached by the periodic cell's servo in max_consolidation_steps",
+                 "raise max_consolidation_steps or servo_max_speed, or lower the confining stress");
+    consolidation_steps = sim.step_count() - begin;
+  }
+
+  // 2. Axial loading.
+  const PeriodicCellState c0 = sim.periodic_cell();
+  const double w0 = c0.lx, h0 = c0.ly, t = sim.settings().thickness;
+  LoadingSpec loading = p.loading;
+  loading.mode = resolve_loading(loading, sim.n_particles(), /*proven=*/false);
+  LoadingControl control(loading, p.platen_velocity);
+  auto axial_rate = [&] { return -2 * control.velocity() / h0; };
+  sim.set_cell_control(0, stress_axis(s3, max_rate_x));
+  sim.set_cell_control(1, rate_axis(axial_rate()));
+
+  LabResult r;
+  r.test = "biaxial";
+  r.history = History({"step", "time", "axial_strain", "lateral_strain", "volumetric_strain", "axial_stress",
+                       "confining_stress", "deviatoric_stress", "cell_shear_stress", "kinetic_energy",
+                       "intact_bonds", "cracks_tensile", "cracks_shear", "axial_strain_rate"});
+  start_energy(sim, p.track_energy, r.history);
+  const Index bonds0 = sim.intact_bonds();
+  const std::int64_t step0 = sim.step_count();
+  const double time0 = sim.time();
+  CrackCounter cracks;
+  cracks.start(sim);
+  struct Point {
+    double axial, lateral, sigma_1, sigma_3;
+  };
+  auto measure = [&] {
+    const PeriodicCellState c = sim.periodic_cell();
+    return Point{(h0 - c.ly) / h0, (c.lx - w0) / w0, c.stress_yy, c.stress_xx};
+  };
+  auto sample = [&](const Point& m) {
+    const PeriodicCellState c = sim.periodic_cell();
+    std::vector<double> row = {double(sim.step_count()), sim.time(), m.axial, m.lateral,
+                               c.lx * c.ly / (w0 * h0) - 1, m.sigma_1, m.sigma_3, m.sigma_1 - m.sigma_3,
+                               c.stress_xy, kinetic_energy(sim), double(sim.intact_bonds()), cracks.tensile,
+                               cracks.shear, -c.y.strain_rate};
+    append_energy(sim, p.track_energy, row);
+    r.history.add(row);
+  };
+  sample(measure());
+  double peak = -1e300, peak_strain = 0, sigma1_at_peak = 0, s3_sum = 0, s3_dev = 0, s3_dev_to_peak = 0;
+  std::size_t peak_row = 0;
+  std::int64_t samples = 0;
+  while (true) {
+    sim.step(p.history_interval);
+    cracks.update(sim);
+    const Point m = measure();
+    sample(m);
+    const double q = m.sigma_1 - m.sigma_3;
+    const double kinetic = r.history.column("kinetic_energy").back();
+    const double broken = bonds0 > 0 ? double(bonds0 - sim.intact_bonds()) / bonds0 : 0;
+    const PeriodicCellState c = sim.periodic_cell();
+    const double elastic = 0.5 * m.sigma_1 * m.axial * c.lx * c.ly * t;  // the load's work were it linear
+    if (control.update({broken, kinetic, elastic})) sim.set_cell_control(1, rate_axis(axial_rate()));
+    s3_sum += m.sigma_3;
+    ++samples;
+    if (s3 > 0) s3_dev = std::max(s3_dev, std::abs(m.sigma_3 - s3) / s3);
+    if (q > peak) {
+      peak = q;
+      peak_strain = m.axial;
+      sigma1_at_peak = m.sigma_1;
+      peak_row = r.history.rows() - 1;
+      s3_dev_to_peak = s3_dev;
+    }
+    if (reached_stop(r,
+                     {observe && !observe(sim, r.history),
+                      peak > 0 && m.axial > peak_strain && q < p.stop_fraction * peak && sim.intact_bonds() < bonds0,
+                      m.axial > p.strain_limit, sim.step_count() - step0 >= p.max_steps},
+                     "post-peak deviatoric stress below stop_fraction of the peak", "strain limit"))
+      break;
+  }
+  // The cell at rest again: a program that goes on stepping finds it as it was left.
+  sim.set_cell_control(1, rate_axis(0));
+  const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  const SecantModuli sm = secant_moduli(r.history.column("axial_strain"), r.history.column("deviatoric_stress"),
+                                        r.history.column("lateral_strain"), peak_row, peak, p.modulus_from,
+                                        p.modulus_to);
+  r.summary = {{"peak_stress_pa", sigma1_at_peak},
+               {"peak_deviatoric_stress_pa", peak},
+               {"confining_stress_pa", s3},
+               {"confining_stress_mean_pa", s3_sum / std::max<std::int64_t>(samples, 1)},
+               {"strain_at_peak", peak_strain},
+               {"youngs_modulus_pa", sm.youngs_modulus},
+               {"poisson_ratio", sm.poisson_ratio},
+               {"consolidation_steps", double(consolidation_steps)},
+               {"periodic", 1.0},
+               {"cell_width_m", w0},
+               {"cell_height_m", h0}};
+  if (s3 > 0) r.summary.push_back({"confining_stress_max_deviation_to_peak", s3_dev_to_peak});
+  add_common_summary(r, sim, bonds0, sim.step_count() - step0, sim.time() - time0, wall_s, cracks);
+  r.summary.push_back({"loading_quasi_static", loading.mode == Loading::kQuasiStatic ? 1.0 : 0.0});
+  return r;
+}
+
+}  // namespace bpm
