@@ -8,6 +8,8 @@
 
 #include "engine/io/checkpoint.hpp"
 #include "engine/simulation.hpp"
+#include "specimens/genesis.hpp"
+#include "specimens/periodic_biaxial.hpp"
 
 namespace fs = std::filesystem;
 using namespace bpm;
@@ -288,4 +290,74 @@ TEST_CASE("A periodic cell refuses walls, clumps and a cell too small for its di
   sim.set_periodic_cell(1, 1);
   CHECK_THROWS_WITH(sim.set_cell_control(1, stress_target(1e6, 0)), Catch::Contains("max_strain_rate"));
   CHECK_THROWS_WITH(sim.set_cell_control(2, strain_rate(1)), Catch::Contains("axis"));
+}
+
+namespace {
+
+Simulation periodic_specimen(GenesisReport& report, double size = 0.008) {
+  Settings s;
+  s.threads = 1;
+  Simulation sim(s);
+  const Index mat = sim.add_material(table1_concrete());
+  GenesisSpec g;
+  g.shape = Shape::rectangle(size, size);
+  g.periodic = true;
+  report = build_specimen(sim, g, mat);
+  return sim;
+}
+
+}  // namespace
+
+TEST_CASE("Periodic genesis builds a bonded cell with its stress released", "[periodic][genesis]") {
+  GenesisReport r;
+  Simulation sim = periodic_specimen(r);
+  const PeriodicCellState c = sim.periodic_cell();
+  INFO("discs " << r.particles << " of " << r.expected_count << ", porosity " << r.porosity << ", coordination "
+                << r.coordination << ", bonds " << r.bonds << ", floaters " << r.floaters_left << ", cell "
+                << c.lx << " x " << c.ly << ", stress " << c.stress_xx << ", " << c.stress_yy);
+  CHECK(r.particles == r.expected_count);  // nothing carved, nothing lost
+  CHECK(r.floaters_left == 0);
+  CHECK(r.coordination > 3.5);
+  CHECK(r.bonds > r.particles);
+  CHECK(r.porosity > 0.1);
+  CHECK(r.porosity < 0.2);
+  // Step 2 reached the isotropic stress; step 4 released it (within the tolerance band).
+  CHECK(std::abs(r.isotropic_stress / 0.1e6 - 1) < 0.05);
+  CHECK(std::abs(c.stress_xx) < 0.05 * 0.1e6);
+  CHECK(std::abs(c.stress_yy) < 0.05 * 0.1e6);
+  // No disc overlaps another (minimum image) by more than a tenth of the smallest radius.
+  const Snapshot snap = sim.snapshot();
+  double worst = 0;
+  for (std::size_t a = 0; a < snap.x.size(); ++a)
+    for (std::size_t b = a + 1; b < snap.x.size(); ++b) {
+      double dx = snap.x[b] - snap.x[a], dy = snap.y[b] - snap.y[a];
+      dx -= c.lx * std::floor(dx / c.lx + 0.5);
+      dy -= c.ly * std::floor(dy / c.ly + 0.5);
+      worst = std::max(worst, snap.radius[a] + snap.radius[b] - std::hypot(dx, dy));
+    }
+  CHECK(worst < 0.1 * 0.27e-3);
+}
+
+TEST_CASE("The periodic biaxial test holds the confining stress and measures from the cell", "[periodic][biaxial]") {
+  GenesisReport r;
+  Simulation sim = periodic_specimen(r);
+  BiaxialTestSpec spec;
+  spec.confining_stress = 2e6;
+  const LabResult res = run_periodic_biaxial(sim, spec);
+  INFO("peak q " << res.value("peak_deviatoric_stress_pa") << ", sigma_3 mean " << res.value("confining_stress_mean_pa")
+                 << ", E " << res.value("youngs_modulus_pa") << ", nu " << res.value("poisson_ratio"));
+  CHECK(res.completed);
+  CHECK(res.value("periodic") == 1);
+  CHECK(std::abs(res.value("confining_stress_mean_pa") / 2e6 - 1) < 0.01);
+  // Table 1's material: a strong, stiff concrete (the walled 25 x 50 mm UCS: 137 MPa, 8 GPa).
+  CHECK(res.value("peak_deviatoric_stress_pa") > 50e6);
+  CHECK(res.value("youngs_modulus_pa") > 4e9);
+  CHECK(res.value("youngs_modulus_pa") < 16e9);
+  CHECK(res.value("poisson_ratio") > 0);
+  CHECK(res.value("poisson_ratio") < 1);
+  // The strains are the cell's: the volumetric strain is their product's.
+  const History& h = res.history;
+  const std::size_t last = h.rows() - 1;
+  const double ea = h.column("axial_strain")[last], el = h.column("lateral_strain")[last];
+  CHECK(std::abs(h.column("volumetric_strain")[last] - ((1 + el) * (1 - ea) - 1)) < 1e-12);
 }

@@ -87,7 +87,8 @@ def curve(out, h5, summary):
     k = int(max(range(len(y)), key=lambda n: y[n])) if len(y) else 0
     if len(y):
         ax.plot([x[k]], [y[k]], "o", color="tab:red", label="peak %.2f MPa" % y[k])
-    title = "%s: %d discs" % (test, summary.get("n_particles", 0))
+    title = "%s%s: %d discs" % ("periodic " if summary.get("periodic", 0) == 1 else "", test,
+                                 summary.get("n_particles", 0))
     if test == "biaxial":
         title += ", confining %.3g MPa" % (summary.get("confining_stress_pa", 0) / 1e6)
     ax.set_title(title)
@@ -175,7 +176,13 @@ def pattern(out, h5, summary):
                                              label="broken in genesis (%d)" % len(segs["genesis"])))
     hist = h5["history"]
     test = summary.get("test", "")
-    if test in ("ucs", "brazilian", "biaxial") and "axial_strain" in hist and len(hist["axial_strain"]):
+    periodic = summary.get("periodic", 0) == 1
+    if periodic and "axial_strain" in hist and len(hist["axial_strain"]):
+        # A periodic cell: its outline where it ended (the discs wrap across its sides).
+        w = summary.get("cell_width_m", 0) * mm * (1 + float(hist["lateral_strain"][-1]))
+        h = summary.get("cell_height_m", 0) * mm * (1 - float(hist["axial_strain"][-1]))
+        ax.plot([0, w, w, 0, 0], [0, 0, h, h, 0], color="0.3", lw=1.0, ls="--", label="periodic cell")
+    elif test in ("ucs", "brazilian", "biaxial") and "axial_strain" in hist and len(hist["axial_strain"]):
         # The platens where they ended: they close symmetrically from the first frame's extent.
         strain = float(hist["axial_strain"][-1])
         y_lo, y_hi = (f0["y"][:] - f0["radius"][:]).min() * mm, (f0["y"][:] + f0["radius"][:]).max() * mm
@@ -192,6 +199,9 @@ def pattern(out, h5, summary):
     rate = scene_value(h5, "platen_velocity")
     w0 = ((f0["x"][:] + f0["radius"][:]).max() - (f0["x"][:] - f0["radius"][:]).min()) * mm
     h0 = ((f0["y"][:] + f0["radius"][:]).max() - (f0["y"][:] - f0["radius"][:]).min()) * mm
+    if periodic:
+        w0, h0 = summary.get("cell_width_m", 0) * mm, summary.get("cell_height_m", 0) * mm
+        test = "periodic " + test
     ax.set_title("%s %.0f x %.0f mm, particle size %s, %s, seed %s\n%d discs, %d cracks" % (
         test, w0, h0, size or "?", rate or "?", summary.get("seed", "?"), summary.get("n_particles", 0),
         (summary.get("cracks_tensile") or 0) + (summary.get("cracks_shear") or 0)), fontsize=8)
