@@ -15,6 +15,7 @@ void set_axis(PeriodicCell& c, int axis, const CellAxisControl& a) {
   (axis == 0 ? c.x_stress : c.y_stress) = a.stress;
   (axis == 0 ? c.x_max_rate : c.y_max_rate) = a.max_strain_rate;
   (axis == 0 ? c.x_gain : c.y_gain) = a.gain_factor;
+  (axis == 0 ? c.x_integral : c.y_integral) = 0;
 }
 
 CellAxisControl axis_of(const PeriodicCell& c, int axis) {
@@ -75,14 +76,22 @@ void check_periodic_scene(const World& w, Real reach) {
 
 namespace {
 
-// One stress-controlled axis: the rate that closes `gain` of the stress error in one
-// step if the assembly deformed affinely (its stiffness k_sum / A), which overstates the
-// response a relaxing assembly gives, so the servo never overshoots on it. With nothing
+// One stress-controlled axis, proportional-integral. The proportional term is the rate
+// that closes `gain` of the stress error in one step if the assembly deformed affinely
+// (its stiffness k_sum / A), which overstates the response a relaxing assembly gives, so
+// it never overshoots on it; the integral term, gain / 16 of it per step, takes up the
+// steady rate a test needs (a specimen widening under axial load), which the
+// proportional term alone would only follow with a lag of rate K dt / gain. With nothing
 // stiff in the cell the rate is the limit, toward the target.
-Real servo_rate(Real s_sum, Real k_sum, Real area, Real target, Real gain, Real max_rate, Real dt) {
+Real servo_rate(Real s_sum, Real k_sum, Real area, Real target, Real gain, Real max_rate, Real dt, Real& integral) {
   const Real error = s_sum - target * area;  // > 0: too much compression, extend
-  Real rate = k_sum > 0 ? gain * error / (k_sum * dt) : (error > 0 ? max_rate : (error < 0 ? -max_rate : Real(0)));
-  return std::clamp(rate, -max_rate, max_rate);
+  if (!(k_sum > 0)) {
+    integral = 0;
+    return error > 0 ? max_rate : (error < 0 ? -max_rate : Real(0));
+  }
+  const Real p = gain * error / (k_sum * dt);
+  integral = std::clamp(integral + p / 16, -max_rate, max_rate);
+  return std::clamp(p + integral, -max_rate, max_rate);
 }
 
 }  // namespace
@@ -106,10 +115,10 @@ void cell_servo(World& w, const CellSums& s, Real dt) {
   c.work_sy = s.syy;
   c.has_sums = true;
   c.rate_x = c.x_mode == int(CellControl::kStress)
-                 ? servo_rate(s.sxx, s.kxx, area, c.x_stress, c.x_gain, c.x_max_rate, dt)
+                 ? servo_rate(s.sxx, s.kxx, area, c.x_stress, c.x_gain, c.x_max_rate, dt, c.x_integral)
                  : c.x_strain_rate;
   c.rate_y = c.y_mode == int(CellControl::kStress)
-                 ? servo_rate(s.syy, s.kyy, area, c.y_stress, c.y_gain, c.y_max_rate, dt)
+                 ? servo_rate(s.syy, s.kyy, area, c.y_stress, c.y_gain, c.y_max_rate, dt, c.y_integral)
                  : c.y_strain_rate;
 }
 

@@ -21,6 +21,7 @@ struct PeriodicCell {
   Real x_stress = 0, y_stress = 0;
   Real x_max_rate = 0, y_max_rate = 0;
   Real x_gain = 0.5, y_gain = 0.5;
+  Real x_integral = 0, y_integral = 0;  // the stress servos' integral terms, 1/s
   Real rate_x = 0, rate_y = 0;  // applied in the last step: what the next contact pass sees
   Real sxx = 0, syy = 0, sxy = 0;  // Love-Weber stress of the last contact pass, Pa
   Real kxx = 0, kyy = 0;           // affine stiffness of the last contact pass, Pa

@@ -56,6 +56,8 @@ std::span<const Field<PeriodicCell>> fields_of<PeriodicCell>() {
       {"y_max_rate", &C::y_max_rate, "1/s", "y servo's largest strain rate"},
       {"x_gain", &C::x_gain, "1", "x servo gain factor"},
       {"y_gain", &C::y_gain, "1", "y servo gain factor"},
+      {"x_integral", &C::x_integral, "1/s", "x stress servo's integral term"},
+      {"y_integral", &C::y_integral, "1/s", "y stress servo's integral term"},
       {"rate_x", &C::rate_x, "1/s", "x strain rate of the last step"},
       {"rate_y", &C::rate_y, "1/s", "y strain rate of the last step"},
       {"sxx", &C::sxx, "Pa", "Love-Weber stress xx, compression positive"},

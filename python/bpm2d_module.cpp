@@ -233,6 +233,40 @@ PYBIND11_MODULE(bpm2d, m) {
             return d;
           },
           py::arg("index"), "a clump's pose, motion, mass, inertia and member ids")
+      .def("set_periodic_cell", &Simulation::set_periodic_cell, py::arg("lx"), py::arg("ly"),
+           "a periodic cell [0, lx) x [0, ly) (m): no walls, contacts and bonds across its sides; (0, 0) removes it")
+      .def(
+          "set_cell_control",
+          [](Simulation& sim, const std::string& axis, Real strain_rate, py::object stress, Real max_strain_rate,
+             Real gain_factor) {
+            if (axis != "x" && axis != "y") throw Error("axis = \"" + axis + "\": use \"x\" or \"y\"");
+            CellAxisControl c;
+            c.strain_rate = strain_rate;
+            if (!stress.is_none()) {
+              c.mode = CellControl::kStress;
+              c.stress = stress.cast<Real>();
+            }
+            c.max_strain_rate = max_strain_rate;
+            c.gain_factor = gain_factor;
+            sim.set_cell_control(axis == "x" ? 0 : 1, c);
+          },
+          py::arg("axis"), py::arg("strain_rate") = 0, py::arg("stress") = py::none(), py::arg("max_strain_rate") = 0,
+          py::arg("gain_factor") = 0.5,
+          "one axis of the periodic cell: at strain_rate (1/s, > 0 extends), or, with stress (Pa, compression "
+          "positive), servo-controlled to it with |rate| <= max_strain_rate")
+      .def(
+          "periodic_cell",
+          [](const Simulation& sim) {
+            const PeriodicCellState c = sim.periodic_cell();
+            py::dict d;
+            d["on"] = c.on, d["lx"] = c.lx, d["ly"] = c.ly;
+            d["stress_xx"] = c.stress_xx, d["stress_yy"] = c.stress_yy, d["stress_xy"] = c.stress_xy;
+            d["stiffness_x"] = c.stiffness_x, d["stiffness_y"] = c.stiffness_y;
+            d["rate_x"] = c.rate_x, d["rate_y"] = c.rate_y;
+            return d;
+          },
+          "the periodic cell: lengths (m), Love-Weber stress of the last step (Pa, compression positive), affine "
+          "stiffness (Pa) and strain rates (1/s)")
       .def(
           "install_bonds", [](Simulation& sim, Real max_gap) { return sim.install_bonds({.max_gap = max_gap}); },
           py::arg("max_gap") = 0)
@@ -242,9 +276,12 @@ PYBIND11_MODULE(bpm2d, m) {
              std::uint64_t seed, bool bonds, double clump_fraction) {
             GenesisSpec g;
             g.clump_fraction = clump_fraction;
-            if (shape == "rectangle") g.shape = Shape::rectangle(width, height);
+            g.periodic = shape == "periodic_cell";
+            if (shape == "rectangle" || g.periodic) g.shape = Shape::rectangle(width, height);
             else if (shape == "disc") g.shape = Shape::disc(diameter, diameter / 2, diameter / 2);
-            else throw Error("shape = \"" + shape + "\": use \"rectangle\" (width, height) or \"disc\" (diameter)");
+            else
+              throw Error("shape = \"" + shape + "\": use \"rectangle\" (width, height), \"periodic_cell\" (width, "
+                          "height) or \"disc\" (diameter)");
             g.rmin = rmin;
             g.seed = seed;
             g.install_bonds = bonds;

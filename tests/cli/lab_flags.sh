@@ -53,5 +53,29 @@ genesis = int((steps <= start).sum())
 assert genesis > 10, genesis
 assert s["cracks_tensile"] + s["cracks_shear"] == s["n_bonds_broken"] == len(steps) - genesis, (s, genesis)
 PY
+# Issue #14 item 2: the biaxial test in a periodic cell, from the flags and from the
+# example scene: a periodic summary, the cell's stresses, its pictures; a periodic cell
+# with a platen test or walls is refused before anything is built.
+"$bin" biaxial --periodic --width 6 --height 6 --confining-stress 1 --threads 1 --quiet --out periodic >/dev/null 2>&1 \
+  || { echo "FAIL periodic biaxial"; fails=$((fails + 1)); }
+"$py" - periodic <<'PY' || { echo "FAIL periodic summary"; fails=$((fails + 1)); }
+import json, sys, h5py
+s = json.load(open(sys.argv[1] + "/summary.json"))
+assert s["status"] == "completed" and s["periodic"] == 1, s
+assert s["peak_deviatoric_stress_pa"] > 0 and s["cell_width_m"] > 0.005
+with h5py.File(sys.argv[1] + "/run.h5", "r") as f:
+    h = f["history"]
+    assert "cell_shear_stress" in h and "force_left" not in h
+    # The servo holds sigma_3 (bond-break bursts in a cell this small kick it for a sample
+    # or two: the median, and every sample before the first crack).
+    s3, cracks = h["confining_stress"][:], h["cracks_tensile"][:] + h["cracks_shear"][:]
+    import numpy as np
+    assert abs(np.median(s3) / 1e6 - 1) < 0.005, np.median(s3)
+    assert np.all(np.abs(s3[cracks == 0] / 1e6 - 1) < 0.005)
+PY
+[[ -s periodic/stress_strain.png && -s periodic/failure_pattern.png ]] || { echo "FAIL periodic pictures"; fails=$((fails + 1)); }
+printf '[specimen]\nshape = "periodic_cell"\nwidth = "6 mm"\nheight = "6 mm"\n[test]\nkind = "ucs"\n' > periodic_ucs.toml
+msg=$("$bin" run periodic_ucs.toml --out x 2>&1); rc=$?
+[[ $rc -eq 2 && ! -e x ]] && grep -q 'takes \[test\] kind = "biaxial"' <<<"$msg" || { echo "FAIL periodic ucs: $rc $msg"; fails=$((fails + 1)); }
 echo "$fails failed"
 [[ $fails -eq 0 ]]

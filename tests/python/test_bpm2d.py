@@ -159,3 +159,21 @@ def test_a_clump_from_python_falls_as_one_body():
     assert abs(c1["vy"] + 9.81 * t) < 1e-9
     assert abs((c1["y"] - c0["y"]) + 0.5 * 9.81 * t * t) < 2e-3 * 0.5 * 9.81 * t * t
     assert c1["omega"] == 0 and c1["x"] == c0["x"]
+
+
+def test_a_periodic_cell_from_python_holds_the_stress_asked():
+    # A periodic specimen, then both axes servo-controlled to 1 MPa: the cell's Love-Weber
+    # stress settles on it (docs/physics.md "Periodic cell").
+    sim = bpm2d.Simulation(threads=1)
+    r = sim.build_specimen(shape="periodic_cell", width=0.006, height=0.006)
+    assert r["particles"] > 50 and r["bonds"] > r["particles"]
+    c0 = sim.periodic_cell()
+    assert c0["on"] and abs(c0["stress_xx"]) < 5e3 and abs(c0["stress_yy"]) < 5e3
+    for axis in ("x", "y"):
+        sim.set_cell_control(axis, stress=1e6, max_strain_rate=100.0)
+    sim.step(20000)
+    c = sim.periodic_cell()
+    assert abs(c["stress_xx"] / 1e6 - 1) < 1e-2 and abs(c["stress_yy"] / 1e6 - 1) < 1e-2
+    assert c["lx"] < c0["lx"] and c["ly"] < c0["ly"]
+    with pytest.raises(Exception, match="axis"):
+        sim.set_cell_control("z", strain_rate=1.0)
