@@ -187,16 +187,8 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
       break;
   }
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  const SecantModuli m = secant_moduli(r.history.column("axial_strain"), r.history.column("deviatoric_stress"),
-                                       r.history.column("lateral_strain"), peak_row, peak, p.modulus_from, p.modulus_to);
-  r.summary = {{"peak_stress_pa", sigma1_at_peak},
-               {"peak_deviatoric_stress_pa", peak},
-               {"confining_stress_pa", s3},
-               {"confining_stress_mean_pa", s3_sum / std::max<std::int64_t>(samples, 1)},
-               {"strain_at_peak", peak_strain},
-               {"youngs_modulus_pa", m.youngs_modulus},
-               {"poisson_ratio", m.poisson_ratio},
-               {"consolidation_steps", double(consolidation_steps)}};
+  r.summary = biaxial_summary(r.history, p, s3, s3_sum / std::max<std::int64_t>(samples, 1),
+                              {peak, sigma1_at_peak, peak_strain, peak_row}, consolidation_steps);
   // The side stress's largest departure from the target up to the peak (0 unconfined).
   if (s3 > 0) {
     r.summary.push_back({"confining_stress_max_deviation_to_peak", s3_dev_to_peak});
@@ -205,6 +197,21 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
   add_common_summary(r, sim, bonds0, sim.step_count() - step0, sim.time() - time0, wall_s, cracks);
   r.summary.push_back({"loading_quasi_static", loading.mode == Loading::kQuasiStatic ? 1.0 : 0.0});
   return r;
+}
+
+std::vector<std::pair<std::string, double>> biaxial_summary(const History& h, const PlatenTestSpec& p,
+                                                            double s3, double s3_mean, const BiaxialPeak& peak,
+                                                            std::int64_t consolidation_steps) {
+  const SecantModuli m = secant_moduli(h.column("axial_strain"), h.column("deviatoric_stress"),
+                                       h.column("lateral_strain"), peak.row, peak.q, p.modulus_from, p.modulus_to);
+  return {{"peak_stress_pa", peak.sigma_1},
+          {"peak_deviatoric_stress_pa", peak.q},
+          {"confining_stress_pa", s3},
+          {"confining_stress_mean_pa", s3_mean},
+          {"strain_at_peak", peak.strain},
+          {"youngs_modulus_pa", m.youngs_modulus},
+          {"poisson_ratio", m.poisson_ratio},
+          {"consolidation_steps", double(consolidation_steps)}};
 }
 
 MohrCoulombFit fit_mohr_coulomb(const std::vector<double>& sigma3, const std::vector<double>& sigma1) {

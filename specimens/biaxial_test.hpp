@@ -32,6 +32,17 @@ struct BiaxialTestSpec {
 //    stated part of the pre-peak q curve. Stops as the UCS does, on q.
 LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& spec, const SampleObserver& observe = {});
 
+// The summary both biaxial tests (walled and periodic) begin with: the peak of q and
+// sigma_1 there, the confinement asked and measured, the secant E and nu of the history's
+// pre-peak q curve, the consolidation steps.
+struct BiaxialPeak {
+  double q = -1e300, sigma_1 = 0, strain = 0;
+  std::size_t row = 0;
+};
+std::vector<std::pair<std::string, double>> biaxial_summary(const History& h, const PlatenTestSpec& p,
+                                                            double confining_stress, double confining_mean,
+                                                            const BiaxialPeak& peak, std::int64_t consolidation_steps);
+
 // Mohr-Coulomb envelope of 2D biaxial peaks: sigma_1 = sigma_c + q * sigma_3 with
 // q = (1 + sin phi) / (1 - sin phi), sigma_c = 2 c cos phi / (1 - sin phi), fitted by
 // least squares over (sigma_3, sigma_1 at peak) pairs; residual is the RMS of sigma_1.

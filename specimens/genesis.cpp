@@ -73,6 +73,25 @@ Index replace_by_clumps(Simulation& sim, Real fraction, std::uint64_t seed) {
 
 namespace {
 
+// The packing's settings from the genesis spec: the shape's bounding box, the radii,
+// porosity and seed, the equilibrium criterion.
+VesselSpec vessel_spec_of(const GenesisSpec& spec, Index material) {
+  const Eigen::Vector2d lo = spec.shape.lower(), hi = spec.shape.upper();
+  VesselSpec vs;
+  vs.x0 = lo.x();
+  vs.y0 = lo.y();
+  vs.width = hi.x() - lo.x();
+  vs.height = hi.y() - lo.y();
+  vs.rmin = spec.rmin;
+  vs.size_ratio = spec.size_ratio;
+  vs.porosity = spec.porosity;
+  vs.seed = spec.seed;
+  vs.material = material;
+  vs.ufr_tolerance = spec.ufr_tolerance;
+  vs.max_equilibrium_steps = spec.max_relax_steps;
+  return vs;
+}
+
 // Both axes of the cell servo-controlled to `stress`, until both are within the
 // tolerance and the assembly is at rest (checked every 100 steps); the stress reached.
 Real servo_cell_to(Simulation& sim, const GenesisSpec& spec, Real stress, std::int64_t max_steps) {
@@ -103,17 +122,8 @@ GenesisReport build_periodic_specimen(Simulation& sim, const GenesisSpec& spec, 
   if (!(spec.cell_strain_per_step > 0 && spec.cell_strain_per_step <= 0.01))
     fail_value("cell_strain_per_step", spec.cell_strain_per_step, "must be in (0, 0.01]", "use 1e-4");
   GenesisReport r;
-  const Eigen::Vector2d lo = spec.shape.lower(), hi = spec.shape.upper();
-  VesselSpec vs;
-  vs.width = hi.x() - lo.x();
-  vs.height = hi.y() - lo.y();
-  vs.rmin = spec.rmin;
-  vs.size_ratio = spec.size_ratio;
-  vs.porosity = spec.porosity;
-  vs.seed = spec.seed;
-  vs.material = material;
-  vs.ufr_tolerance = spec.ufr_tolerance;
-  vs.max_equilibrium_steps = spec.max_relax_steps;
+  VesselSpec vs = vessel_spec_of(spec, material);
+  vs.x0 = vs.y0 = 0;  // the cell is [0, width) x [0, height) wherever the shape lay
   const Real mu = sim.materials().at(material).friction;
   r.expected_count = disc_count_for(vs.width * vs.height, spec.porosity, spec.rmin, spec.rmin * spec.size_ratio);
   // 1. packing in the cell at rest, friction 0.
@@ -166,19 +176,7 @@ GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index mat
   if (spec.periodic) return build_periodic_specimen(sim, spec, material);
   const auto t0 = std::chrono::steady_clock::now();
   GenesisReport r;
-  const Eigen::Vector2d lo = spec.shape.lower(), hi = spec.shape.upper();
-  VesselSpec vs;
-  vs.x0 = lo.x();
-  vs.y0 = lo.y();
-  vs.width = hi.x() - lo.x();
-  vs.height = hi.y() - lo.y();
-  vs.rmin = spec.rmin;
-  vs.size_ratio = spec.size_ratio;
-  vs.porosity = spec.porosity;
-  vs.seed = spec.seed;
-  vs.material = material;
-  vs.ufr_tolerance = spec.ufr_tolerance;
-  vs.max_equilibrium_steps = spec.max_relax_steps;
+  const VesselSpec vs = vessel_spec_of(spec, material);
   const Real mu = sim.materials().at(material).friction;
   r.expected_count = disc_count_for(vs.width * vs.height, spec.porosity, spec.rmin,
                                     spec.rmin * spec.size_ratio);

@@ -136,20 +136,9 @@ LabResult run_periodic_biaxial(Simulation& sim, const BiaxialTestSpec& s, const 
   // The cell at rest again: a program that goes on stepping finds it as it was left.
   sim.set_cell_control(1, rate_axis(0));
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  const SecantModuli sm = secant_moduli(r.history.column("axial_strain"), r.history.column("deviatoric_stress"),
-                                        r.history.column("lateral_strain"), peak_row, peak, p.modulus_from,
-                                        p.modulus_to);
-  r.summary = {{"peak_stress_pa", sigma1_at_peak},
-               {"peak_deviatoric_stress_pa", peak},
-               {"confining_stress_pa", s3},
-               {"confining_stress_mean_pa", s3_sum / std::max<std::int64_t>(samples, 1)},
-               {"strain_at_peak", peak_strain},
-               {"youngs_modulus_pa", sm.youngs_modulus},
-               {"poisson_ratio", sm.poisson_ratio},
-               {"consolidation_steps", double(consolidation_steps)},
-               {"periodic", 1.0},
-               {"cell_width_m", w0},
-               {"cell_height_m", h0}};
+  r.summary = biaxial_summary(r.history, p, s3, s3_sum / std::max<std::int64_t>(samples, 1),
+                              {peak, sigma1_at_peak, peak_strain, peak_row}, consolidation_steps);
+  r.summary.insert(r.summary.end(), {{"periodic", 1.0}, {"cell_width_m", w0}, {"cell_height_m", h0}});
   if (s3 > 0) r.summary.push_back({"confining_stress_max_deviation_to_peak", s3_dev_to_peak});
   add_common_summary(r, sim, bonds0, sim.step_count() - step0, sim.time() - time0, wall_s, cracks);
   r.summary.push_back({"loading_quasi_static", loading.mode == Loading::kQuasiStatic ? 1.0 : 0.0});
