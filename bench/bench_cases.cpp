@@ -19,13 +19,31 @@ BuiltCase build_case(const CaseSpec& spec) {
   // Triangular lattice of spacing a = 2 R_mean, R_mean of Table 1's radius range.
   const double rmean = spec.rmin * (1 + 1.56) / 2;
   const double a = 2 * rmean, row = a * std::sqrt(3.0) / 2;
-  const int nx = static_cast<int>(spec.width / a), ny = static_cast<int>(spec.height / row);
+  const bool periodic = spec.kind == "periodic";
+  // A periodic cell tiles the lattice exactly: an even number of rows.
+  const int nx = static_cast<int>(spec.width / a), ny = static_cast<int>(spec.height / row) / (periodic ? 2 : 1) *
+                                                            (periodic ? 2 : 1);
+  if (periodic) sim.set_periodic_cell(nx * a, ny * row);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const double u = uniform01(hash_key(7, i, j, 3));
       const double r = 0.5 * a * (1.0 + 0.01 * u);
       sim.add_particle({.x = a * (i + 0.5 * (j % 2)) + rmean, .y = row * j + rmean, .radius = r, .material = mat});
     }
+  if (periodic) {
+    // Bonded, the cell shortened along y at the platens' rate (2 x 0.05 m/s over its
+    // height), x servo-held at zero stress: the periodic biaxial test's step.
+    sim.install_bonds({.max_gap = 0});
+    CellAxisControl y, x;
+    y.strain_rate = -0.1 / (ny * row);
+    x.mode = CellControl::kStress;
+    x.max_strain_rate = 10 * 0.1 / (ny * row);
+    sim.set_cell_control(1, y);
+    sim.set_cell_control(0, x);
+    sim.step(2000);
+    out.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  }
   const double w = nx * a + a, h = (ny - 1) * row + 2 * rmean;
   const double lo = -0.5 * a;
   out.walls_bottom = sim.add_wall({.name = "bottom", .x0 = lo - w, .y0 = 0, .x1 = w * 2, .y1 = 0, .vy = 0.05});

@@ -12,7 +12,7 @@ namespace bpm::bench {
 
 struct CaseSpec {
   std::string name;      // e.g. "contacts-54x108"
-  std::string kind;      // contacts | bonded
+  std::string kind;      // contacts | bonded | periodic (bonded, in a periodic cell, no walls)
   double width = 0.054, height = 0.108;
   double rmin = 0.27e-3;
   int threads = 1;
