@@ -32,6 +32,7 @@ if(BPM_BUILD_TOOLS)
   add_executable(bpm2d
     bpm2d/main.cpp
     bpm2d/biaxial_set.cpp
+    bpm2d/executor.cpp
     bpm2d/demo_command.cpp
     bpm2d/lab_commands.cpp
     bpm2d/study_command.cpp)

@@ -1,6 +1,5 @@
 #include "biaxial_set.hpp"
 
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +7,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -16,6 +14,7 @@
 #include "engine/error.hpp"
 #include "engine/io/output_file.hpp"
 #include "specimens/biaxial_test.hpp"
+#include "executor.hpp"
 #include "tools/scene/scripts.hpp"
 
 namespace bpm::cli {
@@ -76,33 +75,17 @@ int run_biaxial_set(const ShortcutOptions& o, const RunOptions& r, const std::ve
     folders.push_back(sub);
     commands.push_back(std::move(a));
   }
-  jobs = std::max(1, jobs);
-  std::map<pid_t, std::size_t> running;
+  std::fprintf(stderr, "bpm2d biaxial: %zu confining stresses, %d at a time\n", commands.size(), std::max(1, jobs));
+  std::vector<ExecutorRun> runs;
+  for (std::size_t k = 0; k < commands.size(); ++k)
+    runs.push_back({commands[k], folders[k] + "/log.txt"});
   std::vector<int> codes(commands.size(), -1);
-  std::size_t next = 0;
-  std::fprintf(stderr, "bpm2d biaxial: %zu confining stresses, %d at a time\n", commands.size(), jobs);
-  while (next < commands.size() || !running.empty()) {
-    while (next < commands.size() && static_cast<int>(running.size()) < jobs) {
-      const pid_t pid = start_program(commands[next], folders[next] + "/log.txt");
-      if (pid < 0) codes[next] = 127;  // not started
-      else running[pid] = next;
-      ++next;
-    }
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    const auto it = running.find(pid);
-    if (it == running.end()) continue;
-    const std::size_t k = it->second;
-    running.erase(it);
-    codes[k] = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  run_local(runs, jobs, [&](std::size_t k, const ExecutorOutcome& r) {
+    codes[k] = r.exit_code;
     std::fprintf(stderr, "bpm2d biaxial: %s MPa %s\n", number(confining_mpa[k]).c_str(),
                  codes[k] == 0 ? "done" : ("FAILED (exit " + std::to_string(codes[k]) + ", see " + folders[k] +
                                            "/log.txt)").c_str());
-  }
+  });
   std::vector<double> s3, s1;
   nlohmann::ordered_json envelope = {{"points", nlohmann::ordered_json::array()}};
   AtomicTextFile md(dir + "/envelope.md");

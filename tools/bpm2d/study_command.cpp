@@ -1,13 +1,9 @@
 #include "study_command.hpp"
 
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -25,6 +21,7 @@
 #include "engine/version.hpp"
 #include "tools/scene/scene.hpp"
 #include "tools/scene/scripts.hpp"
+#include "executor.hpp"
 
 namespace bpm::cli {
 namespace {
@@ -131,17 +128,16 @@ bool completed(const std::string& dir) {
   return j.is_object() && j.value("status", "") == "completed";
 }
 
-std::atomic<int> g_stop{0};  // the signal that stops the study (0: none)
-void on_signal(int sig) { g_stop = sig; }
-
-// Starts `self args... --out dir --overwrite` with stdout and stderr into dir/log.txt;
-// -1 when it could not be started.
-pid_t spawn(const std::string& self, const Case& c, const std::string& dir) {
-  fs::create_directories(dir);
-  std::vector<std::string> args = c.args;
-  args.insert(args.begin(), self);
-  args.insert(args.end(), {"--out", dir, "--overwrite"});  // an unfinished case of an earlier run starts again
-  return start_program(args, dir + "/log.txt");
+// `self args... --out dir --overwrite` with stdout and stderr into dir/log.txt (an
+// unfinished case of an earlier run starts again).
+ExecutorRun run_of(const std::string& self, const Case& c, const std::string& dir) {
+  ExecutorRun r;
+  r.argv = c.args;
+  r.argv.insert(r.argv.begin(), self);
+  r.argv.insert(r.argv.end(), {"--out", dir, "--overwrite"});
+  r.log = dir + "/log.txt";
+  r.cost = c.cost;
+  return r;
 }
 
 struct Outcome {
@@ -190,57 +186,32 @@ int run_study(StudyOptions o) {
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   const std::vector<Case> cases = paper_cases(o);
   std::vector<Outcome> outcome(cases.size());
-  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, on_signal);
-  bool forwarded = false;
   const auto t0 = std::chrono::steady_clock::now();
-  std::map<pid_t, std::pair<std::size_t, std::chrono::steady_clock::time_point>> running;
-  std::size_t next = 0, done = 0, failed = 0;
-  std::fprintf(stderr, "bpm2d study: %zu cases, %d jobs of %d thread(s)\n", cases.size(), o.jobs, o.threads_per_job);
-  while (next < cases.size() || !running.empty()) {
-    while (!g_stop && next < cases.size() && static_cast<int>(running.size()) < o.jobs) {
-      const std::size_t k = next++;
-      const std::string dir = o.out + "/cases/" + cases[k].name;
-      if (completed(dir)) {  // finished in an earlier run of the study: keep it
-        outcome[k].skipped = true;
-        ++done;
-        continue;
-      }
-      const pid_t pid = spawn(self, cases[k], dir);
-      if (pid < 0) {  // not started: a failed case, like an exec failure
-        outcome[k].exit_code = 127;
-        ++done, ++failed;
-        std::fprintf(stderr, "bpm2d study: %s could not be started\n", cases[k].name.c_str());
-        continue;
-      }
-      running[pid] = {k, std::chrono::steady_clock::now()};
-    }
-    if (running.empty()) break;
-    if (g_stop && !forwarded) {  // the cases end cleanly too (a terminal's Ctrl-C reaches them already)
-      for (const auto& [pid, what] : running) kill(pid, g_stop.load());
-      forwarded = true;
-    }
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    auto it = running.find(pid);
-    if (it == running.end()) continue;
-    const auto [k, start] = it->second;
-    running.erase(it);
-    outcome[k].exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    outcome[k].wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    ++done;
-    if (outcome[k].exit_code != 0) ++failed;
-    std::fprintf(stderr, "bpm2d study: [%zu/%zu] %s %s in %.1f s\n", done, cases.size(), cases[k].name.c_str(),
-                 outcome[k].exit_code == 0 ? "done" : "FAILED", outcome[k].wall_s);
+  std::vector<ExecutorRun> runs;
+  for (const Case& c : cases) {
+    const std::string dir = o.out + "/cases/" + c.name;
+    fs::create_directories(dir);
+    runs.push_back(run_of(self, c, dir));
+    runs.back().skip = completed(dir);  // finished in an earlier run of the study: keep it
   }
+  std::size_t done = 0;
+  std::fprintf(stderr, "bpm2d study: %zu cases, %d jobs of %d thread(s)\n", cases.size(), o.jobs, o.threads_per_job);
+  const ExecutorReport report = run_local(runs, o.jobs, [&](std::size_t k, const ExecutorOutcome& r) {
+    ++done;
+    if (r.skipped) return;
+    if (!r.started) std::fprintf(stderr, "bpm2d study: %s could not be started\n", cases[k].name.c_str());
+    else
+      std::fprintf(stderr, "bpm2d study: [%zu/%zu] %s %s in %.1f s\n", done, cases.size(), cases[k].name.c_str(),
+                   r.exit_code == 0 ? "done" : "FAILED", r.wall_s);
+  });
+  for (std::size_t k = 0; k < cases.size(); ++k)
+    outcome[k] = {report.outcomes[k].exit_code, report.outcomes[k].wall_s, report.outcomes[k].skipped};
+  const std::size_t failed = std::count_if(outcome.begin(), outcome.end(), [](const Outcome& x) { return x.exit_code != 0; });
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_manifest(o, cases, outcome, wall_s, o.out + "/study.json");
-  if (g_stop) {
+  if (report.signal) {
     std::fprintf(stderr, "bpm2d study: interrupted; a re-run skips the finished cases\n");
-    return 128 + g_stop.load();
+    return 128 + report.signal;
   }
   if (!o.no_report) {
     const std::string script = find_tool_script("study_report.py");
