@@ -37,6 +37,14 @@ foreach(script check_outputs bad_scenes facade_only hardening interrupt lab_flag
                    ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 
+# The MPI executor against the local one, and a killed rank (where bpm2d has it).
+find_package(MPI COMPONENTS C QUIET)
+if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME cli_mpi_executor
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_executor.sh $<TARGET_FILE:bpm2d> ${Python3_EXECUTABLE}
+                   ${MPIEXEC_EXECUTABLE})
+endif()
+
 # The stability stress test, short form: a step twice the estimate is stopped with a
 # diagnosis and a NaN-free file; deep overlaps and a 10 m/s platen run clean.
 add_test(NAME stability_quick

@@ -37,5 +37,16 @@ if(BPM_BUILD_TOOLS)
     bpm2d/lab_commands.cpp
     bpm2d/study_command.cpp)
   target_link_libraries(bpm2d PRIVATE bpm_scene bpm_io CLI11::CLI11 nlohmann_json::nlohmann_json bpm_options)
+  # The MPI executor (`--executor mpi`, tools/bpm2d/executor_mpi.cpp) where OpenMPI's
+  # development files are installed (tools/setup.sh installs them).
+  find_package(MPI COMPONENTS C QUIET)
+  if(MPI_C_FOUND)
+    target_sources(bpm2d PRIVATE bpm2d/executor_mpi.cpp)
+    target_link_libraries(bpm2d PRIVATE MPI::MPI_C)
+    target_compile_definitions(bpm2d PRIVATE BPM_HAS_MPI=1)
+    message(STATUS "bpm2d: MPI found: bpm2d --executor mpi is built")
+  else()
+    message(STATUS "bpm2d: MPI not found: bpm2d --executor mpi is unavailable (install libopenmpi-dev)")
+  endif()
   set_target_properties(bpm2d PROPERTIES EXPORT_NAME bpm2d)
 endif()

@@ -22,6 +22,7 @@ packages=(
   libtomlplusplus-dev libcli11-dev         # scene files, command line
   python3-matplotlib python3-h5py python3-numpy  # pictures and HDF5 checks
   pybind11-dev python3-dev python3-pytest  # the Python module and its tests
+  libopenmpi-dev openmpi-bin               # bpm2d study / biaxial --executor mpi (mpirun)
 )
 ((with_tests)) && packages+=(python3-paraview)
 

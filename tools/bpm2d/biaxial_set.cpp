@@ -14,7 +14,6 @@
 #include "engine/error.hpp"
 #include "engine/io/output_file.hpp"
 #include "specimens/biaxial_test.hpp"
-#include "executor.hpp"
 #include "tools/scene/scripts.hpp"
 
 namespace bpm::cli {
@@ -44,7 +43,7 @@ double figure(const nlohmann::json& j, const char* key) {
 }  // namespace
 
 int run_biaxial_set(const ShortcutOptions& o, const RunOptions& r, const std::vector<double>& confining_mpa,
-                    int jobs) {
+                    int jobs, ExecutorKind executor) {
   const std::string dir = r.out_dir.empty() ? "out/biaxial" : r.out_dir;
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -75,17 +74,20 @@ int run_biaxial_set(const ShortcutOptions& o, const RunOptions& r, const std::ve
     folders.push_back(sub);
     commands.push_back(std::move(a));
   }
-  std::fprintf(stderr, "bpm2d biaxial: %zu confining stresses, %d at a time\n", commands.size(), std::max(1, jobs));
+  const bool leads = executor_leads(executor);
+  if (leads)
+    std::fprintf(stderr, "bpm2d biaxial: %zu confining stresses, %d at a time\n", commands.size(), std::max(1, jobs));
   std::vector<ExecutorRun> runs;
   for (std::size_t k = 0; k < commands.size(); ++k)
     runs.push_back({commands[k], folders[k] + "/log.txt"});
   std::vector<int> codes(commands.size(), -1);
-  run_local(runs, jobs, [&](std::size_t k, const ExecutorOutcome& r) {
+  const ExecutorResult result = execute(runs, jobs, executor, [&](std::size_t k, const ExecutorOutcome& r) {
     codes[k] = r.exit_code;
     std::fprintf(stderr, "bpm2d biaxial: %s MPa %s\n", number(confining_mpa[k]).c_str(),
                  codes[k] == 0 ? "done" : ("FAILED (exit " + std::to_string(codes[k]) + ", see " + folders[k] +
                                            "/log.txt)").c_str());
   });
+  if (result.worker) return 0;  // an MPI rank above 0: rank 0 fits the envelope
   std::vector<double> s3, s1;
   nlohmann::ordered_json envelope = {{"points", nlohmann::ordered_json::array()}};
   AtomicTextFile md(dir + "/envelope.md");

@@ -6,12 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "executor.hpp"
 #include "tools/scene/run_scene.hpp"
 #include "tools/scene/shortcuts.hpp"
 
 namespace bpm::cli {
 
+// The runs go through the executor (tools/bpm2d/executor.hpp): local processes, or MPI ranks.
 int run_biaxial_set(const ShortcutOptions& o, const RunOptions& r, const std::vector<double>& confining_mpa,
-                    int jobs);
+                    int jobs, ExecutorKind executor = ExecutorKind::kLocal);
 
 }  // namespace bpm::cli

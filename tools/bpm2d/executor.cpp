@@ -11,6 +11,7 @@
 #include <map>
 #include <numeric>
 
+#include "engine/error.hpp"
 #include "tools/scene/scripts.hpp"
 
 namespace bpm::cli {
@@ -86,5 +87,29 @@ ExecutorReport run_local(const std::vector<ExecutorRun>& runs, int jobs, const R
   report.signal = g_stop.load();
   return report;
 }
+
+ExecutorKind parse_executor(const std::string& name) {
+  if (name == "local") return ExecutorKind::kLocal;
+  if (name == "mpi") return ExecutorKind::kMpi;
+  throw Error("--executor = " + name + ": unknown; use local (processes on this machine) or mpi (under mpirun)");
+}
+
+bool executor_leads(ExecutorKind kind) { return kind == ExecutorKind::kLocal || detail::mpi_leads(); }
+
+ExecutorResult execute(const std::vector<ExecutorRun>& runs, int jobs, ExecutorKind kind, const RunEnded& ended) {
+  if (kind == ExecutorKind::kMpi) return detail::run_mpi(runs, jobs, ended);
+  return {run_local(runs, jobs, ended), false};
+}
+
+#ifndef BPM_HAS_MPI
+namespace detail {
+[[noreturn]] static void no_mpi() {
+  throw Error("--executor mpi: this bpm2d was built without MPI; install libopenmpi-dev (tools/setup.sh does) and "
+              "rebuild, or use --executor local");
+}
+bool mpi_leads() { no_mpi(); }
+ExecutorResult run_mpi(const std::vector<ExecutorRun>&, int, const RunEnded&) { no_mpi(); }
+}  // namespace detail
+#endif
 
 }  // namespace bpm::cli

@@ -6,6 +6,7 @@
 #pragma once
 #include <functional>
 #include <string>
+#include <string>
 #include <vector>
 
 namespace bpm::cli {
@@ -33,5 +34,27 @@ struct ExecutorReport {
 using RunEnded = std::function<void(std::size_t, const ExecutorOutcome&)>;
 
 ExecutorReport run_local(const std::vector<ExecutorRun>& runs, int jobs, const RunEnded& ended = {});
+
+// The same over MPI (`mpirun -n K bpm2d ... --executor mpi`; tools/bpm2d/executor_mpi.cpp):
+// every rank builds the same runs and calls execute(); rank 0 hands them out longest
+// first, one at a time, to ranks 1 .. K-1 (each starts its run as a process of its own,
+// as the local executor does) and returns the report; the other ranks return with
+// `worker` set and have nothing more to do. With K = 1 rank 0 runs them itself, `jobs`
+// at a time. A rank that dies ends the whole job (mpirun reports which and exits non-zero).
+enum class ExecutorKind { kLocal, kMpi };
+ExecutorKind parse_executor(const std::string& name);  // "local" | "mpi"; throws naming the flag
+// Whether this process leads: always for the local executor; rank 0 for MPI (which it
+// initialises on first call).
+bool executor_leads(ExecutorKind kind);
+struct ExecutorResult {
+  ExecutorReport report;
+  bool worker = false;  // an MPI rank above 0: its runs are done, it has nothing to report
+};
+ExecutorResult execute(const std::vector<ExecutorRun>& runs, int jobs, ExecutorKind kind, const RunEnded& ended = {});
+
+namespace detail {
+bool mpi_leads();
+ExecutorResult run_mpi(const std::vector<ExecutorRun>& runs, int jobs, const RunEnded& ended);
+}  // namespace detail
 
 }  // namespace bpm::cli

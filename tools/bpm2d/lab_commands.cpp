@@ -166,8 +166,13 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0.0, 1e4));
   x->add_flag("--periodic", bx->periodic,
               "in a periodic cell of --width x --height (no platens, no side walls; genesis in the cell)");
+  auto bx_executor = std::make_shared<std::string>("local");
+  x->add_option("--executor", *bx_executor,
+                "a set's runs: local (processes, --jobs at a time) or mpi (under mpirun -n K: rank 0 hands them to the "
+                "other ranks)")
+      ->check(CLI::IsMember({"local", "mpi"}));
   x->add_option("--jobs", *bx_jobs, "runs of a set at once (0: one per core)")->check(CLI::NonNegativeNumber);
-  x->callback([bx, bx_run, bx_list, bx_jobs, &exit_code] {
+  x->callback([bx, bx_run, bx_list, bx_jobs, bx_executor, &exit_code] {
     if (bx_run->threads >= 0) bx->threads = bx_run->threads;
     if (bx_list->size() == 1) {
       bx->confining_stress_mpa = bx_list->front();
@@ -178,7 +183,7 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
     const int cores = std::max(1, static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
     const int jobs = *bx_jobs > 0 ? *bx_jobs : cores;
     if (bx_run->threads < 0) bx->threads = std::max(1, cores / jobs);
-    exit_code = run_biaxial_set(*bx, *bx_run, *bx_list, jobs);
+    exit_code = run_biaxial_set(*bx, *bx_run, *bx_list, jobs, parse_executor(*bx_executor));
   });
 
   auto sh = std::make_shared<ShortcutOptions>();

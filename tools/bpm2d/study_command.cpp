@@ -39,6 +39,7 @@ struct StudyOptions {
   double timestep_factor = 0.8;
   bool no_report = false;
   bool constant_rate = false;  // UCS and Brazilian cases without quasi-static loading control
+  std::string executor = "local";  // local | mpi (tools/bpm2d/executor.hpp)
 };
 
 // One run of the study: its group, the command line after `bpm2d`, and a cost
@@ -195,8 +196,12 @@ int run_study(StudyOptions o) {
     runs.back().skip = completed(dir);  // finished in an earlier run of the study: keep it
   }
   std::size_t done = 0;
-  std::fprintf(stderr, "bpm2d study: %zu cases, %d jobs of %d thread(s)\n", cases.size(), o.jobs, o.threads_per_job);
-  const ExecutorReport report = run_local(runs, o.jobs, [&](std::size_t k, const ExecutorOutcome& r) {
+  const ExecutorKind kind = parse_executor(o.executor);
+  const bool leads = executor_leads(kind);
+  if (leads)
+    std::fprintf(stderr, "bpm2d study: %zu cases, %d jobs of %d thread(s), %s executor\n", cases.size(), o.jobs,
+                 o.threads_per_job, o.executor.c_str());
+  const ExecutorResult result = execute(runs, o.jobs, kind, [&](std::size_t k, const ExecutorOutcome& r) {
     ++done;
     if (r.skipped) return;
     if (!r.started) std::fprintf(stderr, "bpm2d study: %s could not be started\n", cases[k].name.c_str());
@@ -204,6 +209,8 @@ int run_study(StudyOptions o) {
       std::fprintf(stderr, "bpm2d study: [%zu/%zu] %s %s in %.1f s\n", done, cases.size(), cases[k].name.c_str(),
                    r.exit_code == 0 ? "done" : "FAILED", r.wall_s);
   });
+  if (result.worker) return 0;  // an MPI rank above 0: rank 0 writes the study
+  const ExecutorReport& report = result.report;
   for (std::size_t k = 0; k < cases.size(); ++k)
     outcome[k] = {report.outcomes[k].exit_code, report.outcomes[k].wall_s, report.outcomes[k].skipped};
   const std::size_t failed = std::count_if(outcome.begin(), outcome.end(), [](const Outcome& x) { return x.exit_code != 0; });
@@ -241,6 +248,10 @@ void add_study_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--timestep-factor", o->timestep_factor, "safety factor on the stable step (0.8)")
       ->check(CLI::Range(scene::kMinTimestepFactor, 1.0));
   cmd->add_flag("--no-report", o->no_report, "run the cases only");
+  cmd->add_option("--executor", o->executor,
+                  "local (processes on this machine, --jobs at a time) or mpi (under mpirun -n K: rank 0 hands the "
+                  "cases to the other ranks, longest first)")
+      ->check(CLI::IsMember({"local", "mpi"}));
   cmd->add_flag("--constant-rate", o->constant_rate,
                 "UCS and Brazilian platens at --velocity throughout (the paper's protocol; default: "
                 "auto, quasi-static loading control from 3000 discs on)");
