@@ -15,7 +15,7 @@ target_link_libraries(bpm_scene PUBLIC bpm_engine bpm_io tomlplusplus::tomlplusp
 target_compile_definitions(bpm_scene PRIVATE BPM_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/bpm2d")
 target_link_libraries(bpm_scene PRIVATE ${CMAKE_DL_LIBS})
 # The build tree's own share/bpm2d (found relative to bin/bpm2d and python/, as installed).
-set(_scripts plot_run.py study_report.py)
+set(_scripts plot_run.py study_report.py plot_calibration.py)
 set(_copied)
 foreach(s ${_scripts})
   add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/share/bpm2d/${s}
@@ -32,11 +32,13 @@ if(BPM_BUILD_TOOLS)
   add_executable(bpm2d
     bpm2d/main.cpp
     bpm2d/biaxial_set.cpp
+    bpm2d/calibrate_command.cpp
     bpm2d/executor.cpp
     bpm2d/demo_command.cpp
     bpm2d/lab_commands.cpp
     bpm2d/study_command.cpp)
-  target_link_libraries(bpm2d PRIVATE bpm_scene bpm_io CLI11::CLI11 nlohmann_json::nlohmann_json bpm_options)
+  target_link_libraries(bpm2d PRIVATE bpm_scene bpm_io CLI11::CLI11 nlohmann_json::nlohmann_json bpm_options
+                                      hdf5::hdf5_cpp hdf5::hdf5)
   # The MPI executor (`--executor mpi`, tools/bpm2d/executor_mpi.cpp) where OpenMPI's
   # development files are installed (tools/setup.sh installs them).
   find_package(MPI COMPONENTS C QUIET)

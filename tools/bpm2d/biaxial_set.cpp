@@ -15,32 +15,10 @@
 #include "engine/io/output_file.hpp"
 #include "specimens/biaxial_test.hpp"
 #include "tools/scene/scripts.hpp"
+#include "run_results.hpp"
 
 namespace bpm::cli {
-namespace {
 namespace fs = std::filesystem;
-
-std::string number(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
-// A run's summary.json (written by write_summary_json); an empty object when missing or
-// unreadable, so a failed run shows as "missing" rather than stopping the set.
-nlohmann::json read_summary(const std::string& path) {
-  std::ifstream in(path);
-  nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  return j.is_object() ? j : nlohmann::json::object();
-}
-
-double figure(const nlohmann::json& j, const char* key) {
-  const auto it = j.find(key);
-  return it != j.end() && it->is_number() ? it->get<double>() : NAN;
-}
-
-}  // namespace
 
 int run_biaxial_set(const ShortcutOptions& o, const RunOptions& r, const std::vector<double>& confining_mpa,
                     int jobs, ExecutorKind executor) {

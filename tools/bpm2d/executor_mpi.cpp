@@ -105,6 +105,7 @@ ExecutorResult run_mpi(const std::vector<ExecutorRun>& runs, int jobs, const Run
       const Done d = run_here(runs, k);
       MPI_Send(&d, sizeof(Done), MPI_BYTE, 0, kDone, MPI_COMM_WORLD);
     }
+    MPI_Barrier(MPI_COMM_WORLD);  // every run of the set has ended: its files may be read
     return {{}, true};
   }
   ExecutorResult out;
@@ -150,6 +151,7 @@ ExecutorResult run_mpi(const std::vector<ExecutorRun>& runs, int jobs, const Run
       ++busy;
     }
   }
+  MPI_Barrier(MPI_COMM_WORLD);
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include "engine/simulation.hpp"
 #include "engine/version.hpp"
 #include "kernels/config.hpp"
+#include "calibrate_command.hpp"
 #include "demo_command.hpp"
 #include "lab_commands.hpp"
 #include "tools/scene/run_scene.hpp"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   bpm::cli::add_demo_command(app);
   bpm::cli::add_scene_commands(app, exit_code);
   bpm::cli::add_study_command(app, exit_code);
+  bpm::cli::add_calibrate_command(app, exit_code);
   app.add_subcommand("info", "Version, build options and threads")->callback([] {
     std::printf("bpm2d %s\nreal type: %s\nthreads available: %d\n", bpm::kVersion,
                 sizeof(bpm::Real) == 8 ? "double" : "float", bpm::available_cores());

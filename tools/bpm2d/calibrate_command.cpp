@@ -1,0 +1,570 @@
+#include "calibrate_command.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <H5Cpp.h>
+#include <nlohmann/json.hpp>
+
+#include "engine/error.hpp"
+#include "engine/io/output_file.hpp"
+#include "engine/material.hpp"
+#include "engine/simulation.hpp"
+#include "kernels/parallel_bond.hpp"
+#include "executor.hpp"
+#include "run_results.hpp"
+#include "tools/scene/scene.hpp"
+#include "tools/scene/scripts.hpp"
+#include "tools/scene/shortcuts.hpp"
+
+namespace bpm::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CalibrateOptions {
+  // Targets (NaN: not asked): E in GPa, UCS and BTS in MPa.
+  double e_gpa = NAN, nu = NAN, ucs_mpa = NAN, bts_mpa = NAN;
+  double tolerance = 0.05;     // relative, for E, UCS and BTS
+  double nu_tolerance = 0.02;  // absolute
+  double width = 12, height = 24, diameter = 20, particle_size = 0.27;  // mm
+  double velocity = 0.016;
+  int seeds = 3, max_iterations = 10, jobs = 0, threads = 1;
+  std::string material_file, out = "out/calibrate", executor = "local";
+};
+
+// The moves, as factors on the starting material.
+struct Factors {
+  double modulus = 1;  // contact_modulus and pb_modulus
+  double ratio = 1;    // kn_over_ks and pb_kn_over_ks
+  double tensile = 1;  // pb_tensile_mean and _std
+  double shear = 1;    // pb_shear_mean and _std
+};
+
+// What an iteration measured: the mean over the seeds and its standard error.
+struct Measured {
+  double e = NAN, e_se = NAN, nu = NAN, nu_se = NAN, ucs = NAN, ucs_se = NAN, bts = NAN, bts_se = NAN;
+  int failed = 0;
+  int unmeasured = 0;  // UCS runs whose secant E or nu was out of range (left out of the means)
+};
+
+bool asked(double v) { return std::isfinite(v); }
+
+Material apply(const Material& m0, const Factors& f) {
+  Material m = m0;
+  m.name = m0.name + "_calibrated";
+  m.contact_modulus *= f.modulus;
+  m.hertz_shear_modulus *= f.modulus;
+  m.pb_modulus *= f.modulus;
+  m.kn_over_ks *= f.ratio;
+  m.pb_kn_over_ks *= f.ratio;
+  m.pb_tensile_mean *= f.tensile;
+  m.pb_tensile_std *= f.tensile;
+  m.pb_shear_mean *= f.shear;
+  m.pb_shear_std *= f.shear;
+  return m;
+}
+
+// The material as a [material] table of a scene (docs/scene-format.md), SI numbers.
+std::string material_toml(const Material& m, const std::string& comment) {
+  std::ostringstream os;
+  os << comment << "[material]\nname = \"" << m.name << "\"\ncontact_model = \"" << m.contact_model << "\"\n";
+  for_each_material_param(m, [&](const ParamInfo& p, const Real& v) {
+    if (*p.owner && std::string(p.owner) != "bond" && p.owner != m.contact_model) return;
+    os << p.name << " = " << number(v) << (*p.unit && std::string(p.unit) != "1" ? "  # " + std::string(p.unit) : "")
+       << "\n";
+  });
+  return os.str();
+}
+
+Material start_material(const CalibrateOptions& o) {
+  if (o.material_file.empty()) return table1_concrete();
+  ShortcutOptions s;
+  s.material_file = o.material_file;
+  return scene::parse_scene(shortcut_scene(s, "ucs"), "<--material " + o.material_file + ">").material;
+}
+
+void mean_se(const std::vector<double>& v, double& mean, double& se) {
+  mean = se = NAN;
+  if (v.empty()) return;
+  double s = 0;
+  for (double x : v) s += x;
+  mean = s / v.size();
+  if (v.size() < 2) return;
+  double ss = 0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  se = std::sqrt(ss / (v.size() - 1) / v.size());
+}
+
+// The runs of one iteration: a UCS per seed when E, nu or UCS is asked, a Brazilian
+// test per seed when BTS is. Every iteration tests the same specimens (the packings of
+// the first stage, with the bonds genesis made), so that a change of the properties is
+// the parameters' and not a new packing's: each genesis packs a little differently, and
+// that scatter (10-15% on a 20 mm disc) would drown the steps.
+struct IterationRuns {
+  std::vector<ExecutorRun> runs;
+  std::vector<std::string> dirs, tests;
+};
+
+struct Specimen {
+  std::string test, name;  // "ucs" | "brazilian", "ucs_s1"
+  int seed = 1;
+};
+
+std::vector<Specimen> specimens(const CalibrateOptions& o) {
+  std::vector<Specimen> out;
+  const bool ucs = asked(o.e_gpa) || asked(o.nu) || asked(o.ucs_mpa), bts = asked(o.bts_mpa);
+  for (int seed = 1; seed <= o.seeds; ++seed) {
+    if (ucs) out.push_back({"ucs", "ucs_s" + std::to_string(seed), seed});
+    if (bts) out.push_back({"brazilian", "brazilian_s" + std::to_string(seed), seed});
+  }
+  return out;
+}
+
+std::string run_table(const CalibrateOptions& o, int seed, const std::string& more = "") {
+  return "\n[run]\nseed = " + std::to_string(seed) + "\nthreads = " + std::to_string(o.threads) + "\n" + more +
+         "\n[output]\npictures = false\nframes = 1\n";
+}
+
+// Genesis of a specimen with the starting material, as a free run of one step: its
+// run.h5 frame 0 is the packing, its contacts the bonds.
+std::string packing_scene(const CalibrateOptions& o, const Specimen& sp, const std::string& material) {
+  std::ostringstream os;
+  os << material << "\n[specimen]\n";
+  if (sp.test == "ucs") os << "shape = \"rectangle\"\nwidth = \"" << number(o.width) << " mm\"\nheight = \"" << number(o.height) << " mm\"\n";
+  else os << "shape = \"disc\"\ndiameter = \"" << number(o.diameter) << " mm\"\n";
+  os << "particle_size = \"" << number(o.particle_size) << " mm\"\n\n[test]\nkind = \"none\"\n"
+     << run_table(o, sp.seed, "steps = 1\n");
+  return os.str();
+}
+
+// A lab test on a packing, with its bonds, in a material.
+std::string test_scene(const CalibrateOptions& o, const Specimen& sp, const std::string& material,
+                       const std::string& packing_dir) {
+  std::ostringstream os;
+  os << material << "\n[specimen]\nshape = \"file\"\npacking_file = \"" << packing_dir << "/run.h5\"\npacking_group = "
+     << "\"/frames/000000\"\n\n[bonds]\nmode = \"file\"\nfile = \"" << packing_dir << "/bonds.csv\"\n\n[test]\nkind = \""
+     << sp.test << "\"\nplaten_velocity = \"" << number(o.velocity) << " m/s\"\n" << run_table(o, sp.seed);
+  return os.str();
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  AtomicTextFile f(path);
+  f.stream() << text;
+  f.commit();
+}
+
+// The bonds of a packing's frame 0 (intact ones) as CSV rows of the packing, for
+// [bonds] mode = "file".
+void write_bonds_csv(const std::string& dir) {
+  H5::H5File f(dir + "/run.h5", H5F_ACC_RDONLY);
+  auto read = [&](const std::string& name) {
+    H5::DataSet d = f.openDataSet("/frames/000000/" + name);
+    hsize_t n = 0;
+    d.getSpace().getSimpleExtentDims(&n);
+    std::vector<std::int64_t> v(n);
+    if (n > 0) d.read(v.data(), H5::PredType::NATIVE_INT64);
+    return v;
+  };
+  const std::vector<std::int64_t> id = read("id"), a = read("contacts/id_a"), b = read("contacts/id_b"),
+                                  state = read("contacts/bond_state");
+  std::map<std::int64_t, std::size_t> row;
+  for (std::size_t k = 0; k < id.size(); ++k) row[id[k]] = k;
+  std::ostringstream os;
+  os << "a,b\n";
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (state[k] == kBondIntact) os << row.at(a[k]) << "," << row.at(b[k]) << "\n";
+  write_text(dir + "/bonds.csv", os.str());
+}
+
+ExecutorRun scene_run(const std::string& self, const std::string& scene, const std::string& run_dir, double cost) {
+  ExecutorRun r{{self, "run", scene, "--out", run_dir, "--overwrite", "--quiet", "--no-pictures"}, run_dir + "/log.txt", cost};
+  r.skip = run_completed(run_dir);  // made by an earlier calibration with the same scene: reused
+  return r;
+}
+
+double cost_of(const CalibrateOptions& o, const Specimen& sp) {
+  return sp.test == "ucs" ? o.width * o.height * o.height : o.diameter * o.diameter * o.diameter;
+}
+
+// Stage 1: the packings (genesis with the starting material), once.
+bool make_packings(const CalibrateOptions& o, const std::string& self, const std::string& material, int jobs,
+                   ExecutorKind kind, bool leads) {
+  std::vector<ExecutorRun> runs;
+  std::vector<std::string> dirs;
+  for (const Specimen& sp : specimens(o)) {
+    const std::string dir = o.out + "/packings/" + sp.name, scene = dir + ".toml";
+    const std::string text = packing_scene(o, sp, material);
+    if (leads) {
+      std::ifstream in(scene);
+      std::stringstream had;
+      had << in.rdbuf();
+      std::error_code ec;
+      if (had.str() != text) fs::remove_all(dir, ec);  // another starting material or size: packed afresh
+      fs::create_directories(dir, ec);
+      write_text(scene, text);
+    }
+    runs.push_back(scene_run(self, scene, dir, cost_of(o, sp)));
+    dirs.push_back(dir);
+  }
+  const ExecutorResult r = execute(runs, jobs, kind);
+  if (r.worker) return true;
+  for (std::size_t k = 0; k < dirs.size(); ++k) {
+    if (!run_completed(dirs[k])) throw Error("calibrate: the packing " + dirs[k] + " could not be made (see its log.txt)");
+    if (!runs[k].skip || !fs::exists(dirs[k] + "/bonds.csv")) write_bonds_csv(dirs[k]);
+  }
+  return true;
+}
+
+IterationRuns iteration_runs(const CalibrateOptions& o, const std::string& self, const std::string& dir,
+                             const std::string& material, bool leads) {
+  IterationRuns it;
+  for (const Specimen& sp : specimens(o)) {
+    const std::string run_dir = dir + "/" + sp.name, scene = run_dir + ".toml";
+    if (leads) {
+      std::error_code ec;
+      fs::create_directories(run_dir, ec);  // its log goes there from the start
+      write_text(scene, test_scene(o, sp, material, fs::absolute(o.out + "/packings/" + sp.name).string()));
+    }
+    it.runs.push_back(scene_run(self, scene, run_dir, cost_of(o, sp)));
+    it.dirs.push_back(run_dir);
+    it.tests.push_back(sp.test);
+  }
+  return it;
+}
+
+Measured measure(const IterationRuns& it) {
+  std::vector<double> e, nu, ucs, bts;
+  Measured m;
+  for (std::size_t k = 0; k < it.dirs.size(); ++k) {
+    const nlohmann::json s = read_summary(it.dirs[k] + "/summary.json");
+    if (s.value("status", "") != "completed") {
+      ++m.failed;
+      continue;
+    }
+    if (it.tests[k] == "ucs") {
+      const double ek = figure(s, "youngs_modulus_pa") / 1e9, nk = figure(s, "poisson_ratio");
+      // A secant E and nu out of the physical range (a curve whose 25-50% band holds an
+      // early crack burst) is no measurement: left out, counted.
+      if (ek > 0 && nk > 0 && nk < 1) {
+        e.push_back(ek);
+        nu.push_back(nk);
+      } else {
+        ++m.unmeasured;
+      }
+      ucs.push_back(figure(s, "peak_stress_pa") / 1e6);
+    } else {
+      bts.push_back(figure(s, "tensile_strength_pa") / 1e6);
+    }
+  }
+  mean_se(e, m.e, m.e_se);
+  mean_se(nu, m.nu, m.nu_se);
+  mean_se(ucs, m.ucs, m.ucs_se);
+  mean_se(bts, m.bts, m.bts_se);
+  return m;
+}
+
+// Every property a target asks for was measured.
+bool measured(const CalibrateOptions& o, const Measured& m) {
+  return (!(asked(o.e_gpa) || asked(o.nu)) || std::isfinite(m.e)) && (!asked(o.ucs_mpa) || std::isfinite(m.ucs)) &&
+         (!asked(o.bts_mpa) || std::isfinite(m.bts));
+}
+
+// The worst error over the targets, in units of each one's tolerance (<= 1: converged).
+double worst_error(const CalibrateOptions& o, const Measured& m) {
+  double w = 0;
+  auto rel = [&](double target, double got) {
+    if (asked(target)) w = std::max(w, std::abs(got / target - 1) / o.tolerance);
+  };
+  rel(o.e_gpa, m.e);
+  rel(o.ucs_mpa, m.ucs);
+  rel(o.bts_mpa, m.bts);
+  if (asked(o.nu)) w = std::max(w, std::abs(m.nu - o.nu) / o.nu_tolerance);
+  return std::isfinite(w) ? w : INFINITY;
+}
+
+// The memory between iterations the secant steps use: each response's slope against the
+// logarithm of its factor, refined from the last two iterations.
+struct Search {
+  bool have_prev = false;
+  Factors prev;
+  Measured prev_m;
+  double nu_slope = 0.3;        // d nu / d ln(kn/ks)
+  double e_ratio_slope = -0.8;  // d ln E / d ln(kn/ks) at fixed moduli (softer shear springs: lower E)
+  double strength_power = 1;    // d ln(BTS or UCS) / d ln(strengths), both moved together
+  double ratio_power = 0.5;     // d ln(UCS/BTS) / d ln(tau_c / sigma_c)
+};
+
+constexpr double kMaxLogStep = 1.0986;     // ln 3: the moduli and strengths move at most 3x an iteration
+constexpr double kMaxLogRatioStep = 0.182; // ln 1.2: the ratios at most 1.2x (the responses couple)
+// The ranges a move keeps the ratios in (beyond them the model's response is out of what
+// a parallel-bond material gives): kn/ks of contacts and bonds, the bond shear-to-tensile
+// strength ratio.
+constexpr double kRatioLo = 0.5, kRatioHi = 20, kStrengthRatioLo = 0.1, kStrengthRatioHi = 10;
+
+// A secant slope from the last two iterations, or `had`. The properties carry the
+// specimens' scatter (a few % from seed to seed, and each iteration's genesis differs),
+// so only a move of more than 10% is read (its signal is above the scatter), and the
+// slope stays within a factor 2 of `prior`, the model's own law.
+double secant(bool have, double dx, double dy, double had, double prior) {
+  if (!have || std::abs(dx) < 0.1) return had;
+  const double slope = dy / dx;
+  return std::isfinite(slope) ? std::clamp(slope, 0.5 * prior, 2 * prior) : had;
+}
+
+// The next factors, by stages folded into one step: E from the moduli (linear), nu from
+// kn/ks, the strength level from BTS (or UCS), and with both, UCS/BTS from tau_c/sigma_c.
+// Throws an Error naming the target when it has moved out of reach.
+Factors next_factors(const CalibrateOptions& o, const Material& m0, const Factors& f, const Measured& m, Search& s) {
+  Factors n = f;
+  const bool have = s.have_prev;
+  if (asked(o.nu)) {
+    s.nu_slope = secant(have, std::log(f.ratio / s.prev.ratio), m.nu - s.prev_m.nu, s.nu_slope, Search{}.nu_slope);
+    // E's response to kn/ks from the last step, once E's own share (the moduli) is taken out.
+    const double dr = have ? std::log(f.ratio / s.prev.ratio) : 0;
+    if (have && std::abs(dr) > 0.1) {
+      const double a = (std::log(m.e / s.prev_m.e) - std::log(f.modulus / s.prev.modulus)) / dr;
+      if (std::isfinite(a)) s.e_ratio_slope = std::clamp(a, -1.6, -0.4);
+    }
+    const double want = (o.nu - m.nu) / s.nu_slope;
+    n.ratio = f.ratio * std::exp(std::clamp(want, -kMaxLogRatioStep, kMaxLogRatioStep));
+    const double lo = std::max(kRatioLo / m0.kn_over_ks, kRatioLo / m0.pb_kn_over_ks);
+    const double hi = std::min(kRatioHi / m0.kn_over_ks, kRatioHi / m0.pb_kn_over_ks);
+    // Out of reach: already at a bound and asked past it, or asked more than 2x past one.
+    const double needed = f.ratio * std::exp(want);
+    if ((n.ratio < lo && f.ratio <= lo * 1.0001) || (n.ratio > hi && f.ratio >= hi * 0.9999) || needed < lo / 2 ||
+        needed > 2 * hi)
+      throw Error("--target-nu " + number(o.nu) + ": out of reach: nu = " + number(m.nu) +
+                  " with the stiffness ratios kn/ks at their bound (" + number(m0.kn_over_ks * f.ratio) + ", bonds " +
+                  number(m0.pb_kn_over_ks * f.ratio) + "; the model keeps them in [" + number(kRatioLo) + ", " +
+                  number(kRatioHi) + "]); ask a nu nearer " + number(m.nu));
+    n.ratio = std::clamp(n.ratio, lo, hi);
+  }
+  // E from the moduli (proportional), less what the kn/ks move will do to it.
+  if (asked(o.e_gpa))
+    n.modulus = f.modulus * o.e_gpa / m.e * std::exp(-s.e_ratio_slope * std::log(n.ratio / f.ratio));
+  const bool bts = asked(o.bts_mpa), ucs = asked(o.ucs_mpa);
+  if (bts || ucs) {
+    // The strength level: both strengths by one factor, toward BTS when asked, else UCS.
+    const double level = std::sqrt(f.tensile * f.shear), prev_level = have ? std::sqrt(s.prev.tensile * s.prev.shear) : level;
+    const double got = bts ? m.bts : m.ucs, prev_got = bts ? s.prev_m.bts : s.prev_m.ucs;
+    s.strength_power =
+        secant(have, std::log(level / prev_level), std::log(got / prev_got), s.strength_power, Search{}.strength_power);
+    const double step = std::clamp(std::log((bts ? o.bts_mpa : o.ucs_mpa) / got) / s.strength_power, -kMaxLogStep, kMaxLogStep);
+    double ratio = f.shear / f.tensile;  // tau_c / sigma_c over the start's
+    if (bts && ucs) {
+      const double prev_ratio = have ? s.prev.shear / s.prev.tensile : ratio;
+      s.ratio_power = secant(have, std::log(ratio / prev_ratio), std::log((m.ucs / m.bts) / (s.prev_m.ucs / s.prev_m.bts)),
+                             s.ratio_power, Search{}.ratio_power);
+      const double want = std::log((o.ucs_mpa / o.bts_mpa) / (m.ucs / m.bts)) / s.ratio_power;
+      const double start_ratio = m0.pb_shear_mean / m0.pb_tensile_mean;
+      // Out of reach: the ratio the measured power asks for lies more than 2x past a bound.
+      const double absolute = ratio * std::exp(want) * start_ratio;
+      ratio *= std::exp(std::clamp(want, -kMaxLogRatioStep, kMaxLogRatioStep));
+      if (absolute < kStrengthRatioLo / 2 || absolute > 2 * kStrengthRatioHi || ratio * start_ratio < kStrengthRatioLo ||
+          ratio * start_ratio > kStrengthRatioHi)
+        throw Error("--target-ucs " + number(o.ucs_mpa) + " with --target-bts " + number(o.bts_mpa) + ": out of reach: "
+                    "UCS/BTS = " + number(o.ucs_mpa / o.bts_mpa) + " asked, " + number(m.ucs / m.bts) + " measured; the "
+                    "parallel-bond model would need a bond shear-to-tensile strength ratio of " + number(absolute) +
+                    ", outside [" + number(kStrengthRatioLo) + ", " + number(kStrengthRatioHi) +
+                    "]; ask UCS and BTS nearer the measured ratio, or one of them");
+    }
+    const double new_level = level * std::exp(step);
+    n.tensile = new_level / std::sqrt(ratio);
+    n.shear = new_level * std::sqrt(ratio);
+  }
+  s.have_prev = true;
+  s.prev = f;
+  s.prev_m = m;
+  return n;
+}
+
+std::string pm(double v, double se, int digits = 4) {
+  char b[64];
+  if (std::isfinite(se)) std::snprintf(b, sizeof b, "%.*g +- %.2g", digits, v, se);
+  else std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
+
+void validate(const CalibrateOptions& o) {
+  if (!asked(o.e_gpa) && !asked(o.nu) && !asked(o.ucs_mpa) && !asked(o.bts_mpa))
+    throw Error("calibrate: no target; give one or more of --target-e GPA, --target-nu NU, --target-ucs MPA, "
+                "--target-bts MPA");
+  if (asked(o.nu) && !(o.nu > 0 && o.nu < 1))
+    throw Error("--target-nu " + number(o.nu) + ": must be in (0, 1); give a Poisson's ratio, e.g. 0.2");
+  for (const auto& [name, v] : {std::pair<const char*, double>{"--target-e", o.e_gpa}, {"--target-ucs", o.ucs_mpa},
+                                {"--target-bts", o.bts_mpa}})
+    if (asked(v) && !(v > 0))
+      throw Error(std::string(name) + " " + number(v) + ": must be positive (GPa for E, MPa for UCS and BTS)");
+}
+
+int run_calibration(const CalibrateOptions& o) {
+  validate(o);
+  const ExecutorKind kind = parse_executor(o.executor);
+  const bool leads = executor_leads(kind);
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, available_cores());
+  const std::string self = fs::read_symlink("/proc/self/exe").string();
+  const Material m0 = start_material(o);
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec) throw Error("--out = " + o.out + ": cannot be created (" + ec.message() + "); give a writable folder");
+  const auto t0 = std::chrono::steady_clock::now();
+  make_packings(o, self, material_toml(m0, "# bpm2d calibrate: the starting material\n"), jobs, kind, leads);
+  Factors f;
+  Search search;
+  nlohmann::ordered_json log = {{"targets", {{"youngs_modulus_gpa", o.e_gpa}, {"poisson_ratio", o.nu},
+                                             {"ucs_mpa", o.ucs_mpa}, {"bts_mpa", o.bts_mpa}}},
+                                {"tolerance", o.tolerance}, {"nu_tolerance", o.nu_tolerance}, {"seeds", o.seeds},
+                                {"iterations", nlohmann::ordered_json::array()}};
+  std::ostringstream table;
+  table << "| iteration | E (GPa) | nu | UCS (MPa) | BTS (MPa) | Ec (GPa) | kn/ks | sigma_c (MPa) | tau_c (MPa) | "
+           "worst error / tolerance | runs made / reused |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  int runs_made = 0, runs_reused = 0;
+  std::string outcome, why;
+  for (int iter = 0; iter < o.max_iterations; ++iter) {
+    const Material m = apply(m0, f);
+    const std::string dir = o.out + "/iter_" + std::to_string(iter);
+    const std::string text = material_toml(m, "# bpm2d calibrate, iteration " + std::to_string(iter) + "\n");
+    if (leads) {
+      // A different material than this folder's runs were made with: they start afresh.
+      std::ifstream in(dir + "/material.toml");
+      std::stringstream had;
+      had << in.rdbuf();
+      if (had.str() != text) fs::remove_all(dir, ec);
+      fs::create_directories(dir, ec);
+      write_text(dir + "/material.toml", text);
+    }
+    IterationRuns it = iteration_runs(o, self, dir, text, leads);
+    const ExecutorResult result = execute(it.runs, jobs, kind);
+    if (result.worker) {
+      // An MPI worker rank: the next iteration's runs come from rank 0, which alone reads
+      // the results; the workers follow by the same arithmetic on the same files.
+      const Measured mw = measure(it);
+      if (mw.failed > 0 || !measured(o, mw) || worst_error(o, mw) <= 1) return 0;
+      try {
+        f = next_factors(o, m0, f, mw, search);
+      } catch (const Error&) {
+        return 0;
+      }
+      continue;
+    }
+    for (const ExecutorOutcome& r : result.report.outcomes) (r.skipped ? runs_reused : runs_made) += 1;
+    const Measured got = measure(it);
+    const double worst = worst_error(o, got);
+    std::fprintf(stderr, "bpm2d calibrate: iteration %d: E %.4g GPa, nu %.3g, UCS %.4g MPa, BTS %.4g MPa; worst error "
+                 "%.2f tolerances\n", iter, got.e, got.nu, got.ucs, got.bts, worst);
+    table << "| " << iter << " | " << pm(got.e, got.e_se) << " | " << pm(got.nu, got.nu_se, 3) << " | "
+          << pm(got.ucs, got.ucs_se) << " | " << pm(got.bts, got.bts_se) << " | " << number(m.contact_modulus / 1e9)
+          << " | " << number(m.kn_over_ks) << " | " << number(m.pb_tensile_mean / 1e6) << " | "
+          << number(m.pb_shear_mean / 1e6) << " | " << pm(worst, NAN, 3) << " | "
+          << it.runs.size() - std::count_if(result.report.outcomes.begin(), result.report.outcomes.end(),
+                                            [](const ExecutorOutcome& r) { return r.skipped; })
+          << " / " << std::count_if(result.report.outcomes.begin(), result.report.outcomes.end(),
+                                    [](const ExecutorOutcome& r) { return r.skipped; })
+          << " |\n";
+    log["iterations"].push_back({{"iteration", iter},
+                                 {"youngs_modulus_gpa", got.e}, {"youngs_modulus_se", got.e_se},
+                                 {"poisson_ratio", got.nu}, {"poisson_ratio_se", got.nu_se},
+                                 {"ucs_mpa", got.ucs}, {"ucs_se", got.ucs_se},
+                                 {"bts_mpa", got.bts}, {"bts_se", got.bts_se},
+                                 {"failed_runs", got.failed}, {"unmeasured_runs", got.unmeasured},
+                                 {"contact_modulus_pa", m.contact_modulus}, {"pb_modulus_pa", m.pb_modulus},
+                                 {"kn_over_ks", m.kn_over_ks}, {"pb_kn_over_ks", m.pb_kn_over_ks},
+                                 {"pb_tensile_mean_pa", m.pb_tensile_mean}, {"pb_shear_mean_pa", m.pb_shear_mean},
+                                 {"worst_error_in_tolerances", worst}});
+    if (got.failed > 0 || !measured(o, got)) {
+      outcome = "failed";
+      why = got.failed > 0 ? std::to_string(got.failed) + " run(s) of iteration " + std::to_string(iter) +
+                                 " did not complete (see " + dir + "/*/log.txt)"
+                           : "no UCS run of iteration " + std::to_string(iter) +
+                                 " gave a secant E and nu in range; use a larger specimen or more seeds";
+      break;
+    }
+    if (worst <= 1) {
+      outcome = "converged";
+      AtomicTextFile cm(o.out + "/calibrated_material.toml");
+      cm.stream() << material_toml(m, "# bpm2d calibrate: converged in " + std::to_string(iter + 1) +
+                                          " iterations of " + std::to_string(o.seeds) + " seed(s); see calibration.md\n");
+      cm.commit();
+      break;
+    }
+    try {
+      f = next_factors(o, m0, f, got, search);
+    } catch (const Error& e) {
+      outcome = "unreachable";
+      why = e.what();
+      break;
+    }
+    if (iter + 1 == o.max_iterations) {
+      outcome = "not converged";
+      why = "the targets were not met in " + std::to_string(o.max_iterations) + " iterations (--max-iterations)";
+    }
+  }
+  if (!leads) return 0;
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  log["outcome"] = outcome;
+  log["why"] = why;
+  log["runs_made"] = runs_made;
+  log["runs_reused"] = runs_reused;
+  log["wall_time_s"] = wall_s;
+  {
+    AtomicTextFile j(o.out + "/calibration.json");
+    j.stream() << log.dump(2) << "\n";
+    j.commit();
+    AtomicTextFile md(o.out + "/calibration.md");
+    md.stream() << "# Calibration: " << outcome << "\n\nTargets: E " << number(o.e_gpa) << " GPa, nu " << number(o.nu)
+                << ", UCS " << number(o.ucs_mpa) << " MPa, BTS " << number(o.bts_mpa) << " MPa (nan: not asked); "
+                << "tolerance " << number(100 * o.tolerance) << "% (nu +- " << number(o.nu_tolerance) << "); "
+                << o.seeds << " seed(s) a point; UCS " << number(o.width) << " x " << number(o.height) << " mm, "
+                << "Brazilian disc " << number(o.diameter) << " mm, particle size " << number(o.particle_size)
+                << " mm. Measured values are seed means +- standard error.\n\n"
+                << table.str() << "\n" << runs_made << " runs made, " << runs_reused << " reused, in "
+                << number(wall_s) << " s." << (why.empty() ? "" : "\n\n" + why) << "\n";
+    md.commit();
+  }
+  const std::string script = find_tool_script("plot_calibration.py");
+  if (!script.empty()) run_program({tool_python(), script, o.out}, true);
+  std::fprintf(stderr, "bpm2d calibrate: %s after %zu iteration(s), %d runs (%d reused) in %.1f s; %s/calibration.md\n",
+               outcome.c_str(), log["iterations"].size(), runs_made, runs_reused, wall_s, o.out.c_str());
+  if (outcome == "converged") return 0;
+  std::fprintf(stderr, "bpm2d calibrate: %s\n", why.c_str());
+  return outcome == "unreachable" ? 2 : 1;
+}
+
+}  // namespace
+
+void add_calibrate_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<CalibrateOptions>();
+  CLI::App* cmd = app.add_subcommand("calibrate", "Find micro-parameters that give lab properties (E, nu, UCS, BTS)");
+  cmd->add_option("--target-e", o->e_gpa, "Young's modulus, GPa (UCS test)")->check(CLI::PositiveNumber);
+  cmd->add_option("--target-nu", o->nu, "Poisson's ratio (UCS test)");
+  cmd->add_option("--target-ucs", o->ucs_mpa, "uniaxial compressive strength, MPa")->check(CLI::PositiveNumber);
+  cmd->add_option("--target-bts", o->bts_mpa, "Brazilian tensile strength, MPa")->check(CLI::PositiveNumber);
+  cmd->add_option("--tolerance", o->tolerance, "relative tolerance of E, UCS and BTS (0.05)")->check(CLI::Range(1e-4, 0.5));
+  cmd->add_option("--nu-tolerance", o->nu_tolerance, "absolute tolerance of nu (0.02)")->check(CLI::Range(1e-4, 0.5));
+  cmd->add_option("--width", o->width, "UCS specimen width, mm (12)")->check(CLI::PositiveNumber);
+  cmd->add_option("--height", o->height, "UCS specimen height, mm (24)")->check(CLI::PositiveNumber);
+  cmd->add_option("--diameter", o->diameter, "Brazilian disc diameter, mm (20)")->check(CLI::PositiveNumber);
+  cmd->add_option("--particle-size", o->particle_size, "Rmin, mm (0.27)")->check(CLI::PositiveNumber);
+  cmd->add_option("--velocity", o->velocity, "platen speed, m/s (0.016)")->check(CLI::PositiveNumber);
+  cmd->add_option("--seeds", o->seeds, "seeds averaged per point (3)")->check(CLI::Range(1, 100));
+  cmd->add_option("--max-iterations", o->max_iterations, "iterations before giving up (10)")->check(CLI::Range(1, 100));
+  cmd->add_option("--material", o->material_file, "starting material: a TOML file with a [material] table (Table 1)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--jobs", o->jobs, "runs at once (0: one per core)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", o->threads, "threads of each run (1)")->check(CLI::Range(1, 256));
+  cmd->add_option("--executor", o->executor, "local or mpi (under mpirun -n K)")->check(CLI::IsMember({"local", "mpi"}));
+  cmd->add_option("--out", o->out, "output folder (out/calibrate); finished runs in it are reused");
+  cmd->callback([o, &exit_code] { exit_code = run_calibration(*o); });
+}
+
+}  // namespace bpm::cli
