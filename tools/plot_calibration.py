@@ -11,6 +11,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 def value(v):
     """A number of calibration.json (NaN is written as null)."""
@@ -40,6 +41,7 @@ def main():
         ax.axhline(t, color="tab:green", lw=1)
         ax.errorbar(it, y, yerr=e, marker="o", color="tab:blue", capsize=3, label="measured (seed mean)")
         ax.set_xlabel("iteration")
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
         ax.set_title(label, fontsize=10)
         ax.grid(alpha=0.3)
     axes[0][0].legend(fontsize=7)
