@@ -82,6 +82,17 @@ BPM_C_API bpm_status bpm_build_rectangle(bpm_sim* sim, double width, double heig
                                          uint64_t seed);
 BPM_C_API bpm_status bpm_install_bonds(bpm_sim* sim, double max_gap, int64_t* made /* may be NULL */);
 
+/* A periodic cell [0, lx) x [0, ly) (m; docs/physics.md "Periodic cell"): no walls, contacts
+ * and bonds across its sides; (0, 0) removes it. Each axis (0: x, 1: y) moves at a strain
+ * rate (1/s, > 0 extends), or, with stress_control set, is servo-held at `stress` (Pa,
+ * compression positive) with |rate| <= max_strain_rate. bpm_periodic_cell reads the cell's
+ * lengths and its Love-Weber stress of the last step (any pointer may be NULL). */
+BPM_C_API bpm_status bpm_set_periodic_cell(bpm_sim* sim, double lx, double ly);
+BPM_C_API bpm_status bpm_set_cell_control(bpm_sim* sim, int axis, int stress_control, double strain_rate,
+                                          double stress, double max_strain_rate);
+BPM_C_API bpm_status bpm_periodic_cell(const bpm_sim* sim, double* lx, double* ly, double* stress_xx,
+                                       double* stress_yy, double* stress_xy);
+
 BPM_C_API bpm_status bpm_step(bpm_sim* sim, int64_t steps);
 BPM_C_API bpm_status bpm_count(const bpm_sim* sim, bpm_store store, size_t* rows);
 

@@ -180,6 +180,42 @@ bpm_status bpm_install_bonds(bpm_sim* sim, double max_gap, int64_t* made) {
   });
 }
 
+bpm_status bpm_set_periodic_cell(bpm_sim* sim, double lx, double ly) {
+  if (!sim) return null_argument("bpm_set_periodic_cell", "sim");
+  return guarded("bpm_set_periodic_cell", [&] {
+    sim->sim.set_periodic_cell(lx, ly);
+    return BPM_OK;
+  });
+}
+
+bpm_status bpm_set_cell_control(bpm_sim* sim, int axis, int stress_control, double strain_rate, double stress,
+                                double max_strain_rate) {
+  if (!sim) return null_argument("bpm_set_cell_control", "sim");
+  return guarded("bpm_set_cell_control", [&] {
+    bpm::CellAxisControl c;
+    c.mode = stress_control ? bpm::CellControl::kStress : bpm::CellControl::kStrainRate;
+    c.strain_rate = strain_rate;
+    c.stress = stress;
+    c.max_strain_rate = max_strain_rate;
+    sim->sim.set_cell_control(axis, c);
+    return BPM_OK;
+  });
+}
+
+bpm_status bpm_periodic_cell(const bpm_sim* sim, double* lx, double* ly, double* stress_xx, double* stress_yy,
+                             double* stress_xy) {
+  if (!sim) return null_argument("bpm_periodic_cell", "sim");
+  return guarded("bpm_periodic_cell", [&] {
+    const bpm::PeriodicCellState c = sim->sim.periodic_cell();
+    if (lx) *lx = c.lx;
+    if (ly) *ly = c.ly;
+    if (stress_xx) *stress_xx = c.stress_xx;
+    if (stress_yy) *stress_yy = c.stress_yy;
+    if (stress_xy) *stress_xy = c.stress_xy;
+    return BPM_OK;
+  });
+}
+
 bpm_status bpm_step(bpm_sim* sim, int64_t steps) {
   if (!sim) return null_argument("bpm_step", "sim");
   return guarded("bpm_step", [&] {

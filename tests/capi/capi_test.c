@@ -110,6 +110,33 @@ int main(void) {
               "genesis into a full simulation");
   bpm_destroy(sim);
   bpm_destroy(NULL);
+
+  /* A bonded hexagonal lattice of 4 x 4 discs in a periodic cell, shortened along y with
+     x held at zero stress: the cell shrinks and carries a compressive sigma_yy. */
+  bpm_sim* cell = NULL;
+  check(bpm_create(NULL, &cell) == BPM_OK, "create a periodic simulation");
+  check(bpm_add_material(cell, "linear", &mat) == BPM_OK, "its material");
+  const double R = 1e-3, h = sqrt(3.0) * R;
+  double cx[16], cy[16], cr[16];
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      cx[4 * j + i] = (i + 0.25 + 0.5 * (j % 2)) * 2 * R;
+      cy[4 * j + i] = (j + 0.5) * h;
+      cr[4 * j + i] = R;
+    }
+  check(bpm_set_periodic_cell(cell, 8 * R, 4 * h) == BPM_OK, "a periodic cell");
+  check(bpm_add_discs(cell, 16, cx, cy, cr, NULL, NULL) == BPM_OK, "its lattice");
+  int64_t bonds = 0;
+  check(bpm_install_bonds(cell, 1e-9, &bonds) == BPM_OK && bonds == 48, "every lattice pair bonded, across the sides too");
+  check(bpm_set_cell_control(cell, 1, 0, -1.0, 0, 0) == BPM_OK, "y at a strain rate");
+  check(bpm_set_cell_control(cell, 0, 1, 0, 0, 10.0) == BPM_OK, "x servo-held at zero stress");
+  check(bpm_step(cell, 2000) == BPM_OK, "step the cell");
+  double lx = 0, ly = 0, sxx = 0, syy = 0;
+  check(bpm_periodic_cell(cell, &lx, &ly, &sxx, &syy, NULL) == BPM_OK, "read the cell");
+  check(ly < 4 * h && syy > 0 && fabs(sxx) < 0.05 * syy, "the cell shortened and carries sigma_yy, sigma_xx held near 0");
+  check_error(bpm_set_cell_control(cell, 5, 0, 0, 0, 0), BPM_ERROR_INPUT, "axis", "bad cell axis");
+  check_error(bpm_set_periodic_cell(cell, -1, 1), BPM_ERROR_INPUT, "lx", "negative cell length");
+  bpm_destroy(cell);
   printf("%s: %d passed, %d failed\n", bpm_version(), passed, failed);
   return failed == 0 ? 0 : 1;
 }
