@@ -9,6 +9,10 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 cd "$dir"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader
+# Under the sanitizers (tools/sanitize.sh): OpenMPI's own allocations, left at MPI_Finalize
+# in its libraries and plugins, are reported as leaks; leak checking is off for this test
+# (the others check the engine's), address and undefined-behaviour checks stay on.
+if [[ -n ${ASAN_OPTIONS:-} ]]; then export ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0"; fi
 fails=0
 study="study paper --quick --seeds 1 --no-report"
 "$mpirun" --allow-run-as-root --oversubscribe -n 3 "$bin" $study --executor mpi --out mpi > mpi.log 2>&1 \
