@@ -72,6 +72,7 @@ BPM_HD inline void disc_contact_body(const ContactView& c, const ParticleView& p
   const bool active = touching || bonded;  // else open: the contact is gone
   const Real overlap = touching ? g.overlap : Real(0);  // the laws see no negative overlap
   Real fn = Real(0), fs = Real(0), moment = Real(0);
+  Real bond_kn = Real(0), bond_ks = Real(0);  // an intact bond's springs (the periodic cell's gain reads them)
   if constexpr (F::kShear) {
     Real dvx = p.vx[b] - p.vx[a], dvy = p.vy[b] - p.vy[a];
     if constexpr (kPeriodic) add_affine_velocity(box, dx, dy, dvx, dvy);
@@ -87,6 +88,8 @@ BPM_HD inline void disc_contact_body(const ContactView& c, const ParticleView& p
     slip += touching ? cf.slip_loss : dropped;
     if constexpr (F::kBonds) {
       const BondGeometry bg = ParallelBond::geometry(bonds.template row<kOneMaterial>(p, a, b), ra, rb);
+      bond_kn = bonded ? bg.kn_area : Real(0);
+      bond_ks = bonded ? bg.ks_area : Real(0);
       const Real bfn0 = c.bfn[k], bfs0 = c.bfs[k], bm0 = c.bm[k];
       const BondForces bf = bond_update(bg, {bfn0, bfs0, bm0}, inc.dun, inc.dus, inc.dtheta);
       const std::uint8_t state = bond_failure(bg, bf, c.sigma_c[k], c.tau_c[k]);
@@ -118,16 +121,11 @@ BPM_HD inline void disc_contact_body(const ContactView& c, const ParticleView& p
     cell.sxy += fx * dy;
     // Affine stiffness d sigma_xx / d eps_x = sum d_x^2 (kn n_x^2 + ks n_y^2) / A (and y):
     // the stress controller's gain. The contact's tangent and the bond's springs.
-    Real kn = Real(0), ks = Real(0);
+    Real kn = bond_kn, ks = bond_ks;
     if (touching) {
       const ContactStiffness ck = Model::stiffness(law_ab, overlap, radius);
-      kn = ck.kn;
-      ks = ck.ks;
-    }
-    if constexpr (F::kBonds) {
-      const BondGeometry bg = ParallelBond::geometry(bonds.template row<kOneMaterial>(p, a, b), ra, rb);
-      kn += bonded ? bg.kn_area : Real(0);
-      ks += bonded ? bg.ks_area : Real(0);
+      kn += ck.kn;
+      ks += ck.ks;
     }
     const Real nx2 = g.nx * g.nx, ny2 = g.ny * g.ny;
     cell.kxx += dx * dx * (kn * nx2 + ks * ny2);

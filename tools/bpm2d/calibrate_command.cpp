@@ -163,6 +163,18 @@ void write_text(const std::string& path, const std::string& text) {
   f.commit();
 }
 
+// Writes `text` to `file` in `dir`; when the file held something else (another material,
+// size or seed), the runs in `dir` were made for that and are removed first.
+void renew_folder(const std::string& dir, const std::string& file, const std::string& text) {
+  std::ifstream in(file);
+  std::stringstream had;
+  had << in.rdbuf();
+  std::error_code ec;
+  if (had.str() != text) fs::remove_all(dir, ec);
+  fs::create_directories(dir, ec);
+  write_text(file, text);
+}
+
 // The bonds of a packing's frame 0 (intact ones) as CSV rows of the packing, for
 // [bonds] mode = "file".
 void write_bonds_csv(const std::string& dir) {
@@ -204,15 +216,7 @@ bool make_packings(const CalibrateOptions& o, const std::string& self, const std
   for (const Specimen& sp : specimens(o)) {
     const std::string dir = o.out + "/packings/" + sp.name, scene = dir + ".toml";
     const std::string text = packing_scene(o, sp, material);
-    if (leads) {
-      std::ifstream in(scene);
-      std::stringstream had;
-      had << in.rdbuf();
-      std::error_code ec;
-      if (had.str() != text) fs::remove_all(dir, ec);  // another starting material or size: packed afresh
-      fs::create_directories(dir, ec);
-      write_text(scene, text);
-    }
+    if (leads) renew_folder(dir, scene, text);  // another starting material or size: packed afresh
     runs.push_back(scene_run(self, scene, dir, cost_of(o, sp)));
     dirs.push_back(dir);
   }
@@ -434,15 +438,7 @@ int run_calibration(const CalibrateOptions& o) {
     const Material m = apply(m0, f);
     const std::string dir = o.out + "/iter_" + std::to_string(iter);
     const std::string text = material_toml(m, "# bpm2d calibrate, iteration " + std::to_string(iter) + "\n");
-    if (leads) {
-      // A different material than this folder's runs were made with: they start afresh.
-      std::ifstream in(dir + "/material.toml");
-      std::stringstream had;
-      had << in.rdbuf();
-      if (had.str() != text) fs::remove_all(dir, ec);
-      fs::create_directories(dir, ec);
-      write_text(dir + "/material.toml", text);
-    }
+    if (leads) renew_folder(dir, dir + "/material.toml", text);  // another material: its runs start afresh
     IterationRuns it = iteration_runs(o, self, dir, text, leads);
     const ExecutorResult result = execute(it.runs, jobs, kind);
     if (result.worker) {
@@ -457,7 +453,11 @@ int run_calibration(const CalibrateOptions& o) {
       }
       continue;
     }
-    for (const ExecutorOutcome& r : result.report.outcomes) (r.skipped ? runs_reused : runs_made) += 1;
+    int reused = 0;
+    for (const ExecutorOutcome& r : result.report.outcomes) reused += r.skipped;
+    const int made = static_cast<int>(it.runs.size()) - reused;
+    runs_made += made;
+    runs_reused += reused;
     const Measured got = measure(it);
     const double worst = worst_error(o, got);
     std::fprintf(stderr, "bpm2d calibrate: iteration %d: E %.4g GPa, nu %.3g, UCS %.4g MPa, BTS %.4g MPa; worst error "
@@ -466,11 +466,7 @@ int run_calibration(const CalibrateOptions& o) {
           << pm(got.ucs, got.ucs_se) << " | " << pm(got.bts, got.bts_se) << " | " << number(m.contact_modulus / 1e9)
           << " | " << number(m.kn_over_ks) << " | " << number(m.pb_tensile_mean / 1e6) << " | "
           << number(m.pb_shear_mean / 1e6) << " | " << pm(worst, NAN, 3) << " | "
-          << it.runs.size() - std::count_if(result.report.outcomes.begin(), result.report.outcomes.end(),
-                                            [](const ExecutorOutcome& r) { return r.skipped; })
-          << " / " << std::count_if(result.report.outcomes.begin(), result.report.outcomes.end(),
-                                    [](const ExecutorOutcome& r) { return r.skipped; })
-          << " |\n";
+          << made << " / " << reused << " |\n";
     log["iterations"].push_back({{"iteration", iter},
                                  {"youngs_modulus_gpa", got.e}, {"youngs_modulus_se", got.e_se},
                                  {"poisson_ratio", got.nu}, {"poisson_ratio_se", got.nu_se},

@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -22,6 +21,7 @@
 #include "tools/scene/scene.hpp"
 #include "tools/scene/scripts.hpp"
 #include "executor.hpp"
+#include "run_results.hpp"
 
 namespace bpm::cli {
 namespace {
@@ -121,14 +121,6 @@ std::vector<Case> paper_cases(const StudyOptions& o) {
   return out;
 }
 
-// A case is done when its summary.json says so (read as JSON: a damaged or half file is
-// not done, and the case runs again).
-bool completed(const std::string& dir) {
-  std::ifstream in(dir + "/summary.json");
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  return j.is_object() && j.value("status", "") == "completed";
-}
-
 // `self args... --out dir --overwrite` with stdout and stderr into dir/log.txt (an
 // unfinished case of an earlier run starts again).
 ExecutorRun run_of(const std::string& self, const Case& c, const std::string& dir) {
@@ -141,14 +133,8 @@ ExecutorRun run_of(const std::string& self, const Case& c, const std::string& di
   return r;
 }
 
-struct Outcome {
-  int exit_code = 0;
-  double wall_s = 0;
-  bool skipped = false;
-};
-
 // study.json through nlohmann::json: shortest round-trip numbers, real booleans.
-void write_manifest(const StudyOptions& o, const std::vector<Case>& cases, const std::vector<Outcome>& out,
+void write_manifest(const StudyOptions& o, const std::vector<Case>& cases, const std::vector<ExecutorOutcome>& out,
                     double wall_s, const std::string& path) {
   nlohmann::ordered_json j = {{"study", o.study},
                               {"engine_version", kVersion},
@@ -186,14 +172,13 @@ int run_study(StudyOptions o) {
   if (ec) throw Error("--out = " + o.out + ": cannot be created (" + ec.message() + "); give a writable folder");
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   const std::vector<Case> cases = paper_cases(o);
-  std::vector<Outcome> outcome(cases.size());
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<ExecutorRun> runs;
   for (const Case& c : cases) {
     const std::string dir = o.out + "/cases/" + c.name;
     fs::create_directories(dir);
     runs.push_back(run_of(self, c, dir));
-    runs.back().skip = completed(dir);  // finished in an earlier run of the study: keep it
+    runs.back().skip = run_completed(dir);  // finished in an earlier run of the study: keep it
   }
   std::size_t done = 0;
   const ExecutorKind kind = parse_executor(o.executor);
@@ -211,9 +196,9 @@ int run_study(StudyOptions o) {
   });
   if (result.worker) return 0;  // an MPI rank above 0: rank 0 writes the study
   const ExecutorReport& report = result.report;
-  for (std::size_t k = 0; k < cases.size(); ++k)
-    outcome[k] = {report.outcomes[k].exit_code, report.outcomes[k].wall_s, report.outcomes[k].skipped};
-  const std::size_t failed = std::count_if(outcome.begin(), outcome.end(), [](const Outcome& x) { return x.exit_code != 0; });
+  const std::vector<ExecutorOutcome>& outcome = report.outcomes;
+  const std::size_t failed =
+      std::count_if(outcome.begin(), outcome.end(), [](const ExecutorOutcome& x) { return x.exit_code != 0; });
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_manifest(o, cases, outcome, wall_s, o.out + "/study.json");
   if (report.signal) {
