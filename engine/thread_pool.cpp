@@ -25,7 +25,7 @@ ThreadPool::ThreadPool(int threads) : cursors_(threads < 1 ? 1 : threads) {
 
 ThreadPool::~ThreadPool() {
   stop_.store(true, std::memory_order_relaxed);
-  epoch_.fetch_add(1, std::memory_order_release);
+  epoch_.fetch_add(2, std::memory_order_release);  // a published (even) epoch that asks the workers to stop
   epoch_.notify_all();
   for (std::thread& t : workers_) t.join();
 }
@@ -57,7 +57,11 @@ void ThreadPool::worker(int self) {
   std::uint32_t seen = 0;
   for (;;) {
     std::uint32_t e = epoch_.load(std::memory_order_acquire);
-    for (int spin = 0; e == seen; e = epoch_.load(std::memory_order_acquire)) {
+    for (int spin = 0; e == seen || (e & 1u); e = epoch_.load(std::memory_order_acquire)) {
+      if (e & 1u) {  // a job is being published: a few stores away
+        BPM_PAUSE();
+        continue;
+      }
       if (++spin < kSpinBeforeSleep) {
         BPM_PAUSE();
         continue;
@@ -69,14 +73,26 @@ void ThreadPool::worker(int self) {
     }
     seen = e;
     if (stop_.load(std::memory_order_relaxed)) return;
-    work(self, e, chunks_.load(std::memory_order_relaxed), job_.load(std::memory_order_relaxed),
-         ctx_.load(std::memory_order_relaxed));
+    const Index chunks = chunks_.load(std::memory_order_relaxed);
+    const Job job = job_.load(std::memory_order_relaxed);
+    void* const ctx = ctx_.load(std::memory_order_relaxed);
+    // Seqlock read: the job read above is epoch e's only if the epoch has not moved on
+    // meanwhile. If it has, these may be a newer job's, which this worker must not run
+    // as e's (it would claim a chunk of the new job past e's end, before the new job's
+    // cursors are set, and that chunk would run twice); the newer job is found next loop.
+    std::atomic_thread_fence(std::memory_order_acquire);
+    if (epoch_.load(std::memory_order_relaxed) != e) continue;
+    work(self, e, chunks, job, ctx);
   }
 }
 
 void ThreadPool::dispatch(Index chunks, Job job, void* ctx) {
   if (chunks <= 0) return;
-  const std::uint32_t e = epoch_.load(std::memory_order_relaxed) + 1;
+  // Seqlock write (see worker): the epoch is odd while the job is being written, even
+  // once it is published.
+  const std::uint32_t e = epoch_.load(std::memory_order_relaxed) + 2;
+  epoch_.store(e - 1, std::memory_order_relaxed);
+  std::atomic_thread_fence(std::memory_order_release);
   chunks_.store(chunks, std::memory_order_relaxed);
   job_.store(job, std::memory_order_relaxed);
   ctx_.store(ctx, std::memory_order_relaxed);

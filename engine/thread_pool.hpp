@@ -52,8 +52,9 @@ class ThreadPool {
   alignas(64) std::atomic<std::uint32_t> epoch_{0};
   alignas(64) std::atomic<Index> done_{0};
   alignas(64) std::atomic<int> sleepers_{0};
-  // The job of the current epoch (read by a worker after it saw the epoch; a late
-  // worker may read a newer job's, and then finds the epoch changed and takes nothing).
+  // The job of the current epoch, written under a seqlock: the epoch is odd while
+  // dispatch writes it, even once published; a worker runs it only if the epoch it saw
+  // is still the epoch after reading it (else it may hold a newer job's fields).
   std::atomic<Index> chunks_{0};
   std::atomic<Job> job_{nullptr};
   std::atomic<void*> ctx_{nullptr};

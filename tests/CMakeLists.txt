@@ -7,6 +7,7 @@ add_executable(bpm_tests
   clump_test.cpp
   contact_law_test.cpp
   determinism_test.cpp
+  thread_pool_test.cpp
   energy_test.cpp
   errors_test.cpp
   genesis_test.cpp
