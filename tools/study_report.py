@@ -223,10 +223,16 @@ def main():
                 fmt((r.get("pattern") or {}).get("diagonality"), 1, 3), r.get("energy_closure_max"),
                 fmt(r.get("case_wall_s"), 1, 1)] for r in rows])
 
+    material = study.get("material", "")
+    clumps = study.get("brazilian_clump_fraction", 0) or 0
+    material_words = ("the material of `%s`" % os.path.basename(material) if material
+                      else "Table 1 of the paper as printed (bpm2d's default material)")
     md = ["# The study of shared/paper/000, run by bpm2d", ""]
     total_case_s = sum(r.get("case_wall_s") or 0 for r in rows)
+    flags = (" --quick" if study["quick"] else "") + (" --material %s" % os.path.relpath(material) if material else "") + (
+        " --clump-fraction %g" % clumps if clumps else "")
     md += ["`bpm2d study paper --out %s --seeds %d --jobs %d%s` at %s (engine %s)." % (
-        folder, seeds, study["jobs"], " --quick" if study["quick"] else "", study["git_sha"], study["engine_version"]),
+        folder, seeds, study["jobs"], flags, study["git_sha"], study["engine_version"]),
         "",
         "- **Run time**: %.1f s of wall time for this invocation (%d jobs of %d thread(s) on this machine); "
         "the cases' own test times add up to %.1f s%s." % (
@@ -234,8 +240,9 @@ def main():
             " (some cases were finished by an earlier invocation and skipped)" if any(r["skipped"] for r in rows) else ""),
         "- **Cases**: %d finished, %d failed%s." % (len(ok), len(failed),
                                                   (": " + ", ".join(r["name"] for r in failed)) if failed else ""),
-        "- **Parameters**: Table 1 of the paper as printed (bpm2d's default material), platens at %.3g m/s "
-        "each, time-step safety factor %.2g, seeds 1..%d." % (study["velocity_m_s"], study["timestep_factor"], seeds),
+        "- **Parameters**: %s, platens at %.3g m/s "
+        "each, time-step safety factor %.2g, seeds 1..%d." % (material_words, study["velocity_m_s"],
+                                                             study["timestep_factor"], seeds),
         ""]
     if study["quick"]:
         md += ["**Quick mode**: smaller specimens (scales 3-12 mm, the size series on 12x24 mm, a 20 mm "
@@ -249,7 +256,10 @@ def main():
            "the platens under and over the two halves move at the test speed in opposite directions.",
            "- *Semicircular* in the captions of Figs. 5-6: the text and Figs. 2-3 describe rectangles, so the "
            "UCS models are rectangles W x 2W; the Brazilian calibration is a full disc.",
-           "- *Brazilian*: a disc without the paper's clumps (clumps are not built yet).", ""]
+           ("- *Brazilian*: %g of the disc's discs are rigid clumps of two overlapping discs of the same area, "
+            "as the paper's calibration disc had clumps (docs/physics.md \"Clumps\")." % clumps if clumps else
+            "- *Brazilian*: a disc of single discs, without the paper's clumps (`--clump-fraction 0.3` adds them)."),
+           ""]
 
     verdicts = []
     # Brazilian calibration (Table 2)
@@ -259,11 +269,15 @@ def main():
     if m is not None:
         md += ["| | BTS (MPa) |", "|---|---|", "| paper, laboratory | %.1f |" % PAPER_BTS_LAB,
                "| paper, PFC2D | %.1f |" % PAPER_BTS_NUMERICAL,
-               "| bpm2d, D = %g mm, %d seeds | %.2f +- %.2f |" % (bz[0]["diameter_mm"], len(bz), m, s), "",
-               "With Table 1 as printed bpm2d's disc is %.1f times the paper's numerical BTS: the printed "
-               "micro-parameters do not give the paper's calibration (docs/physics-notes.md), so every strength "
-               "below is in absolute terms higher than the paper's; the claims are about trends." % (
-                   m / PAPER_BTS_NUMERICAL), ""]
+               "| bpm2d, D = %g mm, %d seeds | %.2f +- %.2f |" % (bz[0]["diameter_mm"], len(bz), m, s), ""]
+        if material:
+            md += ["With this material bpm2d's disc gives %.2f times the paper's numerical BTS." % (
+                m / PAPER_BTS_NUMERICAL), ""]
+        else:
+            md += ["With Table 1 as printed bpm2d's disc is %.1f times the paper's numerical BTS: the printed "
+                   "micro-parameters do not give the paper's calibration (docs/physics-notes.md), so every strength "
+                   "below is in absolute terms higher than the paper's; the claims are about trends." % (
+                       m / PAPER_BTS_NUMERICAL), ""]
         write_csv(os.path.join(folder, "tables", "brazilian.csv"), ["seed", "bts_mpa", "n_particles"],
                   [[r["seed"], fmt(r["peak_stress_pa"], 1e6, 4), r["n_particles"]] for r in bz])
         pattern_panels(os.path.join(folder, "figures", "pattern_brazilian.png"), bz[:1],

@@ -110,6 +110,7 @@ void check_overlaps(const std::vector<PackedDisc>& discs, const std::string& pat
         for (std::size_t b : it->second) {
           if (b <= a) continue;
           const PackedDisc& q = discs[b];
+          if (p.clump != 0 && p.clump == q.clump) continue;  // members of one clump overlap by design
           const double overlap = p.radius + q.radius - std::hypot(p.x - q.x, p.y - q.y);
           const double smaller = std::min(p.radius, q.radius);
           if (overlap > kMaxOverlapFraction * smaller)
@@ -149,15 +150,21 @@ std::vector<PackedDisc> read_h5(const std::string& path, const std::string& grou
     H5::Group g = f.openGroup(group);
     const auto x = h5::read_vector<double>(g, "x"), y = h5::read_vector<double>(g, "y");
     const auto r = h5::read_vector<double>(g, "radius");
-    std::vector<std::int64_t> fixed;
+    std::vector<std::int64_t> fixed, clump;
     if (g.nameExists("fixed")) fixed = h5::read_vector<std::int64_t>(g, "fixed");
-    if (x.size() != y.size() || x.size() != r.size() || (!fixed.empty() && fixed.size() != x.size()))
-      throw Error("packing_file = " + path + ": datasets x, y, radius (and fixed) in " + group +
+    if (g.nameExists("clump")) clump = h5::read_vector<std::int64_t>(g, "clump");
+    if (x.size() != y.size() || x.size() != r.size() || (!fixed.empty() && fixed.size() != x.size()) ||
+        (!clump.empty() && clump.size() != x.size()))
+      throw Error("packing_file = " + path + ": datasets x, y, radius (and fixed, clump) in " + group +
                   " differ in length; give one value per disc in each");
     std::vector<PackedDisc> out(x.size());
     for (std::size_t k = 0; k < x.size(); ++k) {
-      out[k] = {x[k], y[k], r[k], !fixed.empty() && fixed[k] != 0};
-      check_disc(out[k], "packing_file = " + path + ": " + group + " disc " + std::to_string(k));
+      out[k] = {x[k], y[k], r[k], !fixed.empty() && fixed[k] != 0, clump.empty() ? 0 : clump[k]};
+      const std::string where = "packing_file = " + path + ": " + group + " disc " + std::to_string(k);
+      check_disc(out[k], where);
+      if (out[k].clump < 0) fail_value(where + ": clump", out[k].clump, "is negative", "give 0 (no clump) or 1 + a clump index");
+      if (out[k].clump != 0 && out[k].fixed)
+        fail_value(where + ": fixed", 1, "a clump member cannot be fixed", "give fixed 0 to clump members");
     }
     if (out.empty()) throw Error("packing_file = " + path + ": " + group + " holds no disc");
     check_overlaps(out, path);

@@ -70,3 +70,48 @@ msg=$("$bin" run "$dir/far.toml" --out "$dir/far" --quiet 2>&1); rc=$?
 set -e
 [[ $rc -eq 2 ]] && grep -q "bond pair 0, 15" <<<"$msg" || { echo "far pair: rc=$rc $msg"; exit 1; }
 echo "far pair refused: $msg"
+
+# Clumps travel in a packing's "clump" column (a run.h5 frame's): two clumps of two
+# overlapping discs each, pressed 0.02 mm into each other, and a free disc apart. They
+# push apart as rigid bodies: each clump's members stay 1 mm apart, and with equal masses
+# and no wall the pair's centre of mass stays where it was (action equals reaction).
+"$py" - "$dir" <<'PY'
+import sys, h5py, numpy as np
+d = sys.argv[1]
+with h5py.File(d + "/clumps.h5", "w") as f:
+    g = f.create_group("frames/000000")
+    g["x"] = np.array([0.0, 1e-3, 2.98e-3, 3.98e-3, 0.0])
+    g["y"] = np.array([0.0, 0.0, 0.0, 0.0, 10e-3])
+    g["radius"] = np.full(5, 1e-3)
+    g["clump"] = np.array([1, 1, 2, 2, 0])
+with h5py.File(d + "/lonely.h5", "w") as f:
+    g = f.create_group("f")
+    g["x"], g["y"], g["radius"], g["clump"] = np.array([0.0, 5e-3]), np.zeros(2), np.full(2, 1e-3), np.array([1, 0])
+PY
+sed -e "s|$dir/pack.h5|$dir/clumps.h5|" -e "s|/frames/000003|/frames/000000|" "$dir/h5.toml" > "$dir/clumps.toml"
+"$bin" run "$dir/clumps.toml" --out "$dir/clumps" --quiet --no-pictures
+"$py" - "$dir" <<'PY'
+import sys, json, h5py, numpy as np
+d = sys.argv[1]
+s = json.load(open(d + "/clumps/summary.json"))
+assert s["n_particles"] == 5 and s["clumps"] == 2, s
+with h5py.File(d + "/clumps/run.h5", "r") as f:
+    last = f["frames"][sorted(f["frames"].keys())[-1]]
+    x, y, c, i = last["x"][:], last["y"][:], last["clump"][:], last["id"][:]
+    x, y, c = x[np.argsort(i)], y[np.argsort(i)], c[np.argsort(i)]
+assert c[0] == c[1] != 0 and c[2] == c[3] != 0 and c[0] != c[2] and c[4] == 0, c
+for a, b in ((0, 1), (2, 3)):
+    assert abs(np.hypot(x[b] - x[a], y[b] - y[a]) - 1e-3) < 1e-12, (a, b, x, y)
+gap = (x[2] - x[1]) - 2e-3
+assert gap > -0.02e-3 + 1e-9, gap  # they moved apart
+com = x[:4].mean()
+assert abs(com - (0 + 1e-3 + 2.98e-3 + 3.98e-3) / 4) < 1e-12, com
+print("clumps from a packing file ok: 2 rigid clumps, gap %.3g m, centre of mass held" % gap)
+PY
+sed -e "s|$dir/pack.h5|$dir/lonely.h5|" -e "s|/frames/000003|/f|" "$dir/h5.toml" > "$dir/lonely.toml"
+set +e
+msg=$("$bin" run "$dir/lonely.toml" --out "$dir/lonely" --quiet 2>&1); rc=$?
+set -e
+[[ $rc -eq 2 ]] && grep -q "clump 1 has one disc" <<<"$msg" && [[ ! -e "$dir/lonely/summary.json" ]] ||
+  { echo "lonely clump member: rc=$rc $msg"; exit 1; }
+echo "one-disc clump refused: $msg"

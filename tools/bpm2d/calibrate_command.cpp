@@ -38,6 +38,7 @@ struct CalibrateOptions {
   double nu_tolerance = 0.02;  // absolute
   double width = 12, height = 24, diameter = 20, particle_size = 0.27;  // mm
   double velocity = 0.016;
+  double clump_fraction = 0;  // of the packings' discs made clumps of two (the paper's Brazilian disc: clumped)
   int seeds = 3, max_iterations = 10, jobs = 0, threads = 1;
   std::string material_file, out = "out/calibrate", executor = "local";
 };
@@ -142,7 +143,10 @@ std::string packing_scene(const CalibrateOptions& o, const Specimen& sp, const s
   os << material << "\n[specimen]\n";
   if (sp.test == "ucs") os << "shape = \"rectangle\"\nwidth = \"" << number(o.width) << " mm\"\nheight = \"" << number(o.height) << " mm\"\n";
   else os << "shape = \"disc\"\ndiameter = \"" << number(o.diameter) << " mm\"\n";
-  os << "particle_size = \"" << number(o.particle_size) << " mm\"\n\n[test]\nkind = \"none\"\n"
+  os << "particle_size = \"" << number(o.particle_size) << " mm\"\n";
+  // The clumps travel with the packing: frame 0's "clump" column (engine/io/packing_file.hpp).
+  if (o.clump_fraction > 0) os << "clump_fraction = " << number(o.clump_fraction) << "\n";
+  os << "\n[test]\nkind = \"none\"\n"
      << run_table(o, sp.seed, "steps = 1\n");
   return os.str();
 }
@@ -522,7 +526,8 @@ int run_calibration(const CalibrateOptions& o) {
                 << "tolerance " << number(100 * o.tolerance) << "% (nu +- " << number(o.nu_tolerance) << "); "
                 << o.seeds << " seed(s) a point; UCS " << number(o.width) << " x " << number(o.height) << " mm, "
                 << "Brazilian disc " << number(o.diameter) << " mm, particle size " << number(o.particle_size)
-                << " mm. Measured values are seed means +- standard error.\n\n"
+                << " mm" << (o.clump_fraction > 0 ? ", " + number(o.clump_fraction) + " of the discs clumps of two" : "")
+                << ". Measured values are seed means +- standard error.\n\n"
                 << table.str() << "\n" << runs_made << " runs made, " << runs_reused << " reused, in "
                 << number(wall_s) << " s." << (why.empty() ? "" : "\n\n" + why) << "\n";
     md.commit();
@@ -552,6 +557,9 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--diameter", o->diameter, "Brazilian disc diameter, mm (20)")->check(CLI::PositiveNumber);
   cmd->add_option("--particle-size", o->particle_size, "Rmin, mm (0.27)")->check(CLI::PositiveNumber);
   cmd->add_option("--velocity", o->velocity, "platen speed, m/s (0.016)")->check(CLI::PositiveNumber);
+  cmd->add_option("--clump-fraction", o->clump_fraction,
+                  "fraction of the specimens' discs made clumps of two (0; the paper's Brazilian disc: 0.3)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--seeds", o->seeds, "seeds averaged per point (3)")->check(CLI::Range(1, 100));
   cmd->add_option("--max-iterations", o->max_iterations, "iterations before giving up (10)")->check(CLI::Range(1, 100));
   cmd->add_option("--material", o->material_file, "starting material: a TOML file with a [material] table (Table 1)")

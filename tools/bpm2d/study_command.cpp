@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -40,6 +41,8 @@ struct StudyOptions {
   bool no_report = false;
   bool constant_rate = false;  // UCS and Brazilian cases without quasi-static loading control
   std::string executor = "local";  // local | mpi (tools/bpm2d/executor.hpp)
+  std::string material_file;       // "": Table 1 as printed (the engine's default)
+  double clump_fraction = 0;       // of the Brazilian disc's discs made clumps (the paper's disc: clumped)
 };
 
 // One run of the study: its group, the command line after `bpm2d`, and a cost
@@ -78,9 +81,12 @@ Case make_case(const StudyOptions& o, const std::string& group, const std::strin
             "--timestep-factor", mm(o.timestep_factor), "--threads", std::to_string(o.threads_per_job),
             "--quiet", "--no-pictures"};
   if (o.constant_rate && test != "shear") c.args.push_back("--constant-rate");
+  if (!o.material_file.empty()) c.args.insert(c.args.end(), {"--material", fs::absolute(o.material_file).string()});
   if (test == "brazilian") {
     c.args.insert(c.args.end(), {"--diameter", mm(d)});
-    c.cost = d * d * d / (size * size * size);
+    // A clump step costs about two disc steps (bench/results/clumps).
+    c.cost = d * d * d / (size * size * size) * (o.clump_fraction > 0 ? 2 : 1);
+    if (o.clump_fraction > 0) c.args.insert(c.args.end(), {"--clump-fraction", mm(o.clump_fraction)});
   } else {
     c.args.insert(c.args.end(), {"--width", mm(w), "--height", mm(h)});
     c.cost = w * h * h / (size * size * size);
@@ -146,6 +152,8 @@ void write_manifest(const StudyOptions& o, const std::vector<Case>& cases, const
                               {"velocity_m_s", o.velocity},
                               {"loading", o.constant_rate ? "constant" : "auto"},
                               {"timestep_factor", o.timestep_factor},
+                              {"material", o.material_file.empty() ? "" : fs::absolute(o.material_file).string()},
+                              {"brazilian_clump_fraction", o.clump_fraction},
                               {"wall_time_s", wall_s},
                               {"cases", nlohmann::ordered_json::array()}};
   for (std::size_t k = 0; k < cases.size(); ++k) {
@@ -178,7 +186,19 @@ int run_study(StudyOptions o) {
     const std::string dir = o.out + "/cases/" + c.name;
     fs::create_directories(dir);
     runs.push_back(run_of(self, c, dir));
-    runs.back().skip = run_completed(dir);  // finished in an earlier run of the study: keep it
+    // Finished in an earlier run of the study with the same command line (material,
+    // speed, ...): kept; otherwise run afresh.
+    std::string command;
+    for (const std::string& a : c.args) command += a + "\n";
+    std::ifstream had_file(dir + "/command.txt");
+    std::stringstream had;
+    had << had_file.rdbuf();
+    runs.back().skip = run_completed(dir) && had.str() == command;
+    if (!runs.back().skip) {
+      AtomicTextFile f(dir + "/command.txt");
+      f.stream() << command;
+      f.commit();
+    }
   }
   std::size_t done = 0;
   const ExecutorKind kind = parse_executor(o.executor);
@@ -233,6 +253,11 @@ void add_study_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--timestep-factor", o->timestep_factor, "safety factor on the stable step (0.8)")
       ->check(CLI::Range(scene::kMinTimestepFactor, 1.0));
   cmd->add_flag("--no-report", o->no_report, "run the cases only");
+  cmd->add_option("--material", o->material_file, "TOML file with a [material] table for every case (Table 1)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--clump-fraction", o->clump_fraction,
+                  "fraction of the Brazilian disc's discs made clumps of two (0; the paper's disc: 0.3)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--executor", o->executor,
                   "local (processes on this machine, --jobs at a time) or mpi (under mpirun -n K: rank 0 hands the "
                   "cases to the other ranks, longest first)")

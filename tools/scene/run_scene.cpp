@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "engine/error.hpp"
@@ -36,6 +37,35 @@ namespace {
 std::atomic<int> g_signal{0};
 void on_signal(int sig) { g_signal = sig; }
 
+// The discs of a packing file, in its row order; the discs that share a clump number
+// become one rigid clump at rest (docs/physics.md "Clumps": its mass and inertia from
+// the union of its members), added where its first member's row is. The ids by row.
+std::vector<std::int64_t> add_packed_discs(Simulation& sim, const std::vector<PackedDisc>& discs, Index mat,
+                                           Real fixed_vx, Real fixed_vy, const std::string& path) {
+  std::map<std::int64_t, std::vector<std::size_t>> rows_of_clump;
+  for (std::size_t k = 0; k < discs.size(); ++k)
+    if (discs[k].clump != 0) rows_of_clump[discs[k].clump].push_back(k);
+  std::vector<std::int64_t> ids(discs.size(), -1);
+  for (std::size_t k = 0; k < discs.size(); ++k) {
+    const PackedDisc& d = discs[k];
+    if (ids[k] >= 0) continue;
+    if (d.clump == 0) {
+      ids[k] = sim.add_particle({.x = d.x, .y = d.y, .radius = d.radius, .material = mat, .fixed = d.fixed,
+                                 .vx = d.fixed ? fixed_vx : 0, .vy = d.fixed ? fixed_vy : 0});
+      continue;
+    }
+    const std::vector<std::size_t>& rows = rows_of_clump[d.clump];
+    if (rows.size() < 2)
+      throw Error("packing_file = " + path + ": clump " + std::to_string(d.clump) + " has one disc (row " +
+                  std::to_string(k) + "); a clump needs two or more, or give that disc clump 0");
+    ClumpInit c;
+    for (std::size_t r : rows) c.members.push_back({.x = discs[r].x, .y = discs[r].y, .radius = discs[r].radius, .material = mat});
+    const ClumpState made = sim.clump(sim.add_clump(c));
+    for (std::size_t m = 0; m < rows.size(); ++m) ids[rows[m]] = made.members[m];
+  }
+  return ids;
+}
+
 // Builds the specimen: genesis from the scene, or discs read from a packing file.
 GenesisReport build(Simulation& sim, const scene::Scene& s, Index mat) {
   if (s.shape != "file") {
@@ -45,10 +75,8 @@ GenesisReport build(Simulation& sim, const scene::Scene& s, Index mat) {
   }
   GenesisReport r;
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::int64_t> ids;
-  for (const PackedDisc& d : read_packing(s.packing_file, s.packing_group))
-    ids.push_back(sim.add_particle({.x = d.x, .y = d.y, .radius = d.radius, .material = mat, .fixed = d.fixed,
-                                    .vx = d.fixed ? s.fixed_vx : 0, .vy = d.fixed ? s.fixed_vy : 0}));
+  const std::vector<PackedDisc> discs = read_packing(s.packing_file, s.packing_group);
+  const std::vector<std::int64_t> ids = add_packed_discs(sim, discs, mat, s.fixed_vx, s.fixed_vy, s.packing_file);
   if (s.bonds == "all") sim.install_bonds({.max_gap = s.genesis.bond_gap});
   if (s.bonds == "file") {
     std::vector<std::pair<std::int64_t, std::int64_t>> pairs;
@@ -61,6 +89,7 @@ GenesisReport build(Simulation& sim, const scene::Scene& s, Index mat) {
     sim.install_bonds({.max_gap = s.genesis.bond_gap, .pairs = &pairs});
   }
   r.particles = r.packed_count = sim.n_particles();
+  r.clumps = sim.n_clumps();
   r.bonds = sim.intact_bonds();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
