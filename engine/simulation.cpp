@@ -401,9 +401,14 @@ Index Simulation::install_bonds(const BondInstallOptions& opt) {
   require_non_negative("bond max_gap", opt.max_gap, "give metres, or 0 for touching pairs");
   World& w = *world_;
   if (!w.prepared) prepare(w);
-  if (opt.max_gap >= w.skin) {  // the candidate list must reach every pair to bond
-    w.skin = opt.max_gap * Real(1.01) + Real(1e-12);
-  }
+  // The candidate list must reach every pair to bond: the skin is widened for this one
+  // search and then put back, since an intact bond stays a contact at any gap (the
+  // rebuild keeps it). A wide skin kept for the run would count every disc within
+  // max_gap in the time step (docs/physics.md "Time step") and in every rebuild: a 1 mm
+  // gap made the step 2.5 times shorter and each step several times dearer.
+  const Real run_skin = w.skin;
+  const bool widened = opt.max_gap >= w.skin;
+  if (widened) w.skin = opt.max_gap * Real(1.01) + Real(1e-12);
   rebuild(w);
   const ContactView& c = w.contacts.view();
   const ParticleView& p = w.particles.view();
@@ -436,6 +441,10 @@ Index Simulation::install_bonds(const BondInstallOptions& opt) {
     c.tau_c[k] = static_cast<Real>(
         positive_normal(hash_key(w.settings.seed, ida, idb, 2), law.pb_shear_mean, law.pb_shear_std));
     ++made;
+  }
+  if (widened) {
+    w.skin = run_skin;
+    w.need_rebuild = true;
   }
   if (!wanted.empty()) {
     std::ostringstream os;

@@ -143,3 +143,28 @@ TEST_CASE("a bond sheared breaks in shear at |Fbar_s|/A = tau_c", "[bond]") {
   CHECK(p.sim.cracks()[0].type == 1);
   CHECK(std::abs(shear - tau_c) / tau_c < 5e-3);
 }
+
+TEST_CASE("a wide bonding gap bonds the pairs asked for without widening the run's skin", "[bond]") {
+  // A row of 1 mm discs 0.1 mm apart, the last 0.6 mm from its neighbour. The four near
+  // pairs are bonded from a list with max_gap 1 mm (a bonds file's default), which needs
+  // a 1 mm skin for that search only. Afterwards the candidate list and the time step
+  // must be the run's own skin's (0.2 Rmin = 0.2 mm): the far pair is no candidate, as
+  // when the same bonds are made with a gap inside the skin.
+  auto make = [](Real gap) {
+    Simulation sim;
+    Material m = bpm::test::plain_material(1e9, 0.5, 1.7, 2500);
+    m.pb_modulus = 1e9;
+    sim.add_material(m);
+    for (int k = 0; k < 6; ++k) sim.add_particle({.x = k * 2.1e-3 + (k == 5 ? 0.5e-3 : 0), .y = 0, .radius = 1e-3});
+    const std::vector<std::pair<std::int64_t, std::int64_t>> pairs = {{0, 1}, {1, 2}, {2, 3}, {3, 4}};
+    sim.install_bonds({.max_gap = gap, .pairs = &pairs});
+    sim.step(1);
+    return sim;
+  };
+  Simulation wide = make(1e-3), near = make(0.15e-3);
+  CHECK(wide.intact_bonds() == 4);
+  CHECK(near.intact_bonds() == 4);
+  CHECK(wide.n_contacts() == 4);
+  CHECK(near.n_contacts() == 4);
+  CHECK(wide.timestep() == near.timestep());
+}

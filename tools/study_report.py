@@ -51,7 +51,7 @@ def load(folder):
             with open(os.path.join(d, "summary.json")) as f:
                 s = json.load(f)
             row.update({k: s.get(k) for k in ("status", "peak_stress_pa", "cracks_tensile", "cracks_shear",
-                                              "n_particles", "youngs_modulus_pa", "wall_time_s", "steps",
+                                              "n_particles", "youngs_modulus_pa", "poisson_ratio", "wall_time_s", "steps",
                                               "energy_closure_max", "stop_reason")})
             row["ok"] = s.get("status") == "completed" and s.get("peak_stress_pa") is not None
             row["case_wall_s"] = s.get("wall_time_s") or 0
@@ -214,14 +214,14 @@ def main():
     write_csv(os.path.join(folder, "tables", "all_cases.csv"),
               ["case", "group", "test", "width_mm", "height_mm", "diameter_mm", "particle_size_mm", "seed",
                "status", "n_particles", "peak_mpa", "youngs_gpa", "cracks_tensile", "cracks_shear",
-               "end_fraction", "diagonality", "energy_closure_max", "wall_s"],
+               "end_fraction", "diagonality", "energy_closure_max", "wall_s", "poisson_ratio"],
               [[r["name"], r["group"], r["test"], r["width_mm"], r["height_mm"], r["diameter_mm"],
                 r["particle_size_mm"], r["seed"], r.get("status", "missing"), r.get("n_particles"),
                 fmt(r.get("peak_stress_pa"), 1e6, 4), fmt(r.get("youngs_modulus_pa"), 1e9, 3),
                 r.get("cracks_tensile"), r.get("cracks_shear"),
                 fmt((r.get("pattern") or {}).get("end_fraction"), 1, 3),
                 fmt((r.get("pattern") or {}).get("diagonality"), 1, 3), r.get("energy_closure_max"),
-                fmt(r.get("case_wall_s"), 1, 1)] for r in rows])
+                fmt(r.get("case_wall_s"), 1, 1), fmt(r.get("poisson_ratio"), 1, 4)] for r in rows])
 
     material = study.get("material", "")
     clumps = study.get("brazilian_clump_fraction", 0) or 0
@@ -229,7 +229,7 @@ def main():
                       else "Table 1 of the paper as printed (bpm2d's default material)")
     md = ["# The study of shared/paper/000, run by bpm2d", ""]
     total_case_s = sum(r.get("case_wall_s") or 0 for r in rows)
-    flags = (" --quick" if study["quick"] else "") + (" --material %s" % os.path.relpath(material) if material else "") + (
+    flags = (" --quick" if study["quick"] else "") + (" --material %s" % (os.path.relpath(material) if not os.path.relpath(material).startswith("..") else material) if material else "") + (
         " --clump-fraction %g" % clumps if clumps else "")
     md += ["`bpm2d study paper --out %s --seeds %d --jobs %d%s` at %s (engine %s)." % (
         folder, seeds, study["jobs"], flags, study["git_sha"], study["engine_version"]),
