@@ -1,9 +1,10 @@
-"""The Table-1 biaxial envelope over seeds (issue #14): reads DIR/seed_*/envelope.json
-written by `bpm2d biaxial --confining-stress 0,2,5,10 --seed S --out DIR/seed_S`, fits
-sigma_1 = sigma_c + k sigma_3 per seed and over all points (an implementation of its own,
-checking the engine's fit), and writes a markdown table.
+"""The biaxial envelope over seeds (issue #14): reads DIR/seed_*/envelope.json written by
+`bpm2d biaxial --confining-stress 0,2,5,10 --seed S --out DIR/seed_S [--material FILE]`,
+fits sigma_1 = sigma_c + k sigma_3 per seed and over all points (an implementation of its
+own, checking the engine's fit), and writes a markdown table; with --json FILE also the
+pooled fit as JSON.
 
-    /usr/bin/python3 bench/biaxial_envelope.py DIR > bench/results/biaxial/envelope_25x50.md
+    /usr/bin/python3 bench/biaxial_envelope.py DIR [--material FILE] [--json FILE] > bench/results/biaxial/envelope_25x50.md
 """
 import glob, json, math, os, sys
 
@@ -21,12 +22,15 @@ def fit(points):
 
 
 def main():
-    root = sys.argv[1]
+    args = sys.argv[1:]
+    option = lambda name: args[args.index(name) + 1] if name in args else None
+    root, material, json_out = args[0], option("--material"), option("--json")
     rows, pooled = [], []
-    lines = ["# Biaxial envelope, Table-1 concrete", "",
+    flag = " --material %s" % material if material else ""
+    lines = ["# Biaxial envelope, %s" % (os.path.basename(material) if material else "Table-1 concrete"), "",
              "`for S in 1 2 3; do bpm2d biaxial --width 25 --height 50 --seed $S --confining-stress 0,2,5,10 "
-             "--jobs 2 --out DIR/seed_$S --no-pictures; done` (constant rate 0.016 m/s, Rmin 0.27 mm), then "
-             "`/usr/bin/python3 bench/biaxial_envelope.py DIR`.", ""]
+             "--jobs 2 --out DIR/seed_$S --no-pictures%s; done` (constant rate 0.016 m/s, Rmin 0.27 mm), then "
+             "`/usr/bin/python3 bench/biaxial_envelope.py DIR%s`." % (flag, flag), ""]
     by_s3 = {}
     for path in sorted(glob.glob(os.path.join(root, "seed_*", "envelope.json"))):
         seed = path.split(os.sep)[-2]
@@ -52,6 +56,10 @@ def main():
     c, phi, sc, k, rms = fit(pooled)
     lines.append("| all seeds | %d | %.2f | %.2f | %.1f | %.3f | %.2f | |" % (len(pooled), c / 1e6, phi, sc / 1e6, k,
                                                                          rms / 1e6))
+    if json_out:
+        with open(json_out, "w") as f:
+            json.dump({"material": material or "table1", "points": len(pooled), "cohesion_pa": c,
+                       "friction_angle_deg": phi, "sigma_c_pa": sc, "slope_k": k, "rms_residual_pa": rms}, f, indent=1)
     dev = []
     for path in sorted(glob.glob(os.path.join(root, "seed_*", "confining_*MPa", "summary.json"))):
         sm = json.load(open(path))

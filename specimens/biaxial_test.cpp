@@ -181,7 +181,7 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
     }
     if (reached_stop(r,
                      {observe && !observe(sim, r.history),
-                      peak > 0 && strain > peak_strain && q < p.stop_fraction * peak && sim.intact_bonds() < bonds0,
+                      peak > 0 && strain > peak_strain && q < p.stop_fraction * peak && specimen_failing(bonds0, sim.intact_bonds()),
                       strain > p.strain_limit, sim.step_count() - step0 >= p.max_steps},
                      "post-peak deviatoric stress below stop_fraction of the peak", "strain limit"))
       break;

@@ -193,6 +193,14 @@ GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index mat
   iso.ufr_tolerance = spec.ufr_tolerance;
   iso.max_steps_per_iteration = spec.max_relax_steps;
   r.isotropic_stress = install_isotropic_stress(sim, vessel, iso);
+  // A servo that ends far from its target has not made a packing (seen once: 196 discs
+  // of Rmin 1.87 mm in a 54 x 108 mm vessel ended at 157 MPa, porosity 0.44, almost no
+  // contacts, and its UCS was a number of no specimen). Within a factor of two, not the
+  // servo's own 5%, so that a coarse packing that settles a little off still runs.
+  if (!(r.isotropic_stress > 0.5 * spec.isotropic_stress && r.isotropic_stress < 2 * spec.isotropic_stress))
+    throw RunFailure("genesis: the vessel's servo ended at a mean wall stress of " + std::to_string(r.isotropic_stress) +
+                     " Pa, not near isotropic_stress = " + std::to_string(spec.isotropic_stress) +
+                     " Pa, so the packing is not a specimen; try another seed, or a smaller particle_size for this shape");
   // 3. floaters.
   r.floaters_left = spec.min_contacts > 0 ? eliminate_floaters(sim, spec) : 0;
   // 4. bonds, material friction, walls removed, relaxed.

@@ -53,6 +53,11 @@ SecantModuli secant_moduli(const std::vector<double>& strain, const std::vector<
   return {(to - from) * peak / (eb - ea), (lb - la) / (eb - ea)};
 }
 
+bool specimen_failing(Index bonds0, Index intact) {
+  const Index broken = bonds0 - intact;
+  return bonds0 > 0 && broken >= 2 && 100 * broken >= bonds0;
+}
+
 bool reached_stop(LabResult& r, const StopChecks& c, const char* drop_reason, const char* limit_reason) {
   if (c.interrupted) r.stop_reason = "interrupted";
   else if (c.dropped) r.stop_reason = drop_reason;

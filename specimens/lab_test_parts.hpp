@@ -38,6 +38,15 @@ SecantModuli secant_moduli(const std::vector<double>& strain, const std::vector<
                            const std::vector<double>& lateral, std::size_t peak_row, double peak, double from,
                            double to);
 
+// Whether the specimen is failing, so that a drop below stop_fraction of the peak ends
+// the test (docs/physics.md "Lab tests and what they measure"): at least 1% of the bonds
+// intact at the start of the test broken, and two or more. A specimen's real failure
+// breaks 2-10% of them by then (3 x 6 to 54 x 108 mm, Table 1 and Table 2 strengths),
+// while the platens' seating on a ragged coarse specimen (up to 0.3 mm of travel before
+// both bear, at Rmin 0.87 mm) can break one bond in an impact at a stress far below the
+// strength, and a single break is no failure. Without bonds there is no drop rule.
+bool specimen_failing(Index bonds0, Index intact);
+
 // The stop rules every lab test shares, checked in this order: the observer asked to stop
 // (not completed), past the peak with bonds broken and below stop_fraction of it, the
 // test's own limit, the step cap (not completed). True when the test ends, with

@@ -207,7 +207,7 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
     if (reached_stop(r,
                      {observe && !observe(sim, r.history),
                       L.peak > 0 && strain > L.peak_strain && stress < s.stop_fraction * L.peak &&
-                          sim.intact_bonds() < bonds0,
+                          specimen_failing(bonds0, sim.intact_bonds()),
                       strain > s.strain_limit, sim.step_count() - step0 >= s.max_steps},
                      "post-peak stress below stop_fraction of the peak", "strain limit"))
       break;
@@ -338,7 +338,7 @@ LabResult run_direct_shear(Simulation& sim, const ShearTestSpec& s, const Sample
     }
     if (reached_stop(r,
                      {observe && !observe(sim, r.history),
-                      peak > 0 && disp > peak_disp && tau < s.stop_fraction * peak && sim.intact_bonds() < bonds0,
+                      peak > 0 && disp > peak_disp && tau < s.stop_fraction * peak && specimen_failing(bonds0, sim.intact_bonds()),
                       disp > s.displacement_limit, sim.step_count() - step0 >= s.max_steps},
                      "post-peak stress below stop_fraction of the peak", "displacement limit"))
       break;

@@ -128,7 +128,7 @@ LabResult run_periodic_biaxial(Simulation& sim, const BiaxialTestSpec& s, const 
     }
     if (reached_stop(r,
                      {observe && !observe(sim, r.history),
-                      peak > 0 && m.axial > peak_strain && q < p.stop_fraction * peak && sim.intact_bonds() < bonds0,
+                      peak > 0 && m.axial > peak_strain && q < p.stop_fraction * peak && specimen_failing(bonds0, sim.intact_bonds()),
                       m.axial > p.strain_limit, sim.step_count() - step0 >= p.max_steps},
                      "post-peak deviatoric stress below stop_fraction of the peak", "strain limit"))
       break;

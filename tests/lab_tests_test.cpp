@@ -4,6 +4,7 @@
 
 #include "helpers.hpp"
 #include "specimens/genesis.hpp"
+#include "specimens/lab_test_parts.hpp"
 #include "specimens/lab_tests.hpp"
 #include "specimens/measure.hpp"
 
@@ -120,3 +121,14 @@ TEST_CASE("a bonded rectangle loaded to a small strain and unloaded retraces its
   CHECK(worst < 0.1);
 }
 
+
+TEST_CASE("the post-peak drop ends a test only once 1% of its bonds, and two or more, are broken", "[lab]") {
+  // A single bond broken as the platens seat (one of 2,817 in a 54 x 108 mm specimen at
+  // Rmin 0.87 mm, at 0.14 MPa) is no failure; real failure breaks 2-10% by the stop.
+  CHECK_FALSE(lab_parts::specimen_failing(2817, 2816));
+  CHECK_FALSE(lab_parts::specimen_failing(2817, 2789));  // 28 broken: 0.99%
+  CHECK(lab_parts::specimen_failing(2817, 2788));        // 29: 1.03%
+  CHECK_FALSE(lab_parts::specimen_failing(51, 50));      // 3 x 6 mm: one of 51
+  CHECK(lab_parts::specimen_failing(51, 49));
+  CHECK_FALSE(lab_parts::specimen_failing(0, 0));        // unbonded: no drop rule
+}

@@ -181,28 +181,38 @@ int run_study(StudyOptions o) {
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   const std::vector<Case> cases = paper_cases(o);
   const auto t0 = std::chrono::steady_clock::now();
+  const ExecutorKind kind = parse_executor(o.executor);
+  const bool leads = executor_leads(kind);
+  // The material's text is part of what a case ran: the same file name with other
+  // contents runs the cases afresh.
+  std::string material_text;
+  if (!o.material_file.empty()) {
+    std::ifstream in(o.material_file);
+    std::stringstream text;
+    text << in.rdbuf();
+    material_text = text.str();
+  }
   std::vector<ExecutorRun> runs;
   for (const Case& c : cases) {
     const std::string dir = o.out + "/cases/" + c.name;
     fs::create_directories(dir);
     runs.push_back(run_of(self, c, dir));
-    // Finished in an earlier run of the study with the same command line (material,
-    // speed, ...): kept; otherwise run afresh.
+    // Finished in an earlier run of the study with the same command line and material:
+    // kept; otherwise run afresh.
     std::string command;
     for (const std::string& a : c.args) command += a + "\n";
+    command += material_text;
     std::ifstream had_file(dir + "/command.txt");
     std::stringstream had;
     had << had_file.rdbuf();
     runs.back().skip = run_completed(dir) && had.str() == command;
-    if (!runs.back().skip) {
+    if (!runs.back().skip && leads) {  // one writer under MPI
       AtomicTextFile f(dir + "/command.txt");
       f.stream() << command;
       f.commit();
     }
   }
   std::size_t done = 0;
-  const ExecutorKind kind = parse_executor(o.executor);
-  const bool leads = executor_leads(kind);
   if (leads)
     std::fprintf(stderr, "bpm2d study: %zu cases, %d jobs of %d thread(s), %s executor\n", cases.size(), o.jobs,
                  o.threads_per_job, o.executor.c_str());
