@@ -85,7 +85,7 @@ def main():
              "and spread kept), keeping Table 1's stiffnesses and ratios, until the clumped 54 mm disc "
              "(30% clumps, as the paper's) broke at the paper's BTS; the study was then run again with "
              "that material (`specimens/materials/table2_calibrated.toml`).", "",
-             "**Calibration**: %s after %d iteration(s), %d runs made (%d reused) in %.0f s of wall time; "
+             "**Calibration**: %s after %d iteration(s), %d test runs made (%d reused) in %.0f s of wall time (the packings, made once before them, apart); "
              "the final iteration measured BTS %.3f +- %.3f MPa (seed mean +- standard error, %d seeds) "
              "against the target 3.6 MPa. Calibrated strengths: sigma_c %.3f MPa, tau_c %.3f MPa." % (
                  calib["outcome"], len(calib["iterations"]), calib["runs_made"], calib["runs_reused"],
