@@ -1,5 +1,6 @@
 // Results do not depend on the thread count (ordered gathers and reductions).
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <cstring>
 
 #include "helpers.hpp"
@@ -24,7 +25,12 @@ TEST_CASE("1 and 2 threads give bit-identical positions after 10,000 steps", "[d
   one.set_wall_velocity(v.bottom, 0, 0.5);
   REQUIRE(one.n_particles() > 3000);  // large enough for both threads to share every loop
   Simulation two = one;
+  // Both threads on every phase: the governor would otherwise run a step on one thread
+  // whenever the second does not pay (a busy CI core), and the 2-thread path would go
+  // untested. The variable is read when the backend is made.
+  setenv("BPM2D_THREAD_MODE", "parallel", 1);
   two.set_threads(2);
+  unsetenv("BPM2D_THREAD_MODE");
   one.step(10000);
   two.step(10000);
   const Snapshot a = one.snapshot(), b = two.snapshot();
