@@ -229,8 +229,11 @@ def main():
                       else "Table 1 of the paper as printed (bpm2d's default material)")
     md = ["# The study of shared/paper/000, run by bpm2d", ""]
     total_case_s = sum(r.get("case_wall_s") or 0 for r in rows)
-    flags = (" --quick" if study["quick"] else "") + (" --material %s" % (os.path.relpath(material) if not os.path.relpath(material).startswith("..") else material) if material else "") + (
-        " --clump-fraction %g" % clumps if clumps else "")
+    # The material as the user would name it: relative when under the current folder.
+    shown = os.path.relpath(material) if material else ""
+    shown = material if shown.startswith("..") else shown
+    flags = ((" --quick" if study["quick"] else "") + (" --material %s" % shown if material else "") +
+             (" --clump-fraction %g" % clumps if clumps else ""))
     md += ["`bpm2d study paper --out %s --seeds %d --jobs %d%s` at %s (engine %s)." % (
         folder, seeds, study["jobs"], flags, study["git_sha"], study["engine_version"]),
         "",

@@ -122,6 +122,17 @@ void check_overlaps(const std::vector<PackedDisc>& discs, const std::string& pat
   }
 }
 
+// Every clump number names two discs or more (a clump is a rigid body of its members).
+void check_clumps(const std::vector<PackedDisc>& discs, const std::string& path) {
+  std::unordered_map<std::int64_t, int> members;
+  for (const PackedDisc& d : discs)
+    if (d.clump != 0) ++members[d.clump];
+  for (std::size_t k = 0; k < discs.size(); ++k)
+    if (discs[k].clump != 0 && members[discs[k].clump] < 2)
+      throw Error("packing_file = " + path + ": clump " + std::to_string(discs[k].clump) + " has one disc (row " +
+                  std::to_string(k) + "); a clump needs two or more, or give that disc clump 0");
+}
+
 std::vector<PackedDisc> read_csv(const std::string& path) {
   std::vector<PackedDisc> out;
   for_each_csv_row(path, "packing_file", [&](std::istringstream& ls, int number) {
@@ -167,6 +178,7 @@ std::vector<PackedDisc> read_h5(const std::string& path, const std::string& grou
         fail_value(where + ": fixed", 1, "a clump member cannot be fixed", "give fixed 0 to clump members");
     }
     if (out.empty()) throw Error("packing_file = " + path + ": " + group + " holds no disc");
+    check_clumps(out, path);
     check_overlaps(out, path);
     return out;
   } catch (const H5::Exception& e) {

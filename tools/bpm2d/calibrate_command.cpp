@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -161,20 +160,11 @@ std::string test_scene(const CalibrateOptions& o, const Specimen& sp, const std:
   return os.str();
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  AtomicTextFile f(path);
-  f.stream() << text;
-  f.commit();
-}
-
 // Writes `text` to `file` in `dir`; when the file held something else (another material,
 // size or seed), the runs in `dir` were made for that and are removed first.
 void renew_folder(const std::string& dir, const std::string& file, const std::string& text) {
-  std::ifstream in(file);
-  std::stringstream had;
-  had << in.rdbuf();
   std::error_code ec;
-  if (had.str() != text) fs::remove_all(dir, ec);
+  if (read_text(file) != text) fs::remove_all(dir, ec);
   fs::create_directories(dir, ec);
   write_text(file, text);
 }
@@ -491,10 +481,9 @@ int run_calibration(const CalibrateOptions& o) {
     }
     if (worst <= 1) {
       outcome = "converged";
-      AtomicTextFile cm(o.out + "/calibrated_material.toml");
-      cm.stream() << material_toml(m, "# bpm2d calibrate: converged in " + std::to_string(iter + 1) +
-                                          " iterations of " + std::to_string(o.seeds) + " seed(s); see calibration.md\n");
-      cm.commit();
+      write_text(o.out + "/calibrated_material.toml",
+                 material_toml(m, "# bpm2d calibrate: converged in " + std::to_string(iter + 1) + " iterations of " +
+                                      std::to_string(o.seeds) + " seed(s); see calibration.md\n"));
       break;
     }
     try {

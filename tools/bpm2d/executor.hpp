@@ -6,7 +6,6 @@
 #pragma once
 #include <functional>
 #include <string>
-#include <string>
 #include <vector>
 
 namespace bpm::cli {

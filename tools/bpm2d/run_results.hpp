@@ -1,5 +1,6 @@
 // Reading the runs an executor made (tools/bpm2d/executor.hpp): their summary.json
-// files, and numbers written back onto command lines.
+// files, the text files a command keeps beside them, and numbers written back onto
+// command lines.
 #pragma once
 #include <cmath>
 #include <fstream>
@@ -7,6 +8,8 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
+
+#include "engine/io/output_file.hpp"
 
 namespace bpm::cli {
 
@@ -30,6 +33,21 @@ inline nlohmann::json read_summary(const std::string& path) {
 inline double figure(const nlohmann::json& j, const char* key) {
   const auto it = j.find(key);
   return it != j.end() && it->is_number() ? it->get<double>() : NAN;
+}
+
+// A file's whole text; "" when it is missing or unreadable.
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Writes `text` to `path` whole or not at all (engine/io/output_file.hpp).
+inline void write_text(const std::string& path, const std::string& text) {
+  AtomicTextFile f(path);
+  f.stream() << text;
+  f.commit();
 }
 
 // A run is done when its summary.json says so.

@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -185,13 +184,7 @@ int run_study(StudyOptions o) {
   const bool leads = executor_leads(kind);
   // The material's text is part of what a case ran: the same file name with other
   // contents runs the cases afresh.
-  std::string material_text;
-  if (!o.material_file.empty()) {
-    std::ifstream in(o.material_file);
-    std::stringstream text;
-    text << in.rdbuf();
-    material_text = text.str();
-  }
+  const std::string material_text = o.material_file.empty() ? "" : read_text(o.material_file);
   std::vector<ExecutorRun> runs;
   for (const Case& c : cases) {
     const std::string dir = o.out + "/cases/" + c.name;
@@ -202,15 +195,8 @@ int run_study(StudyOptions o) {
     std::string command;
     for (const std::string& a : c.args) command += a + "\n";
     command += material_text;
-    std::ifstream had_file(dir + "/command.txt");
-    std::stringstream had;
-    had << had_file.rdbuf();
-    runs.back().skip = run_completed(dir) && had.str() == command;
-    if (!runs.back().skip && leads) {  // one writer under MPI
-      AtomicTextFile f(dir + "/command.txt");
-      f.stream() << command;
-      f.commit();
-    }
+    runs.back().skip = run_completed(dir) && read_text(dir + "/command.txt") == command;
+    if (!runs.back().skip && leads) write_text(dir + "/command.txt", command);  // one writer under MPI
   }
   std::size_t done = 0;
   if (leads)

@@ -40,8 +40,9 @@ void on_signal(int sig) { g_signal = sig; }
 // The discs of a packing file, in its row order; the discs that share a clump number
 // become one rigid clump at rest (docs/physics.md "Clumps": its mass and inertia from
 // the union of its members), added where its first member's row is. The ids by row.
+// (read_packing has checked that every clump has two members or more.)
 std::vector<std::int64_t> add_packed_discs(Simulation& sim, const std::vector<PackedDisc>& discs, Index mat,
-                                           Real fixed_vx, Real fixed_vy, const std::string& path) {
+                                           Real fixed_vx, Real fixed_vy) {
   std::map<std::int64_t, std::vector<std::size_t>> rows_of_clump;
   for (std::size_t k = 0; k < discs.size(); ++k)
     if (discs[k].clump != 0) rows_of_clump[discs[k].clump].push_back(k);
@@ -55,9 +56,6 @@ std::vector<std::int64_t> add_packed_discs(Simulation& sim, const std::vector<Pa
       continue;
     }
     const std::vector<std::size_t>& rows = rows_of_clump[d.clump];
-    if (rows.size() < 2)
-      throw Error("packing_file = " + path + ": clump " + std::to_string(d.clump) + " has one disc (row " +
-                  std::to_string(k) + "); a clump needs two or more, or give that disc clump 0");
     ClumpInit c;
     for (std::size_t r : rows) c.members.push_back({.x = discs[r].x, .y = discs[r].y, .radius = discs[r].radius, .material = mat});
     const ClumpState made = sim.clump(sim.add_clump(c));
@@ -76,7 +74,7 @@ GenesisReport build(Simulation& sim, const scene::Scene& s, Index mat) {
   GenesisReport r;
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<PackedDisc> discs = read_packing(s.packing_file, s.packing_group);
-  const std::vector<std::int64_t> ids = add_packed_discs(sim, discs, mat, s.fixed_vx, s.fixed_vy, s.packing_file);
+  const std::vector<std::int64_t> ids = add_packed_discs(sim, discs, mat, s.fixed_vx, s.fixed_vy);
   if (s.bonds == "all") sim.install_bonds({.max_gap = s.genesis.bond_gap});
   if (s.bonds == "file") {
     std::vector<std::pair<std::int64_t, std::int64_t>> pairs;
