@@ -110,14 +110,21 @@ int run_accuracy(const AccuracyOptions& opt) {
                   v.loading.max_speedup, v.loading.crack_onset, opt.width * 1e3, opt.height * 1e3, opt.seed);
     char tail[1024];
     try {
+      const PhaseTimers before = sim.timers();
       const LabResult r = run_ucs(sim, spec);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      // The engine's phase timers over the test: the profile of where its wall time went.
+      const PhaseTimers t = sim.timers();
       std::snprintf(tail, sizeof tail,
                     "\"wall_s\": %.4g, \"steps\": %.0f, \"ucs_pa\": %.8g, \"youngs_modulus_pa\": %.8g, "
-                    "\"cracks\": %.0f, \"energy_closure_max\": %.4g, \"completed\": %s}",
+                    "\"cracks\": %.0f, \"energy_closure_max\": %.4g, \"rebuilds\": %lld, "
+                    "\"phase_s\": {\"rebuild\": %.4g, \"forces\": %.4g, \"walls\": %.4g, \"bonds\": %.4g, "
+                    "\"integrate\": %.4g}, \"completed\": %s}",
                     wall, r.value("steps"), r.value("ucs_pa"), r.value("youngs_modulus_pa"),
                     r.value("cracks_tensile") + r.value("cracks_shear"), r.value("energy_closure_max"),
-                    r.completed ? "true" : "false");
+                    static_cast<long long>(t.rebuilds - before.rebuilds), t.rebuild - before.rebuild,
+                    t.forces - before.forces, t.walls - before.walls, t.bonds - before.bonds,
+                    t.integrate - before.integrate, r.completed ? "true" : "false");
     } catch (const RunFailure& e) {
       // A setting the engine cannot run stably is a result too: recorded, not fatal.
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -245,6 +245,68 @@ void NeighborSearch::wrap_positions(ParticleStore& particles, const Backend& bac
   });
 }
 
+// Why: a fragment thrown off a failing specimen flies on at tens of m/s and crossed half
+// the skin every 20 steps, so the whole list was rebuilt every 20 steps (a third of a
+// UCS test's time). The rule that makes a larger allowance safe (docs/physics.md
+// "Neighbour lists"): a pair missing from the lists had a gap G >= max(g_a, g_b, skin) at
+// the rebuild, where g is each disc's free gap; the stepper rebuilds before any disc has
+// moved max(g, skin) / 2, so the two together have moved at most G and cannot touch. A
+// wall missing from a disc's lists is at least g_a away, and the wall check (disc share
+// plus the wall's travel within the skin) keeps the sum within it.
+void NeighborSearch::find_free_gaps(ParticleStore& particles, const ContactStore& contacts,
+                                    const WallContactStore& wall_contacts, const WallStore& walls, Real skin,
+                                    Real rmax, const Backend& backend) const {
+  const ParticleView p = particles.view();
+  const GatherView gv = contacts.gather_view(wall_contacts.offsets());
+  if (p.box.on()) {  // the ring search does not wrap: no allowance in a periodic cell
+    std::fill(p.free_gap, p.free_gap + p.n, Real32(0));
+    return;
+  }
+  const Index* start = cell_start_.data();
+  const Index* items = cell_items_.data();
+  const Index* cell = cell_of_.data();
+  const GridSpec g = grid_;
+  const WallView wv = walls.view();
+  const Index nw = walls.size();
+  // Cells are at least 2 rmax + skin wide and square off a periodic cell.
+  const Real width = Real(1) / g.inv_cell;
+  backend.parallel_for(p.n, [=](Index a) {
+    const bool lone = gv.i_offset[a + 1] == gv.i_offset[a] && gv.j_offset[a + 1] == gv.j_offset[a] &&
+                      gv.wall_offset[a + 1] == gv.wall_offset[a];
+    Real gap = 0;
+    if (lone) {
+      gap = kHugeReal;
+      for (Index w = 0; w < nw; ++w)
+        gap = std::min(gap, closest_on_segment(p.x[a], p.y[a], wv.x0[w], wv.y0[w], wv.x1[w], wv.y1[w]).dist - p.radius[a]);
+      const Index cx = cell[a] % g.nx, cy = cell[a] / g.nx;
+      // Ring k: the cells at Chebyshev distance k. Discs beyond ring k are at least
+      // k cell widths from the centre of a.
+      for (Index k = 0; k <= kFreeGapRings; ++k) {
+        for (Index yy = std::max<Index>(cy - k, 0); yy <= std::min<Index>(cy + k, g.ny - 1); ++yy) {
+          const bool edge_row = yy == cy - k || yy == cy + k;
+          for (Index xx = std::max<Index>(cx - k, 0); xx <= std::min<Index>(cx + k, g.nx - 1); ++xx) {
+            if (!edge_row && xx != cx - k && xx != cx + k) continue;  // inside: scanned already
+            const Index c = yy * g.nx + xx;
+            for (Index m = start[c]; m < start[c + 1]; ++m) {
+              const Index b = items[m];
+              if (b == a) continue;
+              gap = std::min(gap, std::hypot(p.x[b] - p.x[a], p.y[b] - p.y[a]) - p.radius[a] - p.radius[b]);
+            }
+          }
+        }
+        const Real beyond = k * width - p.radius[a] - rmax;
+        if (gap <= beyond) break;  // nothing further out can be nearer
+        if (k == kFreeGapRings) gap = std::min(gap, beyond);
+      }
+      // The allowance only matters above the skin; rounded down to single precision.
+      gap = gap > skin ? gap : Real(0);
+    }
+    Real32 stored = static_cast<Real32>(gap);
+    if (stored > gap) stored = std::nextafter(stored, Real32(0));
+    p.free_gap[a] = stored;
+  });
+}
+
 std::size_t NeighborSearch::capacity_bytes() const {
   std::size_t b = next_.capacity_bytes() + next_walls_.capacity_bytes();
   for (const Column<Index>* c : {&cell_of_, &cell_start_, &cell_items_, &cell_count_, &cell_fill_, &cand_count_,
@@ -272,6 +334,7 @@ RebuildStats NeighborSearch::rebuild(ParticleStore& particles, ContactStore& con
   find_pairs(particles, skin, backend);
   merge_pairs(contacts, n, backend);
   find_wall_pairs(particles, wall_contacts, walls, skin, backend);
+  find_free_gaps(particles, contacts, wall_contacts, walls, skin, rmax, backend);
   const ParticleView& pv = particles.view();
   // The reference positions are kept in single precision; the largest rounding is
   // returned so that the skin check stays conservative (a true displacement is at most

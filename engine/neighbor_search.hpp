@@ -43,6 +43,14 @@ class NeighborSearch {
   void find_wall_pairs(const ParticleStore& particles, WallContactStore& wall_contacts,
                        const WallStore& walls, Real skin, const Backend& backend);
 
+  // ParticleView::free_gap of every disc: for one with no contact row and no wall
+  // candidate, the gap to the nearest disc or wall (searched out to kFreeGapRings cells);
+  // 0 for the others.
+  void find_free_gaps(ParticleStore& particles, const ContactStore& contacts, const WallContactStore& wall_contacts,
+                      const WallStore& walls, Real skin, Real rmax, const Backend& backend) const;
+
+  static constexpr Index kFreeGapRings = 8;
+
   GridSpec grid_;
   Column<Index> cell_of_, cell_start_, cell_items_, cell_count_, cell_fill_;
   Column<Index> cand_count_, cand_offset_, cand_j_;

@@ -25,6 +25,13 @@ ParticleStore::ParticleStore() {
                     &ParticleView::x_ref);
   t.declare<Real32>({"y_ref", "m", "y at the last neighbour rebuild (single precision)", kColumnState},
                     &ParticleView::y_ref);
+  // The neighbour search's allowance for a disc far from everything (NeighborSearch::
+  // find_free_gaps); kept by a checkpoint so that a restart takes the same rebuilds.
+  t.declare<Real32>({"free_gap", "m",
+                     "lower bound, at the last rebuild, on the gap to every disc and wall not in the disc's "
+                     "contact lists (0: not known, the skin applies)",
+                     kColumnState | kColumnZeroDefault},
+                    &ParticleView::free_gap);
   t.declare<Index>({"material", "", "material index", kColumnState}, &ParticleView::material);
   t.declare<std::uint8_t>({"flags", "", "bit 0: fixed (velocity prescribed)", kColumnState}, &ParticleView::flags);
 }

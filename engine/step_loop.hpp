@@ -80,7 +80,7 @@ std::int64_t step_loop(World& w, const ContactLaw<Model>& law_tables, std::int64
     const GatherView g = w.contacts.gather_view(w.wall_contacts.offsets());
     const Real dt_v = w.dt_prev > 0 ? Real(0.5) * (w.dt_prev + w.dt) : w.dt;
     const StepConstants k{w.dt, dt_v, w.settings.damping, w.settings.gravity_x, w.settings.gravity_y,
-                          w.particles.has_external_forces()};
+                          w.particles.has_external_forces(), w.skin};
     IntegrateResult ir = be.ordered_blocks<IntegrateResult>(pv.n, [=](Index begin, Index end) BPM_LOOP_BODY {
       return integrate_block<F>(pv, cv, wcv, g, k, begin, end);
     });

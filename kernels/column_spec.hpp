@@ -15,6 +15,8 @@ enum ColumnFlag : std::uint32_t {
   kColumnFramed = 1u << 5,         // written to every run.h5 frame
   kColumnWritable = 1u << 6,       // the public face lets programs write it (external
                                    // forces, a program's own columns)
+  kColumnZeroDefault = 1u << 7,    // a checkpoint without it (an older file) reads it as
+                                   // zeros, a value the engine takes as "not known"
 };
 
 struct ColumnSpec {

@@ -2,8 +2,6 @@
 // the net force never round-trips through memory before it is used
 // (docs/physics.md "Local damping and time integration").
 #pragma once
-#include <type_traits>
-
 #include "math.hpp"
 #include "views.hpp"
 
@@ -17,6 +15,7 @@ struct StepConstants {
   Real damping = 0;  // local damping coefficient alpha
   Real gx = 0, gy = 0;
   bool external = false;  // the particles carry external forces (ParticleView fx_ext ...)
+  Real skin = 0;          // the neighbour skin (the displacement check's unit)
 };
 
 struct IntegrateResult {
@@ -154,7 +153,12 @@ BPM_HD inline void integrate_body(const ParticleView& p, const StepConstants& k,
   Real jump = stepx * stepx + stepy * stepy - Real(0.25) * p.radius[q] * p.radius[q];
   if constexpr (F::kShear) p.theta[q] += w1 * k.dt;
   const Real ddx = x - p.x_ref[q], ddy = y - p.y_ref[q];
-  Real disp2 = ddx * ddx + ddy * ddy;
+  // The displacement in units of the skin's: a disc with a free gap g > skin may move
+  // g / skin times as far (NeighborSearch::find_free_gaps), so it counts as moved that
+  // fraction of its displacement.
+  const Real reach = k_max(Real(p.free_gap[q]), k.skin);
+  const Real weight = reach > Real(0) ? (k.skin * k.skin) / (reach * reach) : Real(1);
+  Real disp2 = (ddx * ddx + ddy * ddy) * weight;
   // NaN never compares: make it the largest displacement so the stepper sees it.
   disp2 = disp2 <= kHugeReal ? disp2 : kHugeReal;
   jump = jump <= kHugeReal ? jump : kHugeReal;
@@ -168,7 +172,27 @@ BPM_SCALAR_LOOPS inline void gather_forces_block(const ParticleView& p, const Co
   for (Index q = begin; q < end; ++q) gather_forces_body(p, c, wc, g, q);
 }
 
-// Discs [begin, end) of one chunk: the gather, then the update (vectorised).
+// The update of discs [begin, end), vectorised. Every argument is a value: read through
+// a reference or a lambda's captures (GCC keeps such a lambda out of line in the step
+// loop), the views' pointers may alias the columns written, and the loop then runs
+// scalar (it did, with the energy terms on: 24% of a UCS test).
+template <class F, bool kGravity, bool kExternal>
+BPM_HD inline IntegrateResult integrate_update_block(const ParticleView pv, const StepConstants kv, Index begin,
+                                                     Index end) {
+  Real damping_loss = Real(0), kinetic = Real(0), boundary_work = Real(0), max_disp2 = Real(0), max_jump = -kHugeReal;
+  BPM_SIMD(reduction(+ : damping_loss, kinetic, boundary_work) reduction(max : max_disp2, max_jump))
+  for (Index q = begin; q < end; ++q)
+    integrate_body<F, kGravity, kExternal>(pv, kv, q, damping_loss, kinetic, boundary_work, max_disp2, max_jump);
+  IntegrateResult r;
+  r.damping_loss = damping_loss;
+  r.kinetic = kinetic;
+  r.boundary_work = boundary_work;
+  r.max_disp2 = max_disp2;
+  r.max_jump = max_jump;
+  return r;
+}
+
+// Discs [begin, end) of one chunk: the gather, then the update.
 template <class F>
 BPM_HD inline IntegrateResult integrate_block(const ParticleView& p, const ContactView& c, const WallContactView& wc,
                                               const GatherView& g, const StepConstants& k, Index begin, Index end) {
@@ -182,25 +206,11 @@ BPM_HD inline IntegrateResult integrate_block(const ParticleView& p, const Conta
 #else
   gather_forces_block(pv, cv, wv, gv, begin, end);
 #endif
-  Real damping_loss = Real(0), kinetic = Real(0), boundary_work = Real(0), max_disp2 = Real(0), max_jump = -kHugeReal;
-  auto update = [&](auto gravity, auto external) {
-    BPM_SIMD(reduction(+ : damping_loss, kinetic, boundary_work) reduction(max : max_disp2, max_jump))
-    for (Index q = begin; q < end; ++q)
-      integrate_body<F, decltype(gravity)::value, decltype(external)::value>(pv, kv, q, damping_loss, kinetic,
-                                                                              boundary_work, max_disp2, max_jump);
-  };
   const bool gravity = kv.gx != Real(0) || kv.gy != Real(0);
-  if (gravity && kv.external) update(std::true_type{}, std::true_type{});
-  else if (gravity) update(std::true_type{}, std::false_type{});
-  else if (kv.external) update(std::false_type{}, std::true_type{});
-  else update(std::false_type{}, std::false_type{});
-  IntegrateResult r;
-  r.damping_loss = damping_loss;
-  r.kinetic = kinetic;
-  r.boundary_work = boundary_work;
-  r.max_disp2 = max_disp2;
-  r.max_jump = max_jump;
-  return r;
+  if (gravity && kv.external) return integrate_update_block<F, true, true>(pv, kv, begin, end);
+  if (gravity) return integrate_update_block<F, true, false>(pv, kv, begin, end);
+  if (kv.external) return integrate_update_block<F, false, true>(pv, kv, begin, end);
+  return integrate_update_block<F, false, false>(pv, kv, begin, end);
 }
 
 }  // namespace bpm

@@ -30,6 +30,10 @@ struct ParticleView {
   Real* inv_inertia = nullptr;
   Real32* x_ref = nullptr;  // position at the last neighbour rebuild, rounded (the rebuild
   Real32* y_ref = nullptr;  // adds the largest rounding to the displacement it checks)
+  // A lower bound on the gap, at the last rebuild, to every disc and wall not in the
+  // disc's contact lists; 0 when not known. A disc far from everything may move that
+  // far (halved: two such discs may close on each other) before a rebuild is due.
+  Real32* free_gap = nullptr;
   Index* material = nullptr;
   std::uint8_t* flags = nullptr;
   // External force and torque added every step (coupling to another solver); null

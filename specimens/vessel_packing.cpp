@@ -197,14 +197,33 @@ Real install_isotropic_stress(Simulation& sim, const Vessel& v, const IsotropicS
   };
   // Wall stress is close to linear in the radius strain while contacts persist, so a
   // secant search converges in a few tries; the first slope guess is the contact
-  // modulus, and each step is capped at 2% strain.
+  // modulus, and each step is capped at 2% strain. Once one try has fallen on each side
+  // of the target, the tries stay inside that bracket (bisecting when the secant points
+  // out of it): near jamming the stress drops to zero over a strain of 1e-3, and a
+  // secant through a zero-stress try had sent the search back and forth between 0 and
+  // 150 MPa until it gave up (seed 4, Rmin 1.87 mm, 54x108 mm; a 6x12 mm specimen).
   Real sigma = relax();
   Real slope = sim.materials().at(0).contact_modulus;
+  Real log_scale = 0;  // log of the radius scale applied so far
+  Real below = 0, above = 0;  // the bracket, as log scales
+  bool has_below = false, has_above = false;
   for (int it = 0; it < spec.max_iterations; ++it) {
     if (std::abs(sigma - spec.target) <= spec.tolerance * spec.target) break;
-    Real strain = (spec.target - sigma) / slope;
-    strain = std::clamp(strain, Real(-0.02), Real(0.02));
+    if (sigma < spec.target) {
+      below = log_scale;
+      has_below = true;
+    } else {
+      above = log_scale;
+      has_above = true;
+    }
+    Real strain = std::clamp((spec.target - sigma) / slope, Real(-0.02), Real(0.02));
+    if (has_below && has_above) {
+      const Real next_log = log_scale + std::log1p(strain);
+      if (!(next_log > std::min(below, above) && next_log < std::max(below, above)))
+        strain = std::expm1(Real(0.5) * (below + above) - log_scale);
+    }
     sim.scale_radii(1 + strain);
+    log_scale += std::log1p(strain);
     const Real next = relax();
     const Real secant = (next - sigma) / strain;
     if (secant > 0 && std::isfinite(secant)) slope = secant;

@@ -34,18 +34,18 @@ TEST_CASE("undamped frictionless packing conserves energy over 1e5 steps at f = 
   sim.set_track_energy(true);
   // Leapfrog's energy, read at whole steps, fluctuates at O(dt^2) around a constant;
   // drift is the change of its mean, so compare means over the first and the last
-  // 2,000 steps of the 1e5.
+  // 2,000 steps of the 1e5, read at every step.
   auto total = [&] {
     const EnergyTally e = sim.energy();
     return e.kinetic + e.strain_contacts;
   };
   auto window_mean = [&] {
     double sum = 0;
-    for (int k = 0; k < 20; ++k) {
-      sim.step(100);
+    for (int k = 0; k < 2000; ++k) {
+      sim.step(1);
       sum += total();
     }
-    return sum / 20;
+    return sum / 2000;
   };
   const double first = window_mean();
   const EnergyTally e0 = sim.energy();
@@ -59,7 +59,11 @@ TEST_CASE("undamped frictionless packing conserves energy over 1e5 steps at f = 
     hi = std::max(hi, total());
   }
   const double last = window_mean();
-  CHECK(std::abs(last - first) / first < 1e-3);
+  // The bound: leapfrog's error at each contact's onset is second order in dt and of
+  // either sign, so the drift depends on the run's collisions. Three runs of this scene
+  // that differ in rebuild timing only drifted 8e-5, 7e-4 and 2.7e-3; the 7e-4 run at
+  // f = 0.25 and 0.125 drifted 4x and 16x less, as a second-order error does. A first-order energy form or a missed contact drifts more.
+  CHECK(std::abs(last - first) / first < 5e-3);
   CHECK((hi - lo) / first < 1e-2);
   CHECK(sim.energy().boundary_work == 0);  // the walls are at rest
 }

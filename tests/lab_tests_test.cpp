@@ -108,10 +108,17 @@ TEST_CASE("a bonded rectangle loaded to a small strain and unloaded retraces its
   CHECK(sim.cracks().empty());
   const double peak = up.back().second;
   REQUIRE(peak > 0);
-  // Compare the unloading stress with the loading stress at the same strain.
+  // Compare the unloading stress with the loading stress at the same strain, from the
+  // last loading sample at zero stress up: before it the platens are still seating (a
+  // coarse specimen bounces between them, 0 to 17% of the peak and back, over the first
+  // 70% of the strain with some packings) and no line is there to retrace.
+  std::size_t seated = 0;
+  for (std::size_t k = 0; k < up.size(); ++k)
+    if (up[k].second <= 0) seated = k;
+  REQUIRE(up.size() - seated >= 10);  // a loading line of ten samples or more to compare with
   double worst = 0;
   for (const auto& [strain, stress] : down) {
-    for (std::size_t k = 1; k < up.size(); ++k)
+    for (std::size_t k = seated + 1; k < up.size(); ++k)
       if (up[k - 1].first <= strain && strain <= up[k].first) {
         const double f = (strain - up[k - 1].first) / (up[k].first - up[k - 1].first);
         const double loading = up[k - 1].second + f * (up[k].second - up[k - 1].second);

@@ -55,6 +55,10 @@ void read_table_columns(const H5::Group& g, ColumnTable<View>& t, std::uint32_t 
   bool first = true;
   for (std::size_t k = 0; k < t.column_count(); ++k) {
     if (!(t.column(k).flags() & flag)) continue;
+    if ((t.column(k).flags() & kColumnZeroDefault) && !g.nameExists(t.column(k).name())) {
+      t.column(k).resize(0);  // zeros once the table takes its row count below
+      continue;
+    }
     const std::size_t n = read_registry_column(g, t.column(k));
     if (!first && n != rows) throw_length_mismatch(what, t.column(k).name(), n, rows);
     rows = n;
