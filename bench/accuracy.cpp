@@ -12,6 +12,7 @@
 #include "engine/version.hpp"
 #include "specimens/genesis.hpp"
 #include "specimens/lab_tests.hpp"
+#include "specimens/test_state.hpp"
 
 namespace bpm::bench {
 namespace {
@@ -60,6 +61,23 @@ bool wanted(const std::string& only, const std::string& name) {
   return false;
 }
 
+// A case's saved state (AccuracyOptions::state_dir): the run, the test's state and the
+// wall time of the sittings before.
+std::string state_path(const AccuracyOptions& opt, const std::string& name) {
+  return opt.state_dir.empty() ? std::string() : opt.state_dir + "/" + name + ".h5";
+}
+
+// save_checkpoint writes beside the final name and renames, so a sitting stopped
+// mid-write leaves the last whole state.
+void save_state(const Simulation& sim, const TestState& test, double wall_before, std::int64_t step0,
+                const std::string& path) {
+  CheckpointExtras x;
+  x.numbers.push_back({"bench.wall_s", wall_before});
+  x.numbers.push_back({"bench.step0", static_cast<double>(step0)});
+  put_test_state(x, test);
+  save_checkpoint(sim, path, &x);
+}
+
 }  // namespace
 
 int run_accuracy(const AccuracyOptions& opt) {
@@ -71,6 +89,7 @@ int run_accuracy(const AccuracyOptions& opt) {
     specimen = opt.results + name;
   }
   std::filesystem::create_directories(opt.results);
+  if (!opt.state_dir.empty()) std::filesystem::create_directories(opt.state_dir);
   if (!std::filesystem::exists(specimen)) {
     Settings s;
     s.threads = opt.threads;
@@ -87,17 +106,44 @@ int run_accuracy(const AccuracyOptions& opt) {
   const char* real = sizeof(Real) == 4 ? "float" : "double";
   for (const Variant& v : variants()) {
     if (!wanted(opt.only, v.name)) continue;
-    Simulation sim = load_checkpoint(specimen, opt.threads, /*convert_real=*/true);
-    Settings s = sim.settings();
-    s.timestep_factor = v.factor;
-    s.skin = v.skin_rmin * rmin;
-    s.density_scaling = v.density_scaling;
-    sim.update_settings(s);
+    const std::string saved = state_path(opt, v.name);
+    const bool resuming = !saved.empty() && std::filesystem::exists(saved);
+    Simulation sim = load_checkpoint(resuming ? saved : specimen, opt.threads, /*convert_real=*/!resuming);
+    double wall_before = 0;
+    std::int64_t resume_step0 = 0;
+    TestState resume_from;
+    if (resuming) {
+      const CheckpointExtras x = load_checkpoint_extras(saved);
+      wall_before = x.number("bench.wall_s");
+      resume_step0 = static_cast<std::int64_t>(x.number("bench.step0"));
+      resume_from = read_test_state(x, saved);
+      std::printf("resuming %s at step %lld (%.0f s of wall time before)\n", v.name.c_str(),
+                  static_cast<long long>(sim.step_count()), wall_before);
+    } else {
+      Settings s = sim.settings();
+      s.timestep_factor = v.factor;
+      s.skin = v.skin_rmin * rmin;
+      s.density_scaling = v.density_scaling;
+      sim.update_settings(s);
+    }
     PlatenTestSpec spec;
     spec.platen_velocity = v.velocity;
     spec.loading = v.loading;
     const auto t0 = std::chrono::steady_clock::now();
-    const std::int64_t step0 = sim.step_count();  // the checkpoint carries genesis's steps
+    auto since_t0 = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    // The checkpoint carries genesis's steps (and a resumed one the sittings' before).
+    const std::int64_t step0 = resuming ? resume_step0 : sim.step_count();
+    TestCheckpoints checkpoints;
+    double last_save = 0;
+    checkpoints.from = resuming ? &resume_from : nullptr;
+    checkpoints.action = [&](const Simulation&) {
+      if (saved.empty() || since_t0() - last_save < opt.save_every_s) return SampleAction::kContinue;
+      last_save = since_t0();
+      return SampleAction::kSave;
+    };
+    checkpoints.save = [&](const Simulation& m, const TestState& state) {
+      save_state(m, state, wall_before + since_t0(), step0, saved);
+    };
     // The case's settings, then what it gave: one JSON line either way.
     char head[1024];
     std::snprintf(head, sizeof head,
@@ -111,8 +157,9 @@ int run_accuracy(const AccuracyOptions& opt) {
     char tail[1024];
     try {
       const PhaseTimers before = sim.timers();
-      const LabResult r = run_ucs(sim, spec);
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const LabResult r = run_ucs(sim, spec, {}, saved.empty() ? nullptr : &checkpoints);
+      const double wall = wall_before + since_t0();
+      if (resuming || std::filesystem::exists(saved)) std::filesystem::remove(saved);
       // The engine's phase timers over the test: the profile of where its wall time went.
       const PhaseTimers t = sim.timers();
       std::snprintf(tail, sizeof tail,
@@ -127,7 +174,7 @@ int run_accuracy(const AccuracyOptions& opt) {
                     t.integrate - before.integrate, r.completed ? "true" : "false");
     } catch (const RunFailure& e) {
       // A setting the engine cannot run stably is a result too: recorded, not fatal.
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double wall = wall_before + since_t0();
       std::string why = e.what();
       for (char& ch : why)
         if (ch == '"' || ch == '\\') ch = '\'';

@@ -13,6 +13,11 @@ struct AccuracyOptions {
   std::string results = "bench/results";
   int threads = 1;
   int seed = 1;  // of the specimen's genesis
+  // Long cases (the 54x108 reference: over an hour) save their state here every
+  // `save_every_s` seconds of wall time and resume from it when run again, so they can
+  // be run over several sittings; the row's wall_s sums the sittings.
+  std::string state_dir;
+  double save_every_s = 300;
 };
 
 int run_accuracy(const AccuracyOptions& opt);

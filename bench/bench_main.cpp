@@ -151,6 +151,11 @@ int main(int argc, char** argv) {
                "density scaling (accuracy.jsonl; tabulate with bench/accuracy_report.py)");
   app.add_option("--accuracy-size", acc_size, "specimen WxH in mm for --accuracy (25x50)");
   app.add_option("--only", acc.only, "--accuracy: only these cases (comma separated)");
+  app.add_option("--state-dir", acc.state_dir,
+                 "--accuracy: save each case's state here every --save-every seconds and resume from it (long "
+                 "cases over several sittings)");
+  app.add_option("--save-every", acc.save_every_s, "--accuracy: seconds of wall time between saved states (300)")
+      ->check(CLI::Range(1.0, 1e9));
   app.add_option("--seed", acc.seed, "--accuracy: genesis seed of the specimen (1)")->check(CLI::Range(0, 1 << 30));
   app.add_option("--specimen", acc.specimen,
                  "--accuracy: specimen checkpoint (made when missing); --memory: also break this one down");

@@ -15,6 +15,24 @@ const V& find(const std::vector<std::pair<std::string, V>>& entries, const std::
 
 }  // namespace
 
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ",") + n;
+  return out;
+}
+
+std::vector<std::string> split_names(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= text.size() && !text.empty()) {
+    const std::size_t comma = text.find(',', start);
+    out.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
 double TestState::number(const std::string& name) const { return find(numbers, name, test); }
 const std::vector<std::int64_t>& TestState::list(const std::string& name) const { return find(lists, name, test); }
 

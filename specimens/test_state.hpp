@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/error.hpp"
 #include "engine/fields.hpp"
 #include "specimens/lab_result.hpp"
 
@@ -56,5 +57,48 @@ struct TestCheckpoints {
   std::function<SampleAction(const Simulation&)> action;
   std::function<void(const Simulation&, const TestState&)> save;
 };
+
+// The history's column order as one text (HDF5 lists datasets by name), and back.
+std::string join_names(const std::vector<std::string>& names);
+std::vector<std::string> split_names(const std::string& text);
+
+// A test state in a checkpoint's extras (engine/io/checkpoint.hpp CheckpointExtras, a
+// template here so this layer does not see the I/O one), as "test.<name>" numbers and
+// lists, the test's name as text "test", the history as series (its column order in
+// "history_columns"), and back; `where` names the file in errors.
+template <class Extras>
+void put_test_state(Extras& x, const TestState& test) {
+  x.texts.push_back({"test", test.test});
+  x.texts.push_back({"history_columns", join_names(test.history.names())});
+  for (const auto& [k, v] : test.numbers) x.numbers.push_back({"test." + k, v});
+  for (const auto& [k, v] : test.lists) x.lists.push_back({"test." + k, v});
+  for (std::size_t c = 0; c < test.history.names().size(); ++c)
+    x.series.push_back({test.history.names()[c], test.history.columns()[c]});
+}
+
+template <class Extras>
+TestState read_test_state(const Extras& x, const std::string& where) {
+  TestState t;
+  t.test = x.text("test");
+  for (const auto& [k, v] : x.numbers)
+    if (k.rfind("test.", 0) == 0) t.numbers.push_back({k.substr(5), v});
+  for (const auto& [k, v] : x.lists)
+    if (k.rfind("test.", 0) == 0) t.lists.push_back({k.substr(5), v});
+  const std::vector<std::string> names = split_names(x.text("history_columns"));
+  t.history = History(names);
+  std::vector<const std::vector<double>*> cols;
+  for (const std::string& n : names) cols.push_back(&x.serie(n));
+  const std::size_t rows = cols.empty() ? 0 : cols[0]->size();
+  for (std::size_t r = 0; r < rows; ++r) {
+    std::vector<double> row;
+    for (const auto* c : cols) {
+      if (c->size() != rows)
+        throw Error("checkpoint " + where + ": its history columns differ in length; give a checkpoint written whole");
+      row.push_back((*c)[r]);
+    }
+    t.history.add(row);
+  }
+  return t;
+}
 
 }  // namespace bpm

@@ -10,32 +10,12 @@ namespace {
 
 constexpr const char* kFormat = "bpm2d-run-state 1";
 
-// The history's column order travels as one text (HDF5 lists datasets by name).
-std::string join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ",") + n;
-  return out;
-}
-
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= text.size() && !text.empty()) {
-    const std::size_t comma = text.find(',', start);
-    out.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
 }  // namespace
 
 CheckpointExtras checkpoint_extras(const RunState& run, const TestState& test) {
   CheckpointExtras x;
   const GenesisReport& g = run.genesis;
-  x.texts = {{"format", kFormat}, {"scene_text", run.scene_text}, {"scene_file", run.scene_file},
-             {"test", test.test}, {"history_columns", join(test.history.names())}};
+  x.texts = {{"format", kFormat}, {"scene_text", run.scene_text}, {"scene_file", run.scene_file}};
   x.numbers = {{"run.step0", double(run.run_step0)},
                {"run.frames_every", double(run.frames_every)},
                {"run.next_frame", double(run.next_frame)},
@@ -52,10 +32,7 @@ CheckpointExtras checkpoint_extras(const RunState& run, const TestState& test) {
                {"genesis.seconds", g.seconds},
                {"genesis.steps", double(g.steps)},
                {"genesis.clumps", double(g.clumps)}};
-  for (const auto& [k, v] : test.numbers) x.numbers.push_back({"test." + k, v});
-  for (const auto& [k, v] : test.lists) x.lists.push_back({"test." + k, v});
-  for (std::size_t c = 0; c < test.history.names().size(); ++c)
-    x.series.push_back({test.history.names()[c], test.history.columns()[c]});
+  put_test_state(x, test);
   return x;
 }
 
@@ -89,25 +66,7 @@ ResumePoint read_resume_point(const std::string& path, int threads) {
   g.seconds = x.number("genesis.seconds");
   g.steps = static_cast<std::int64_t>(x.number("genesis.steps"));
   g.clumps = static_cast<Index>(x.number("genesis.clumps"));
-  at.test.test = x.text("test");
-  for (const auto& [k, v] : x.numbers)
-    if (k.rfind("test.", 0) == 0) at.test.numbers.push_back({k.substr(5), v});
-  for (const auto& [k, v] : x.lists)
-    if (k.rfind("test.", 0) == 0) at.test.lists.push_back({k.substr(5), v});
-  const std::vector<std::string> names = split(x.text("history_columns"));
-  at.test.history = History(names);
-  std::vector<const std::vector<double>*> cols;
-  for (const std::string& n : names) cols.push_back(&x.serie(n));
-  const std::size_t rows = cols.empty() ? 0 : cols[0]->size();
-  for (std::size_t r = 0; r < rows; ++r) {
-    std::vector<double> row;
-    for (const auto* c : cols) {
-      if (c->size() != rows)
-        throw Error("checkpoint " + path + ": its history columns differ in length; give a checkpoint written whole");
-      row.push_back((*c)[r]);
-    }
-    at.test.history.add(row);
-  }
+  at.test = read_test_state(x, path);
   return at;
 }
 
