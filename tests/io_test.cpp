@@ -2,6 +2,7 @@
 #include <H5Cpp.h>
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -131,6 +132,41 @@ TEST_CASE("2N steps equal N steps, a checkpoint restart, and N more, bit for bit
   straight.wall_force(1, fa, ga);
   resumed.wall_force(1, fb, gb);
   CHECK(ga == gb);
+}
+
+TEST_CASE("a checkpoint without the free-gap column (an older file) loads with the gaps unknown", "[io][restart]") {
+  const fs::path dir = temp_dir("old_checkpoint");
+  Simulation sim = loaded_specimen();
+  sim.step(200);
+  const std::string path = (dir / "old.h5").string();
+  save_checkpoint(sim, path);
+  {
+    H5::H5File f(path, H5F_ACC_RDWR);
+    f.unlink("/particles/free_gap");
+  }
+  Simulation old = load_checkpoint(path);
+  const std::span<const Real32> gap = old.column<Real32>(Store::kParticles, "free_gap");
+  REQUIRE(gap.size() == static_cast<std::size_t>(sim.n_particles()));
+  CHECK(std::all_of(gap.begin(), gap.end(), [](Real32 g) { return g == 0; }));
+  old.step(200);  // and runs: the skin applies until the next rebuild sets them
+  CHECK(old.step_count() == sim.step_count() + 200);
+}
+
+TEST_CASE("checkpoint extras with a repeated name are refused, naming it, with no file written", "[io]") {
+  const fs::path dir = temp_dir("extras_names");
+  Simulation sim = loaded_specimen();
+  CheckpointExtras x;
+  x.numbers = {{"run.step0", 1}};
+  x.texts = {{"run.step0", "again"}};
+  const std::string path = (dir / "x.h5").string();
+  try {
+    save_checkpoint(sim, path, &x);
+    FAIL("a repeated name was written");
+  } catch (const Error& e) {
+    CHECK_THAT(e.what(), Catch::Contains("run.step0") && Catch::Contains("twice"));
+  }
+  CHECK(!fs::exists(path));
+  CHECK(!fs::exists(path + ".tmp"));
 }
 
 TEST_CASE("a density-scaled run with energy tracked restarts bit for bit", "[io][restart]") {

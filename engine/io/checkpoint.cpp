@@ -1,5 +1,6 @@
 #include "engine/io/checkpoint.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "engine/error.hpp"
@@ -70,6 +71,28 @@ void write_extras(H5::H5File& f, const CheckpointExtras& x) {
   for (const auto& [k, v] : x.lists) h5::write_vector(lists, k, v);
 }
 
+// Numbers and texts share the /extras attributes, so a name may appear once among them
+// (and once among the series, once among the lists). A repeat is the caller's mistake:
+// refused before the file is opened, not reported as a failed write.
+void check_extras_names(const CheckpointExtras& x) {
+  auto once = [](const std::vector<std::string>& names, const char* kind) {
+    std::vector<std::string> sorted = names;
+    std::sort(sorted.begin(), sorted.end());
+    const auto dup = std::adjacent_find(sorted.begin(), sorted.end());
+    if (dup != sorted.end())
+      throw Error(std::string("checkpoint extras: ") + kind + " name \"" + *dup +
+                  "\" is given twice; give each entry its own name");
+  };
+  std::vector<std::string> attributes, series, lists;
+  for (const auto& e : x.numbers) attributes.push_back(e.first);
+  for (const auto& e : x.texts) attributes.push_back(e.first);
+  for (const auto& e : x.series) series.push_back(e.first);
+  for (const auto& e : x.lists) lists.push_back(e.first);
+  once(attributes, "number or text");
+  once(series, "series");
+  once(lists, "list");
+}
+
 }  // namespace
 
 CheckpointExtras load_checkpoint_extras(const std::string& path) {
@@ -111,6 +134,7 @@ void save_checkpoint(const Simulation& sim, const std::string& path, const Check
   if (std::error_code ec; !std::filesystem::is_directory(folder, ec))
     throw Error("checkpoint file = " + path + ": folder " + folder.string() +
                 " does not exist; create it or give another path");
+  if (extras) check_extras_names(*extras);
   try {
     H5::Exception::dontPrint();
     H5::H5File f(tmp, H5F_ACC_TRUNC);
