@@ -1,6 +1,6 @@
 // A clock cheap enough to read several times a step (the phase timers, the thread
 // governor): the CPU's time-stamp counter where there is one, converted to seconds
-// against steady_clock over the process's lifetime.
+// at one ratio, measured against steady_clock once per process.
 #pragma once
 #include <chrono>
 #include <cstdint>
@@ -19,7 +19,7 @@ inline std::uint64_t clock_ticks() {
 #endif
 }
 
-// Seconds per tick, measured from the first call on (better the longer the process runs).
+// Seconds per tick: the first call measures it (10 ms), every call returns that.
 double seconds_per_tick();
 
 inline double ticks_to_seconds(std::uint64_t ticks) { return static_cast<double>(ticks) * seconds_per_tick(); }

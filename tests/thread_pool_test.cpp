@@ -5,9 +5,13 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <chrono>
+#include <thread>
 #include <vector>
 
+#include "engine/simulation.hpp"
 #include "engine/thread_pool.hpp"
+#include "helpers.hpp"
 
 using namespace bpm;
 
@@ -30,4 +34,26 @@ TEST_CASE("the pool runs each chunk of each job once, with more threads than cor
     }
   }
   CHECK(wrong == 0);
+}
+
+// The phase timers' clock (engine/fast_clock.hpp) converts ticks at one ratio: timers
+// read twice with no step between are equal, and a phase never goes down. (Refining the
+// ratio on every read had made the bench's phase shares negative.)
+TEST_CASE("phase timers read twice without a step between are equal", "[timers]") {
+  Settings s;
+  Simulation sim(s);
+  sim.add_material(bpm::test::plain_material());
+  for (int k = 0; k < 50; ++k) sim.add_particle({.x = 0.0021 * k, .y = 0, .radius = 1e-3});
+  sim.step(20);
+  const PhaseTimers a = sim.timers();
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  const PhaseTimers b = sim.timers();
+  CHECK(a.forces == b.forces);
+  CHECK(a.integrate == b.integrate);
+  CHECK(a.rebuild == b.rebuild);
+  sim.step(20);
+  const PhaseTimers c = sim.timers();
+  CHECK(c.forces >= b.forces);
+  CHECK(c.integrate >= b.integrate);
+  CHECK(c.total() > b.total());
 }
