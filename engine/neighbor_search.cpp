@@ -246,8 +246,8 @@ void NeighborSearch::wrap_positions(ParticleStore& particles, const Backend& bac
 }
 
 // Why: a fragment thrown off a failing specimen flies on at tens of m/s and crossed half
-// the skin every 20 steps, so the whole list was rebuilt every 20 steps (a third of a
-// UCS test's time). The rule that makes a larger allowance safe (docs/physics.md
+// the skin every 20 steps, so the whole list was rebuilt every 20 steps (over a quarter
+// of a UCS test's time). The rule that makes a larger allowance safe (docs/physics.md
 // "Neighbour lists"): a pair missing from the lists had a gap G >= max(g_a, g_b, skin) at
 // the rebuild, where g is each disc's free gap; the stepper rebuilds before any disc has
 // moved max(g, skin) / 2, so the two together have moved at most G and cannot touch. A
@@ -268,7 +268,7 @@ void NeighborSearch::find_free_gaps(ParticleStore& particles, const ContactStore
   const GridSpec g = grid_;
   const WallView wv = walls.view();
   const Index nw = walls.size();
-  // Cells are at least 2 rmax + skin wide and square off a periodic cell.
+  // Without a periodic cell the bins are square, at least 2 rmax + skin wide.
   const Real width = Real(1) / g.inv_cell;
   backend.parallel_for(p.n, [=](Index a) {
     const bool lone = gv.i_offset[a + 1] == gv.i_offset[a] && gv.j_offset[a + 1] == gv.j_offset[a] &&
