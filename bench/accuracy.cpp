@@ -159,7 +159,7 @@ int run_accuracy(const AccuracyOptions& opt) {
       const PhaseTimers before = sim.timers();
       const LabResult r = run_ucs(sim, spec, {}, saved.empty() ? nullptr : &checkpoints);
       const double wall = wall_before + since_t0();
-      if (resuming || std::filesystem::exists(saved)) std::filesystem::remove(saved);
+      if (!saved.empty()) std::filesystem::remove(saved);  // done: no state to resume (false if none was saved)
       // The engine's phase timers over the test: the profile of where its wall time went.
       const PhaseTimers t = sim.timers();
       std::snprintf(tail, sizeof tail,
