@@ -81,11 +81,18 @@ void save_state(const Simulation& sim, const TestState& test, double wall_before
 }  // namespace
 
 int run_accuracy(const AccuracyOptions& opt) {
-  const Real rmin = 0.27e-3;
+  const bool shear = opt.test == "shear", brazilian = opt.test == "brazilian";
+  if (!shear && !brazilian && opt.test != "ucs")
+    throw Error("--accuracy-test: '" + opt.test + "' is not a test; use ucs, brazilian or shear");
+  if (shear && !opt.state_dir.empty())
+    throw Error("--state-dir: the direct shear test has no mid-test checkpoints; run its cases in one sitting");
+  const Real rmin = opt.rmin;
   std::string specimen = opt.specimen;
   if (specimen.empty()) {
     char name[128];
-    std::snprintf(name, sizeof name, "/accuracy_specimen_%gx%g_s%d.h5", opt.width * 1e3, opt.height * 1e3, opt.seed);
+    if (shear) std::snprintf(name, sizeof name, "/accuracy_shear_p%g_s%d.h5", opt.rmin * 1e3, opt.seed);
+    else if (brazilian) std::snprintf(name, sizeof name, "/accuracy_brazilian_d%g_p%g_s%d.h5", opt.width * 1e3, opt.rmin * 1e3, opt.seed);
+    else std::snprintf(name, sizeof name, "/accuracy_specimen_%gx%g_s%d.h5", opt.width * 1e3, opt.height * 1e3, opt.seed);
     specimen = opt.results + name;
   }
   std::filesystem::create_directories(opt.results);
@@ -97,7 +104,12 @@ int run_accuracy(const AccuracyOptions& opt) {
     Simulation sim(s);
     const Index mat = sim.add_material(table1_concrete());
     GenesisSpec g;
-    g.shape = Shape::rectangle(opt.width, opt.height);
+    // The study's shear box: 75 x 100 mm, notches half the width wide and 20 mm deep;
+    // the Brazilian disc's diameter is the width.
+    g.shape = shear       ? Shape::notched_shear_box(0.075, 0.1, 0.0375, 0.02)
+              : brazilian ? Shape::disc(opt.width, opt.width / 2, opt.width / 2)
+                          : Shape::rectangle(opt.width, opt.height);
+    g.rmin = rmin;
     g.seed = opt.seed;
     build_specimen(sim, g, mat);
     save_checkpoint(sim, specimen);
@@ -129,6 +141,9 @@ int run_accuracy(const AccuracyOptions& opt) {
     PlatenTestSpec spec;
     spec.platen_velocity = v.velocity;
     spec.loading = v.loading;
+    ShearTestSpec shear_spec;
+    shear_spec.platen_velocity = v.velocity;
+    shear_spec.loading = v.loading;
     const auto t0 = std::chrono::steady_clock::now();
     auto since_t0 = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     // The checkpoint carries genesis's steps (and a resumed one the sittings' before).
@@ -150,24 +165,33 @@ int run_accuracy(const AccuracyOptions& opt) {
                   "{\"git_sha\": \"%s\", \"case\": \"%s\", \"real\": \"%s\", \"threads\": %d, \"n\": %d, "
                   "\"factor\": %.3g, \"velocity\": %.4g, \"skin_rmin\": %.3g, \"density_scaling\": %s, "
                   "\"loading\": \"%s\", \"max_speedup\": %.3g, \"crack_onset\": %.3g, \"width_mm\": %.4g, "
-                  "\"height_mm\": %.4g, \"seed\": %d, ",
+                  "\"height_mm\": %.4g, \"seed\": %d, \"test\": \"%s\", \"rmin_mm\": %.4g, ",
                   bpm::git_sha(), v.name.c_str(), real, opt.threads, sim.n_particles(), v.factor, v.velocity,
                   v.skin_rmin, v.density_scaling ? "true" : "false", loading_name(v.loading.mode),
-                  v.loading.max_speedup, v.loading.crack_onset, opt.width * 1e3, opt.height * 1e3, opt.seed);
+                  v.loading.max_speedup, v.loading.crack_onset, shear ? 75.0 : opt.width * 1e3,
+                  shear ? 100.0 : brazilian ? opt.width * 1e3 : opt.height * 1e3, opt.seed, opt.test.c_str(),
+                  opt.rmin * 1e3);
     char tail[1024];
     try {
       const PhaseTimers before = sim.timers();
-      const LabResult r = run_ucs(sim, spec, {}, saved.empty() ? nullptr : &checkpoints);
+      const TestCheckpoints* cp = saved.empty() ? nullptr : &checkpoints;
+      const LabResult r = shear       ? run_direct_shear(sim, shear_spec)
+                          : brazilian ? run_brazilian(sim, spec, {}, cp)
+                                      : run_ucs(sim, spec, {}, cp);
+      // The test's strength and a second figure: E (UCS), the displacement (shear) or
+      // the platen closure over D (Brazilian) at the peak.
+      const char* strength = shear ? "shear_strength_pa" : brazilian ? "tensile_strength_pa" : "ucs_pa";
+      const char* second = shear ? "displacement_at_peak_m" : brazilian ? "strain_at_peak" : "youngs_modulus_pa";
       const double wall = wall_before + since_t0();
       if (!saved.empty()) std::filesystem::remove(saved);  // done: no state to resume (false if none was saved)
       // The engine's phase timers over the test: the profile of where its wall time went.
       const PhaseTimers t = sim.timers();
       std::snprintf(tail, sizeof tail,
-                    "\"wall_s\": %.4g, \"steps\": %.0f, \"ucs_pa\": %.8g, \"youngs_modulus_pa\": %.8g, "
+                    "\"wall_s\": %.4g, \"steps\": %.0f, \"%s\": %.8g, \"%s\": %.8g, "
                     "\"cracks\": %.0f, \"energy_closure_max\": %.4g, \"rebuilds\": %lld, "
                     "\"phase_s\": {\"rebuild\": %.4g, \"forces\": %.4g, \"walls\": %.4g, \"bonds\": %.4g, "
                     "\"integrate\": %.4g}, \"completed\": %s}",
-                    wall, r.value("steps"), r.value("ucs_pa"), r.value("youngs_modulus_pa"),
+                    wall, r.value("steps"), strength, r.value(strength), second, r.value(second),
                     r.value("cracks_tensile") + r.value("cracks_shear"), r.value("energy_closure_max"),
                     static_cast<long long>(t.rebuilds - before.rebuilds), t.rebuild - before.rebuild,
                     t.forces - before.forces, t.walls - before.walls, t.bonds - before.bonds,

@@ -1,5 +1,5 @@
 // Run time against error (issue: accuracy and stability, part 2): one specimen, UCS
-// tests with the time-step factor, loading velocity, skin and density scaling varied
+// (or direct shear) tests with the time-step factor, loading velocity, skin and density scaling varied
 // one at a time, each timed and written as a JSON line for bench/accuracy_report.py.
 #pragma once
 #include <string>
@@ -7,7 +7,9 @@
 namespace bpm::bench {
 
 struct AccuracyOptions {
-  double width = 0.025, height = 0.05;  // m
+  double width = 0.025, height = 0.05;  // m (UCS; the shear box is the study's 75 x 100 mm)
+  std::string test = "ucs";             // "ucs", "brazilian" (a disc of diameter `width`) or "shear" (8 MPa)
+  double rmin = 0.27e-3;                // m, the specimen's smallest radius (particle size)
   std::string only;                     // comma-separated case names; empty: all
   std::string specimen;                 // checkpoint of the built specimen (made when missing)
   std::string results = "bench/results";

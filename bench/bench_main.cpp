@@ -151,6 +151,13 @@ int main(int argc, char** argv) {
                "density scaling (accuracy.jsonl; tabulate with bench/accuracy_report.py)");
   app.add_option("--accuracy-size", acc_size, "specimen WxH in mm for --accuracy (25x50)");
   app.add_option("--only", acc.only, "--accuracy: only these cases (comma separated)");
+  app.add_option("--accuracy-test", acc.test,
+                 "--accuracy: ucs, brazilian (a disc of diameter W from --accuracy-size) or shear (the study's "
+                 "notched 75 x 100 mm box, 8 MPa)")
+      ->check(CLI::IsMember({"ucs", "brazilian", "shear"}));
+  double acc_rmin_mm = 0.27;
+  app.add_option("--particle-size", acc_rmin_mm, "--accuracy: the specimen's Rmin, mm (0.27)")
+      ->check(CLI::Range(0.05, 10.0));
   app.add_option("--state-dir", acc.state_dir,
                  "--accuracy: save each case's state here every --save-every seconds and resume from it (long "
                  "cases over several sittings)");
@@ -195,9 +202,15 @@ int main(int argc, char** argv) {
     }
     acc.width = w * 1e-3;
     acc.height = h * 1e-3;
+    acc.rmin = acc_rmin_mm * 1e-3;
     acc.results = results;
     acc.threads = std::stoi(split(threads).front());
-    return run_accuracy(acc);
+    try {
+      return run_accuracy(acc);
+    } catch (const bpm::Error& e) {
+      std::fprintf(stderr, "bpm2d-bench: %s\n", e.what());
+      return 2;
+    }
   }
   if (smoke) {
     sizes = "6x12,25x50";

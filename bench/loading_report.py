@@ -2,6 +2,7 @@
 """Is quasi-static loading a legitimate default? The verdict from accuracy rows.
 
     /usr/bin/python3 bench/loading_report.py [folder ...]
+    /usr/bin/python3 bench/loading_report.py --test shear [folder ...]
 
 Reads accuracy.jsonl in each folder (default bench/results/accuracy_loading and
 bench/results/ucs_54x108), groups the rows by specimen (width x height, seed), takes each
@@ -9,6 +10,11 @@ group's "reference" (time-step factor 0.2, 0.004 m/s, constant rate) as converge
 writes accuracy_loading.md into the first folder: the UCS and E error and the step count
 of every loading case of every specimen, and whether each case stays within 1% of the
 reference on every specimen (the rule for making it the default, issue #12).
+
+With --test shear (or brazilian) it reads the direct-shear rows (default folder
+bench/results/accuracy_shear, bench/run_shear_accuracy.sh; Brazilian:
+bench/results/accuracy_brazilian), groups them by Rmin (diameter) and seed, and writes
+accuracy_shear.md (accuracy_brazilian.md): the strength error and a second figure at the peak.
 """
 import json
 import os
@@ -16,6 +22,9 @@ import sys
 
 LIMIT = 0.01
 AUTO_MIN_DISCS = 3000  # LoadingSpec::auto_min_discs
+# Where auto runs quasi-static: ShearTestSpec's auto_min_discs (specimens/lab_tests.hpp);
+# the Brazilian test's auto is constant (the UCS's threshold shown for comparison).
+AUTO_MIN_DISCS_OF = {"shear": 1800, "brazilian": 3000}
 CASES = ["factor_0.8", "quasi_static", "quasi_static_first_crack", "quasi_static_x16"]
 LABEL = {
     "factor_0.8": "constant 0.016 m/s (the paper's protocol)",
@@ -34,7 +43,7 @@ def load(folders):
         with open(path) as f:
             for line in f:
                 r = json.loads(line)
-                if "width_mm" not in r or r.get("real") != "double":
+                if "width_mm" not in r or r.get("real") != "double" or r.get("test", "ucs") != "ucs":
                     continue
                 key = (r["width_mm"], r["height_mm"], r["seed"])
                 groups.setdefault(key, {})[r["case"]] = r  # the newest of each
@@ -115,5 +124,106 @@ def main():
     print("\n".join(md))
 
 
+TESTS = {
+    # test: default folder, strength, second figure (label), specimen key and its label, title, how made
+    "shear": ("bench/results/accuracy_shear", "shear_strength_pa", ("displacement_at_peak_m", "displacement at peak"),
+              "rmin_mm", "Rmin (mm)", "the direct shear test",
+              "`bash bench/run_shear_accuracy.sh` (one thread per run), then "
+              "`/usr/bin/python3 bench/loading_report.py --test shear`. Each specimen is the study's notched "
+              "75 x 100 mm box (Table-1 concrete, 8 MPa normal stress held by the servo wall; one genesis per "
+              "Rmin and seed, saved and reloaded for every case)"),
+    "brazilian": ("bench/results/accuracy_brazilian", "tensile_strength_pa", ("strain_at_peak", "closure / D at peak"),
+                  "width_mm", "D (mm)", "the Brazilian test",
+                  "`bash bench/run_brazilian_accuracy.sh` (one thread per run), then "
+                  "`/usr/bin/python3 bench/loading_report.py --test brazilian`. Each specimen is a disc of "
+                  "Table-1 concrete at Rmin 0.27 mm (one genesis per diameter and seed, saved and reloaded for "
+                  "every case)"),
+}
+
+
+def strength_main(folders, test):
+    """Shear or Brazilian rows: the strength against each specimen's own slow reference."""
+    default, key_strength, (key_second, label_second), key_size, label_size, title, made = TESTS[test]
+    folders = folders or [default]
+    groups = {}
+    for folder in folders:
+        path = os.path.join(folder, "accuracy.jsonl")
+        if os.path.exists(path):
+            with open(path) as f:
+                for line in f:
+                    r = json.loads(line)
+                    if r.get("test") == test and r.get("real") == "double":
+                        groups.setdefault((r[key_size], r["seed"]), {})[r["case"]] = r
+    md = ["# Quasi-static loading of %s against the slow reference" % title, "",
+          made + ", tested with the slow reference (factor 0.2, "
+          "0.004 m/s, constant rate) and with each loading case at the default factor 0.8 and 0.016 m/s. "
+          "Errors are against that specimen's own reference; the last column is the strength "
+          "against the same specimen at the constant 0.016 m/s (the paper's protocol).", "",
+          "| %s | seed | discs | case | steps | steps vs constant | strength (MPa) | strength error | "
+          "%s error | strength vs constant |" % (label_size, label_second),
+          "|---|---|---|---|---|---|---|---|---|---|"]
+    cases = [c for c in CASES if c != "quasi_static_x16"]
+
+    def err(r, ref, key):
+        return r[key] / ref[key] - 1
+
+    for key in sorted(groups):
+        g = groups[key]
+        ref, base = g.get("reference"), g.get("factor_0.8")
+        if not ref or not ref.get("completed"):
+            continue
+        for case in cases:
+            r = g.get(case)
+            if not r:
+                continue
+            if not r.get("completed"):
+                md.append("| %g | %d | %d | %s | %d | | stopped: %s | | | |" % (
+                    key[0], key[1], r["n"], case, r["steps"], r.get("failure", "")[:80]))
+                continue
+            ratio = r["steps"] / base["steps"] if base else float("nan")
+            vs = 100 * err(r, base, key_strength) if base else float("nan")
+            md.append("| %g | %d | %d | %s | %d | %.2f | %.2f | %+.2f%% | %+.2f%% | %+.2f%% |" % (
+                key[0], key[1], r["n"], case, r["steps"], ratio, r[key_strength] / 1e6,
+                100 * err(r, ref, key_strength), 100 * err(r, ref, key_second), vs))
+
+    def verdict(title, keep):
+        md.extend(["", title, "",
+                   "| case | specimens | worst strength error | steps vs constant (mean) | within 1% everywhere | "
+                   "worst strength vs constant |", "|---|---|---|---|---|---|"])
+        for case in cases:
+            errs, ratios, vs = [], [], []
+            for key, g in groups.items():
+                ref, r, base = g.get("reference"), g.get(case), g.get("factor_0.8")
+                if not (ref and r and ref.get("completed") and keep(ref)):
+                    continue
+                if not r.get("completed"):
+                    errs.append(float("inf"))
+                    continue
+                errs.append(abs(err(r, ref, key_strength)))
+                if base:
+                    ratios.append(r["steps"] / base["steps"])
+                    vs.append(abs(err(r, base, key_strength)))
+            if errs:
+                md.append("| %s | %d | %.2f%% | %.2f | %s | %.2f%% |" % (
+                    LABEL[case], len(errs), 100 * max(errs), sum(ratios) / max(len(ratios), 1),
+                    "yes" if max(errs) <= LIMIT else "no", 100 * max(vs) if vs else float("nan")))
+
+    verdict("All specimens:", lambda ref: True)
+    least = AUTO_MIN_DISCS_OF[test]
+    verdict("Specimens of at least %d discs%s:" % (
+        least, " (where `loading = \"auto\"` runs quasi-static)" if test == "shear" else ""),
+        lambda ref: ref["n"] >= least)
+    verdict("Specimens under %d discs:" % least, lambda ref: ref["n"] < least)
+    md.append("")
+    with open(os.path.join(folders[0], "accuracy_%s.md" % test), "w") as f:
+        f.write("\n".join(md) + "\n")
+    print("\n".join(md))
+
+
 if __name__ == "__main__":
-    main()
+    if sys.argv[1:2] == ["--test"]:
+        if len(sys.argv) < 3 or sys.argv[2] not in TESTS:
+            sys.exit("loading_report.py: --test takes shear or brazilian (the UCS is the default)")
+        strength_main(sys.argv[3:], sys.argv[2])
+    else:
+        main()

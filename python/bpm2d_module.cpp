@@ -411,16 +411,17 @@ PYBIND11_MODULE(bpm2d, m) {
       py::arg("loading") = "auto");
   m.def(
       "run_direct_shear",
-      [](Simulation& sim, Real velocity, Real normal_stress) {
+      [](Simulation& sim, Real velocity, Real normal_stress, const std::string& loading) {
         ShearTestSpec s;
         s.platen_velocity = velocity;
         s.normal_stress = normal_stress;
+        s.loading.mode = parse_loading(loading);
         py::gil_scoped_release release;
         const LabResult r = run_direct_shear(sim, s);
         py::gil_scoped_acquire acquire;
         return lab_result_dict(r);
       },
-      py::arg("sim"), py::arg("velocity") = 0.016, py::arg("normal_stress") = 8e6);
+      py::arg("sim"), py::arg("velocity") = 0.016, py::arg("normal_stress") = 8e6, py::arg("loading") = "auto");
 
   m.def(
       "run_scene",

@@ -307,7 +307,7 @@ LabResult run_direct_shear(Simulation& sim, const ShearTestSpec& s, const Sample
   r.test = "direct_shear";
   r.history = History({"step", "time", "shear_displacement", "shear_stress", "normal_stress",
                        "force_top", "force_bottom", "kinetic_energy", "intact_bonds",
-                       "cracks_tensile", "cracks_shear"});
+                       "cracks_tensile", "cracks_shear", "platen_velocity"});
   start_energy(sim, s.track_energy, r.history);
   const Index bonds0 = sim.intact_bonds();
   const std::int64_t step0 = sim.step_count();
@@ -317,6 +317,10 @@ LabResult run_direct_shear(Simulation& sim, const ShearTestSpec& s, const Sample
   cracks.start(sim);
   double peak = 0, peak_disp = 0, sn_sum = 0, sn_dev = 0;
   std::int64_t samples = 0;
+  LoadingSpec loading = s.loading;
+  loading.mode = resolve_loading(loading, sim.n_particles());  // rows: bench/results/accuracy_shear/
+  LoadingControl control(loading, s.platen_velocity);
+  double fast_end_disp = -1;  // where the platens came back to the test's rate
   while (true) {
     sim.step(s.history_interval);
     const WallState wt = sim.wall(top), wb = sim.wall(bottom);
@@ -325,10 +329,20 @@ LabResult run_direct_shear(Simulation& sim, const ShearTestSpec& s, const Sample
     const double tau = 0.5 * (ft + fb) / (s.ligament_length * t);
     const double sn = -normal_stress();
     cracks.update(sim);
+    const double kinetic = kinetic_energy(sim);
     std::vector<double> row = {double(sim.step_count()), sim.time(), disp, tau, sn, ft, fb,
-                               kinetic_energy(sim), double(sim.intact_bonds()), cracks.tensile, cracks.shear};
+                               kinetic, double(sim.intact_bonds()), cracks.tensile, cracks.shear,
+                               control.velocity()};
     append_energy(sim, s.track_energy, row);
     r.history.add(row);
+    // Loading control (docs/physics.md "Loading control"): the platen speed for the next samples.
+    const bool was_fast = control.fast_phase();
+    const double broken = bonds0 > 0 ? double(bonds0 - sim.intact_bonds()) / bonds0 : 0;
+    if (control.update({broken, kinetic, 0.25 * (ft + fb) * disp})) {
+      sim.set_wall_velocity(bottom, 0, control.velocity());
+      sim.set_wall_velocity(top, 0, -control.velocity());
+    }
+    if (was_fast && !control.fast_phase()) fast_end_disp = disp;
     sn_sum += sn;
     sn_dev = std::max(sn_dev, std::abs(sn - s.normal_stress) / s.normal_stress);
     ++samples;
@@ -351,6 +365,8 @@ LabResult run_direct_shear(Simulation& sim, const ShearTestSpec& s, const Sample
                {"normal_stress_max_deviation", sn_dev},
                {"ligament_length_m", s.ligament_length}};
   add_common_summary(r, sim, bonds0, sim.step_count() - step0, sim.time() - time0, wall_s, cracks);
+  r.summary.push_back({"loading_quasi_static", loading.mode == Loading::kQuasiStatic ? 1.0 : 0.0});
+  if (fast_end_disp >= 0) r.summary.push_back({"fast_phase_end_displacement_m", fast_end_disp});
   return r;
 }
 

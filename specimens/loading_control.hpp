@@ -31,9 +31,9 @@ struct LoadingSpec {
   Index auto_min_discs = 3000;      // kAuto: quasi-static from this many discs on (25 x 50 mm: 3,115)
 };
 
-// The mode a test of n_discs runs: kAuto resolved, the others as they are. The accuracy
-// rows cover the UCS only, so auto is quasi-static only where `proven` (the UCS); the
-// Brazilian test runs quasi-static when asked for by name.
+// The mode a test of n_discs runs: kAuto resolved, the others as they are. Auto is
+// quasi-static only where accuracy rows have `proven` it (the UCS and direct shear);
+// the Brazilian test runs quasi-static when asked for by name.
 Loading resolve_loading(const LoadingSpec& s, Index n_discs, bool proven = true);
 
 // One sample of the test as the controller sees it.

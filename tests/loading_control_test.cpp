@@ -81,6 +81,10 @@ TEST_CASE("auto loading: quasi-static from auto_min_discs on, constant below", "
   CHECK(resolve_loading(LoadingSpec{.mode = Loading::kQuasiStatic}, 1500, false) == Loading::kQuasiStatic);
   CHECK(resolve_loading(LoadingSpec{.mode = Loading::kConstant}, 100000) == Loading::kConstant);
   CHECK(resolve_loading(LoadingSpec{.mode = Loading::kQuasiStatic}, 10) == Loading::kQuasiStatic);
+  // Direct shear's own threshold (its accuracy rows reach down to 1,834 discs).
+  const LoadingSpec shear = ShearTestSpec{}.loading;
+  CHECK(resolve_loading(shear, 1799) == Loading::kConstant);
+  CHECK(resolve_loading(shear, 1800) == Loading::kQuasiStatic);
 }
 
 TEST_CASE("quasi-static UCS: the constant-rate peak in fewer steps, crossed at the test's rate", "[loading][lab]") {
@@ -114,4 +118,45 @@ TEST_CASE("quasi-static UCS: the constant-rate peak in fewer steps, crossed at t
   }
   CHECK(fastest > 0.016);
   CHECK(fastest <= 8 * 0.016 + 1e-12);
+}
+
+TEST_CASE("quasi-static direct shear: the constant-rate strength in fewer steps, the peak at the test's rate",
+          "[loading][lab]") {
+  // A small notched box of coarse discs (as lab_tests_test's shear case), sheared past its peak.
+  const Simulation start = bpm::test::genesis_specimen(Shape::notched_shear_box(0.015, 0.02, 0.0075, 0.004), 3, 2,
+                                                       table1_concrete(), 0.4e-3);
+  Simulation constant_sim = start, quasi_sim = start;
+  ShearTestSpec spec;
+  spec.ligament_length = 0.02 - 2 * 0.004;
+  spec.platen_velocity = 0.05;
+  spec.loading.mode = Loading::kConstant;
+  const LabResult constant = run_direct_shear(constant_sim, spec);
+  spec.loading = LoadingSpec{.mode = Loading::kQuasiStatic, .crack_onset = 0};
+  const LabResult quasi = run_direct_shear(quasi_sim, spec);
+  REQUIRE(constant.completed);
+  REQUIRE(quasi.completed);
+  CHECK(quasi.value("loading_quasi_static") == 1);
+  CHECK(constant.value("loading_quasi_static") == 0);
+  // Auto keeps a box this small (under auto_min_discs) at the constant rate.
+  ShearTestSpec automatic = spec;
+  automatic.loading = LoadingSpec{};
+  Simulation auto_sim = start;
+  automatic.displacement_limit = 1e-4;
+  CHECK(run_direct_shear(auto_sim, automatic).value("loading_quasi_static") == 0);
+  CHECK(quasi.value("steps") < 0.9 * constant.value("steps"));
+  CHECK(quasi.value("shear_strength_pa") == Approx(constant.value("shear_strength_pa")).epsilon(0.05));
+  CHECK(quasi.value("normal_stress_pa") == Approx(8e6).epsilon(0.02));
+  // Back at the test's rate from the first broken bond, before the peak.
+  const double end = quasi.value("fast_phase_end_displacement_m");
+  CHECK(end > 0);
+  CHECK(end < quasi.value("displacement_at_peak_m"));
+  const auto& v = quasi.history.column("platen_velocity");
+  const auto& disp = quasi.history.column("shear_displacement");
+  double fastest = 0;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    fastest = std::max(fastest, v[k]);
+    if (disp[k] > end) CHECK(v[k] == Approx(0.05));  // rows after the one that ended it
+  }
+  CHECK(fastest > 0.05);
+  CHECK(fastest <= 8 * 0.05 + 1e-12);
 }

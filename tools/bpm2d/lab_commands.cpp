@@ -58,14 +58,12 @@ CLI::App* add_shortcut(CLI::App& app, const std::string& name, const std::string
   cmd->add_option("--seed", o->seed, "random seed, 0 to 18446744073709551615")->check(kSeedRange);
   cmd->add_option("--timestep-factor", o->timestep_factor, "safety factor on the stable step (0.8)")
       ->check(CLI::Range(scene::kMinTimestepFactor, 1.0));
-  if (test != "direct_shear") {
-    cmd->add_flag("--constant-rate", o->constant_rate,
-                  "platens at --velocity from the first step, as the paper (same as --loading constant)");
-    cmd->add_option("--loading", o->loading,
-                    "auto (default: a UCS of 3000 discs or more quasi_static, constant otherwise), quasi_static (faster "
-                    "while the specimen is elastic, --velocity from the first cracks on) or constant")
-        ->check(CLI::IsMember({"auto", "quasi_static", "constant"}));
-  }
+  cmd->add_flag("--constant-rate", o->constant_rate,
+                "platens at --velocity from the first step, as the paper (same as --loading constant)");
+  cmd->add_option("--loading", o->loading,
+                  "auto (default: quasi_static for a UCS of 3000 discs or more and a shear test of 1800 or more, constant otherwise), quasi_static (faster "
+                  "while the specimen is elastic, --velocity from the first cracks on) or constant")
+      ->check(CLI::IsMember({"auto", "quasi_static", "constant"}));
   // Test settings and the material (defaults: the scene's, docs/scene-format.md).
   cmd->add_option("--material", o->material_file, "TOML file with a [material] table (default: Table 1)")
       ->check(CLI::ExistingFile);

@@ -38,7 +38,7 @@ struct StudyOptions {
   double velocity = 0.016;  // m/s, the paper's
   double timestep_factor = 0.8;
   bool no_report = false;
-  bool constant_rate = false;  // UCS and Brazilian cases without quasi-static loading control
+  bool constant_rate = false;  // every case without quasi-static loading control
   std::string executor = "local";  // local | mpi (tools/bpm2d/executor.hpp)
   std::string material_file;       // "": Table 1 as printed (the engine's default)
   double clump_fraction = 0;       // of the Brazilian disc's discs made clumps (the paper's disc: clumped)
@@ -79,7 +79,7 @@ Case make_case(const StudyOptions& o, const std::string& group, const std::strin
   c.args = {test, "--particle-size", mm(size), "--seed", std::to_string(seed), "--velocity", mm(o.velocity),
             "--timestep-factor", mm(o.timestep_factor), "--threads", std::to_string(o.threads_per_job),
             "--quiet", "--no-pictures"};
-  if (o.constant_rate && test != "shear") c.args.push_back("--constant-rate");
+  if (o.constant_rate) c.args.push_back("--constant-rate");
   if (!o.material_file.empty()) c.args.insert(c.args.end(), {"--material", fs::absolute(o.material_file).string()});
   if (test == "brazilian") {
     c.args.insert(c.args.end(), {"--diameter", mm(d)});
@@ -259,8 +259,8 @@ void add_study_command(CLI::App& app, int& exit_code) {
                   "cases to the other ranks, longest first)")
       ->check(CLI::IsMember({"local", "mpi"}));
   cmd->add_flag("--constant-rate", o->constant_rate,
-                "UCS and Brazilian platens at --velocity throughout (the paper's protocol; default: "
-                "auto, quasi-static loading control from 3000 discs on)");
+                "every test's platens at --velocity throughout (the paper's protocol; default: "
+                "auto, quasi-static loading control for a UCS from 3000 discs on and a shear test from 1800)");
   cmd->callback([o, &exit_code] { exit_code = run_study(*o); });
 }
 

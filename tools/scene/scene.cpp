@@ -116,6 +116,15 @@ void read_bonds(TableReader t, Scene& s) {
   t.finish();
 }
 
+// The loading control's keys (specimens/loading_control.hpp), the same for every test with platens.
+void read_loading(TableReader& t, LoadingSpec& l) {
+  l.mode = parse_loading(t.text("loading", loading_name(l.mode), {"auto", "quasi_static", "constant"}));
+  l.max_speedup = t.quantity("max_speedup", Kind::kNone, l.max_speedup, 1, 64);
+  l.kinetic_ratio_limit = t.quantity("kinetic_ratio_limit", Kind::kNone, l.kinetic_ratio_limit, 0, 1, true);
+  l.crack_onset = t.quantity("crack_onset", Kind::kNone, l.crack_onset, 0, 1);
+  l.auto_min_discs = t.integer("auto_min_discs", l.auto_min_discs, 0, 1000000000);
+}
+
 void read_test(TableReader t, Scene& s) {
   s.test = t.text("kind", s.test, {"ucs", "brazilian", "biaxial", "direct_shear", "none"});
   if (s.test == "biaxial") {
@@ -136,12 +145,7 @@ void read_test(TableReader t, Scene& s) {
     p.max_steps = t.integer("max_steps", p.max_steps, 1, INT64_MAX);
     p.platen_kn = t.quantity("platen_kn", Kind::kNone, p.platen_kn, 0, 1e15);
     p.hold_steps = t.integer("hold_steps", p.hold_steps, 0, kMaxTestSteps);
-    LoadingSpec& l = p.loading;
-    l.mode = parse_loading(t.text("loading", loading_name(l.mode), {"auto", "quasi_static", "constant"}));
-    l.max_speedup = t.quantity("max_speedup", Kind::kNone, l.max_speedup, 1, 64);
-    l.kinetic_ratio_limit = t.quantity("kinetic_ratio_limit", Kind::kNone, l.kinetic_ratio_limit, 0, 1, true);
-    l.crack_onset = t.quantity("crack_onset", Kind::kNone, l.crack_onset, 0, 1);
-    l.auto_min_discs = t.integer("auto_min_discs", l.auto_min_discs, 0, 1000000000);
+    read_loading(t, p.loading);
   } else if (s.test == "direct_shear") {
     ShearTestSpec& h = s.shear;
     h.platen_velocity = t.quantity("platen_velocity", Kind::kVelocity, h.platen_velocity, 0, 100, true);
@@ -152,6 +156,7 @@ void read_test(TableReader t, Scene& s) {
     h.displacement_limit = t.quantity("displacement_limit", Kind::kLength, h.displacement_limit, 0, 100, true);
     h.history_interval = t.integer("history_every", h.history_interval, 1, 1000000000);
     h.max_steps = t.integer("max_steps", h.max_steps, 1, INT64_MAX);
+    read_loading(t, h.loading);
   }
   t.finish();
 }

@@ -59,7 +59,7 @@ std::string shortcut_scene(const ShortcutOptions& o, const std::string& test) {
   s << "\n[test]\nkind = \"" << test << "\"\nplaten_velocity = \"" << o.velocity << " m/s\"\n";
   if (test == "biaxial") s << "confining_stress = \"" << o.confining_stress_mpa << " MPa\"\n";
   if (test == "direct_shear") s << "normal_stress = \"" << o.normal_stress_mpa << " MPa\"\n";
-  else s << "loading = \"" << (o.constant_rate ? "constant" : o.loading) << "\"\n";
+  s << "loading = \"" << (o.constant_rate ? "constant" : o.loading) << "\"\n";
   if (o.stop_fraction >= 0) s << "stop_fraction = " << o.stop_fraction << "\n";
   if (o.strain_limit >= 0 && test != "direct_shear") s << "strain_limit = " << o.strain_limit << "\n";
   if (o.displacement_limit_mm >= 0 && test == "direct_shear")
