@@ -1,6 +1,7 @@
-// Run time against error (issue: accuracy and stability, part 2): one specimen, UCS
-// (or direct shear) tests with the time-step factor, loading velocity, skin and density scaling varied
-// one at a time, each timed and written as a JSON line for bench/accuracy_report.py.
+// Run time against error (issue: accuracy and stability, part 2): one specimen, UCS (or
+// Brazilian, or direct shear) tests with the time-step factor, loading velocity, skin,
+// density scaling and loading control varied one at a time, each timed and written as a
+// JSON line for bench/accuracy_report.py and bench/loading_report.py.
 #pragma once
 #include <string>
 

@@ -34,6 +34,25 @@ LABEL = {
 }
 
 
+def case_errors(groups, case, keep, measures):
+    """One loading case over the kept specimens: each specimen's |relative error| against
+    its reference for every key in `measures` (inf for a case that stopped), its steps
+    against the constant rate's, and |measures[0]| against the constant rate."""
+    errs, ratios, vs = [], [], []
+    for key, g in groups.items():
+        ref, r, base = g.get("reference"), g.get(case), g.get("factor_0.8")
+        if not (ref and r and ref.get("completed") and keep(key, ref)):
+            continue
+        if not r.get("completed"):
+            errs.append(tuple(float("inf") for _ in measures))
+            continue
+        errs.append(tuple(abs(r[m] / ref[m] - 1) for m in measures))
+        if base:
+            ratios.append(r["steps"] / base["steps"])
+            vs.append(abs(r[measures[0]] / base[measures[0]] - 1))
+    return errs, ratios, vs
+
+
 def load(folders):
     groups = {}
     for folder in folders:
@@ -93,18 +112,7 @@ def main():
                    "| case | specimens | worst UCS error | worst E error | steps vs constant (mean) | within 1% everywhere | worst UCS vs constant |",
                    "|---|---|---|---|---|---|---|"])
         for case in CASES:
-            errs, ratios, vs = [], [], []
-            for key, g in groups.items():
-                ref, r, base = g.get("reference"), g.get(case), g.get("factor_0.8")
-                if not (ref and r and ref.get("completed") and keep(key, ref)):
-                    continue
-                if not r.get("completed"):
-                    errs.append((float("inf"), float("inf")))
-                    continue
-                errs.append((abs(r["ucs_pa"] / ref["ucs_pa"] - 1), abs(r["youngs_modulus_pa"] / ref["youngs_modulus_pa"] - 1)))
-                if base:
-                    ratios.append(r["steps"] / base["steps"])
-                    vs.append(abs(r["ucs_pa"] / base["ucs_pa"] - 1))
+            errs, ratios, vs = case_errors(groups, case, keep, ("ucs_pa", "youngs_modulus_pa"))
             if not errs:
                 continue
             wu, we = max(e[0] for e in errs), max(e[1] for e in errs)
@@ -191,29 +199,19 @@ def strength_main(folders, test):
                    "| case | specimens | worst strength error | steps vs constant (mean) | within 1% everywhere | "
                    "worst strength vs constant |", "|---|---|---|---|---|---|"])
         for case in cases:
-            errs, ratios, vs = [], [], []
-            for key, g in groups.items():
-                ref, r, base = g.get("reference"), g.get(case), g.get("factor_0.8")
-                if not (ref and r and ref.get("completed") and keep(ref)):
-                    continue
-                if not r.get("completed"):
-                    errs.append(float("inf"))
-                    continue
-                errs.append(abs(err(r, ref, key_strength)))
-                if base:
-                    ratios.append(r["steps"] / base["steps"])
-                    vs.append(abs(err(r, base, key_strength)))
+            errs, ratios, vs = case_errors(groups, case, keep, (key_strength,))
+            errs = [e[0] for e in errs]
             if errs:
                 md.append("| %s | %d | %.2f%% | %.2f | %s | %.2f%% |" % (
                     LABEL[case], len(errs), 100 * max(errs), sum(ratios) / max(len(ratios), 1),
                     "yes" if max(errs) <= LIMIT else "no", 100 * max(vs) if vs else float("nan")))
 
-    verdict("All specimens:", lambda ref: True)
+    verdict("All specimens:", lambda key, ref: True)
     least = AUTO_MIN_DISCS_OF[test]
     verdict("Specimens of at least %d discs%s:" % (
         least, " (where `loading = \"auto\"` runs quasi-static)" if test == "shear" else ""),
-        lambda ref: ref["n"] >= least)
-    verdict("Specimens under %d discs:" % least, lambda ref: ref["n"] < least)
+        lambda key, ref: ref["n"] >= least)
+    verdict("Specimens under %d discs:" % least, lambda key, ref: ref["n"] < least)
     md.append("")
     with open(os.path.join(folders[0], "accuracy_%s.md" % test), "w") as f:
         f.write("\n".join(md) + "\n")

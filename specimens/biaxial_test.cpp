@@ -163,11 +163,7 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
     sample(b);
     const double strain = (h0 - b.sep_y) / h0, q = b.sigma_1 - b.sigma_3;
     const double kinetic = r.history.column("kinetic_energy").back();
-    const double broken = bonds0 > 0 ? double(bonds0 - sim.intact_bonds()) / bonds0 : 0;
-    if (control.update({broken, kinetic, 0.25 * (b.f_top + b.f_bottom) * (h0 - b.sep_y)})) {
-      sim.set_wall_velocity(w.bottom, 0, control.velocity());
-      sim.set_wall_velocity(w.top, 0, -control.velocity());
-    }
+    control_platens(sim, control, bonds0, kinetic, 0.25 * (b.f_top + b.f_bottom) * (h0 - b.sep_y), w.bottom, w.top);
     s3_sum += b.sigma_3;
     ++samples;
     if (s3 > 0) s3_dev = std::max(s3_dev, std::abs(b.sigma_3 - s3) / s3);

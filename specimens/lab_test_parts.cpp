@@ -145,4 +145,15 @@ void add_common_summary(LabResult& r, const Simulation& sim, Index bonds0, std::
   }
 }
 
+bool control_platens(Simulation& sim, LoadingControl& control, Index bonds0, double kinetic, double elastic,
+                     Index bottom, Index top) {
+  const bool was_fast = control.fast_phase();
+  const double broken = bonds0 > 0 ? double(bonds0 - sim.intact_bonds()) / bonds0 : 0;
+  if (control.update({broken, kinetic, elastic})) {
+    sim.set_wall_velocity(bottom, 0, control.velocity());
+    sim.set_wall_velocity(top, 0, -control.velocity());
+  }
+  return was_fast && !control.fast_phase();
+}
+
 }  // namespace bpm::lab_parts

@@ -187,14 +187,8 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
                                control.velocity()};
     append_energy(sim, s.track_energy, row);
     r.history.add(row);
-    // Loading control: the platen speed for the next samples (docs/physics.md "Loading control").
-    const bool was_fast = control.fast_phase();
-    const double broken = bonds0 > 0 ? double(bonds0 - sim.intact_bonds()) / bonds0 : 0;
-    if (control.update({broken, kinetic, 0.25 * (ft + fb) * (height - sep)})) {
-      sim.set_wall_velocity(bottom, 0, control.velocity());
-      sim.set_wall_velocity(top, 0, -control.velocity());
-    }
-    if (was_fast && !control.fast_phase()) {
+    // Loading control: the platen speed for the next samples.
+    if (control_platens(sim, control, bonds0, kinetic, 0.25 * (ft + fb) * (height - sep), bottom, top)) {
       L.fast_phase_ended = true;
       L.fast_end_strain = strain;
     }
@@ -335,14 +329,8 @@ LabResult run_direct_shear(Simulation& sim, const ShearTestSpec& s, const Sample
                                control.velocity()};
     append_energy(sim, s.track_energy, row);
     r.history.add(row);
-    // Loading control (docs/physics.md "Loading control"): the platen speed for the next samples.
-    const bool was_fast = control.fast_phase();
-    const double broken = bonds0 > 0 ? double(bonds0 - sim.intact_bonds()) / bonds0 : 0;
-    if (control.update({broken, kinetic, 0.25 * (ft + fb) * disp})) {
-      sim.set_wall_velocity(bottom, 0, control.velocity());
-      sim.set_wall_velocity(top, 0, -control.velocity());
-    }
-    if (was_fast && !control.fast_phase()) fast_end_disp = disp;
+    // Loading control: the shear platens' speed for the next samples.
+    if (control_platens(sim, control, bonds0, kinetic, 0.25 * (ft + fb) * disp, bottom, top)) fast_end_disp = disp;
     sn_sum += sn;
     sn_dev = std::max(sn_dev, std::abs(sn - s.normal_stress) / s.normal_stress);
     ++samples;

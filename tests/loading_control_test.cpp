@@ -2,6 +2,7 @@
 // on hand-made samples, and on a real UCS: the same peak as the constant rate, in fewer
 // steps, with the peak crossed at the test's rate.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 
 #include "engine/error.hpp"
@@ -11,6 +12,24 @@
 #include "specimens/loading_control.hpp"
 
 using namespace bpm;
+
+namespace {
+
+// The platen speeds a quasi-static test recorded: every row from `from` on (in the
+// history column `x`) at the test's rate v, and the fastest row above v but at most 8 v.
+void check_platen_speeds(const LabResult& r, const char* x, double from, double v) {
+  const auto& speed = r.history.column("platen_velocity");
+  const auto& at = r.history.column(x);
+  double fastest = 0;
+  for (std::size_t k = 0; k < speed.size(); ++k) {
+    fastest = std::max(fastest, speed[k]);
+    if (at[k] >= from) CHECK(speed[k] == Approx(v));
+  }
+  CHECK(fastest > v);
+  CHECK(fastest <= 8 * v + 1e-12);
+}
+
+}  // namespace
 
 TEST_CASE("loading control doubles while quiet, halves when not, and returns for good at cracking",
           "[loading]") {
@@ -109,15 +128,7 @@ TEST_CASE("quasi-static UCS: the constant-rate peak in fewer steps, crossed at t
   const double end = quasi.value("fast_phase_end_strain");
   CHECK(end > 0);
   CHECK(end < quasi.value("strain_at_peak"));
-  const auto& v = quasi.history.column("platen_velocity");
-  const auto& strain = quasi.history.column("axial_strain");
-  double fastest = 0;
-  for (std::size_t k = 0; k < v.size(); ++k) {
-    fastest = std::max(fastest, v[k]);
-    if (strain[k] >= quasi.value("strain_at_peak")) CHECK(v[k] == Approx(0.016));
-  }
-  CHECK(fastest > 0.016);
-  CHECK(fastest <= 8 * 0.016 + 1e-12);
+  check_platen_speeds(quasi, "axial_strain", quasi.value("strain_at_peak"), 0.016);
 }
 
 TEST_CASE("quasi-static direct shear: the constant-rate strength in fewer steps, the peak at the test's rate",
@@ -150,13 +161,6 @@ TEST_CASE("quasi-static direct shear: the constant-rate strength in fewer steps,
   const double end = quasi.value("fast_phase_end_displacement_m");
   CHECK(end > 0);
   CHECK(end < quasi.value("displacement_at_peak_m"));
-  const auto& v = quasi.history.column("platen_velocity");
-  const auto& disp = quasi.history.column("shear_displacement");
-  double fastest = 0;
-  for (std::size_t k = 0; k < v.size(); ++k) {
-    fastest = std::max(fastest, v[k]);
-    if (disp[k] > end) CHECK(v[k] == Approx(0.05));  // rows after the one that ended it
-  }
-  CHECK(fastest > 0.05);
-  CHECK(fastest <= 8 * 0.05 + 1e-12);
+  // The rows after the one that ended it (that row still carries the fast speed).
+  check_platen_speeds(quasi, "shear_displacement", std::nextafter(end, 1.0), 0.05);
 }
