@@ -4,12 +4,53 @@
 #include <cmath>
 #include <string>
 
+#include <algorithm>
+#include <limits>
+
 #include "kernels/rng.hpp"
+#include "specimens/genesis.hpp"
 
 namespace bpm::bench {
 
+namespace {
+
+// A real Table-1 specimen made by genesis (radii 1 to 1.56 Rmin, about 2.4 bonds a disc,
+// in the store's cell order), between platens closing at 0.05 m/s: the lattice's step on
+// the packing the lab tests run. Why: the lab tests' gather costs about twice its lattice
+// share per disc, which the lattice cases do not show.
+BuiltCase specimen_case(const CaseSpec& spec, std::chrono::steady_clock::time_point t0) {
+  Settings s;
+  s.threads = spec.threads;
+  BuiltCase out{Simulation(s)};
+  Simulation& sim = out.sim;
+  const Index mat = sim.add_material(table1_concrete());
+  GenesisSpec g;
+  g.shape = Shape::rectangle(spec.width, spec.height);
+  g.rmin = spec.rmin;
+  build_specimen(sim, g, mat);
+  const auto x = sim.column<Real>(Store::kParticles, "x"), y = sim.column<Real>(Store::kParticles, "y");
+  const auto r = sim.column<Real>(Store::kParticles, "radius");
+  double x_lo = std::numeric_limits<double>::max(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    x_lo = std::min(x_lo, x[k] - r[k]);
+    x_hi = std::max(x_hi, x[k] + r[k]);
+    y_lo = std::min(y_lo, y[k] - r[k]);
+    y_hi = std::max(y_hi, y[k] + r[k]);
+  }
+  const double span = x_hi - x_lo;
+  out.walls_bottom =
+      sim.add_wall({.name = "bottom", .x0 = x_lo - span, .y0 = y_lo, .x1 = x_hi + span, .y1 = y_lo, .vy = 0.05});
+  out.walls_top = sim.add_wall({.name = "top", .x0 = x_hi + span, .y0 = y_hi, .x1 = x_lo - span, .y1 = y_hi, .vy = -0.05});
+  sim.step(2000);
+  out.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace
+
 BuiltCase build_case(const CaseSpec& spec) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (spec.kind == "specimen") return specimen_case(spec, t0);
   Settings s;
   s.threads = spec.threads;
   BuiltCase out{Simulation(s)};

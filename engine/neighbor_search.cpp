@@ -79,6 +79,13 @@ void NeighborSearch::reorder_store(ParticleStore& p, ContactStore& contacts,
   }
 }
 
+namespace {
+// The result type of a block pass that only writes (Backend::ordered_blocks wants one).
+struct NoSum {
+  NoSum& operator+=(const NoSum&) { return *this; }
+};
+}  // namespace
+
 void NeighborSearch::find_pairs(const ParticleStore& p, Real skin, const Backend& backend) {
   const Index n = p.size();
   const Real* x = p.view().x;
@@ -91,42 +98,67 @@ void NeighborSearch::find_pairs(const ParticleStore& p, Real skin, const Backend
   // Two members of one clump never touch as a contact (docs/physics.md "Clumps").
   const Index* clump = p.view().clump;
   const PeriodicBox box = p.view().box;
-  // Visits every candidate b > a of particle a in the 3x3 cells around it; in a periodic
-  // cell the bins wrap and the pair's gap is its minimum image's (three or more bins
-  // across, so the nine are distinct and no pair is found twice).
+  auto keep = [=](Index a, Index b, Real dx, Real dy) {
+    return b > a && within_skin(dx, dy, r[a], r[b], skin) && !(clump && clump[a] != 0 && clump[a] == clump[b]);
+  };
+  // Visits every candidate b > a of particle a in the 3x3 cells around it.
   auto visit = [=](Index a, auto&& emit) {
     const Index cx = cell[a] % g.nx, cy = cell[a] / g.nx;
-    const Index y_lo = g.periodic ? cy - 1 : std::max<Index>(cy - 1, 0);
-    const Index y_hi = g.periodic ? cy + 1 : std::min<Index>(cy + 1, g.ny - 1);
-    const Index x_lo = g.periodic ? cx - 1 : std::max<Index>(cx - 1, 0);
-    const Index x_hi = g.periodic ? cx + 1 : std::min<Index>(cx + 1, g.nx - 1);
-    for (Index yy = y_lo; yy <= y_hi; ++yy)
-      for (Index xx = x_lo; xx <= x_hi; ++xx) {
+    if (!g.periodic) {
+      // Why rows: the three cells of a row are adjacent in the bins, so each row is one
+      // run of items (a third of the loop exits of nine short runs; find_pairs was most
+      // of a rebuild).
+      const Index x_lo = std::max<Index>(cx - 1, 0), x_hi = std::min<Index>(cx + 1, g.nx - 1);
+      const Index y_lo = std::max<Index>(cy - 1, 0), y_hi = std::min<Index>(cy + 1, g.ny - 1);
+      for (Index yy = y_lo; yy <= y_hi; ++yy) {
+        const Index row = yy * g.nx;
+        for (Index m = start[row + x_lo]; m < start[row + x_hi + 1]; ++m) {
+          const Index b = items[m];
+          if (keep(a, b, x[b] - x[a], y[b] - y[a])) emit(b);
+        }
+      }
+      return;
+    }
+    // A periodic cell: the bins wrap and the pair's gap is its minimum image's (three or
+    // more bins across, so the nine are distinct and no pair is found twice).
+    for (Index yy = cy - 1; yy <= cy + 1; ++yy)
+      for (Index xx = cx - 1; xx <= cx + 1; ++xx) {
         const Index c = ((yy + g.ny) % g.ny) * g.nx + (xx + g.nx) % g.nx;
         for (Index m = start[c]; m < start[c + 1]; ++m) {
           const Index b = items[m];
           Real dx = x[b] - x[a], dy = y[b] - y[a];
           min_image(box, dx, dy);
-          if (b > a && within_skin(dx, dy, r[a], r[b], skin) && !(clump && clump[a] != 0 && clump[a] == clump[b]))
-            emit(b);
+          if (keep(a, b, dx, dy)) emit(b);
         }
       }
   };
+  // One visit per disc: each block of discs appends its sorted rows to a buffer of its
+  // own, and after the offsets are known the buffers are copied into place (the visit,
+  // not the copy, is what costs).
+  const Index blocks = (n + Backend::kReduceBlock - 1) / Backend::kReduceBlock;
+  if (static_cast<Index>(block_cand_.size()) < blocks) block_cand_.resize(blocks);
+  Column<Index>* buffers = block_cand_.data();
   cand_count_.resize(n);
   Index* count = cand_count_.data();
-  backend.parallel_for(n, [=](Index a) {
-    Index c = 0;
-    visit(a, [&](Index) { ++c; });
-    count[a] = c;
+  backend.ordered_blocks<NoSum>(n, [=](Index begin, Index end) {
+    Column<Index>& buf = buffers[begin / Backend::kReduceBlock];
+    buf.clear();
+    for (Index a = begin; a < end; ++a) {
+      const std::size_t row = buf.size();
+      visit(a, [&](Index b) { buf.push_back(b); });
+      std::sort(buf.begin() + row, buf.end());
+      count[a] = static_cast<Index>(buf.size() - row);
+    }
+    return NoSum{};
   });
   const Index total = exclusive_scan(cand_count_, cand_offset_, n);
   cand_j_.resize(total);
   Index* out = cand_j_.data();
   const Index* off = cand_offset_.data();
-  backend.parallel_for(n, [=](Index a) {
-    Index m = off[a];
-    visit(a, [&](Index b) { out[m++] = b; });
-    std::sort(out + off[a], out + m);
+  backend.ordered_blocks<NoSum>(n, [=](Index begin, Index) {
+    const Column<Index>& buf = buffers[begin / Backend::kReduceBlock];
+    std::copy(buf.begin(), buf.end(), out + off[begin]);
+    return NoSum{};
   });
 }
 
@@ -312,6 +344,7 @@ std::size_t NeighborSearch::capacity_bytes() const {
   for (const Column<Index>* c : {&cell_of_, &cell_start_, &cell_items_, &cell_count_, &cell_fill_, &cand_count_,
                                  &cand_offset_, &cand_j_, &merged_count_, &merged_offset_, &merged_from_})
     b += c->capacity() * sizeof(Index);
+  for (const Column<Index>& c : block_cand_) b += c.capacity() * sizeof(Index);
   return b;
 }
 

@@ -54,6 +54,7 @@ class NeighborSearch {
   GridSpec grid_;
   Column<Index> cell_of_, cell_start_, cell_items_, cell_count_, cell_fill_;
   Column<Index> cand_count_, cand_offset_, cand_j_;
+  std::vector<Column<Index>> block_cand_;  // find_pairs: each block's candidates, before they are placed
   Column<Index> merged_count_, merged_offset_, merged_from_;
   ContactStore next_;
   WallContactStore next_walls_;
