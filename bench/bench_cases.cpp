@@ -61,6 +61,7 @@ BuiltCase build_case(const CaseSpec& spec) {
   const double rmean = spec.rmin * (1 + 1.56) / 2;
   const double a = 2 * rmean, row = a * std::sqrt(3.0) / 2;
   const bool periodic = spec.kind == "periodic";
+  const bool irregular = spec.kind == "irregular";
   // A periodic cell tiles the lattice exactly: an even number of rows.
   const int nx = static_cast<int>(spec.width / a), ny = static_cast<int>(spec.height / row) / (periodic ? 2 : 1) *
                                                             (periodic ? 2 : 1);
@@ -68,7 +69,9 @@ BuiltCase build_case(const CaseSpec& spec) {
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const double u = uniform01(hash_key(7, i, j, 3));
-      const double r = 0.5 * a * (1.0 + 0.01 * u);
+      // irregular: radii 0.85-1.01 of half the spacing, so that some neighbours are apart
+      // and the contacts per disc vary as in a real packing (the gather's cost depends on it).
+      const double r = irregular ? 0.5 * a * (0.85 + 0.16 * u) : 0.5 * a * (1.0 + 0.01 * u);
       sim.add_particle({.x = a * (i + 0.5 * (j % 2)) + rmean, .y = row * j + rmean, .radius = r, .material = mat});
     }
   if (periodic) {
@@ -92,7 +95,7 @@ BuiltCase build_case(const CaseSpec& spec) {
   // Side walls keep the lattice from spreading: a dense, confined packing.
   sim.add_wall({.name = "right", .x0 = w, .y0 = -h, .x1 = w, .y1 = 2 * h});
   sim.add_wall({.name = "left", .x0 = lo + 0.5 * a - rmean, .y0 = 2 * h, .x1 = lo + 0.5 * a - rmean, .y1 = -h});
-  if (spec.kind == "bonded") sim.install_bonds({.max_gap = 0});
+  if (spec.kind == "bonded" || irregular) sim.install_bonds({.max_gap = 0});
   sim.step(2000);  // settle the lattice overlaps before timing
   out.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

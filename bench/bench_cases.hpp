@@ -12,7 +12,7 @@ namespace bpm::bench {
 
 struct CaseSpec {
   std::string name;      // e.g. "contacts-54x108"
-  std::string kind;      // contacts | bonded | periodic (bonded, in a periodic cell, no walls) | specimen
+  std::string kind;      // contacts | bonded | irregular | periodic (bonded, in a periodic cell, no walls) | specimen
   double width = 0.054, height = 0.108;
   double rmin = 0.27e-3;
   int threads = 1;
@@ -26,7 +26,9 @@ struct BuiltCase {
 
 // Lattice packing of the rectangle, relaxed, with platens closing at 0.05 m/s
 // (contacts: friction 0.5, no bonds; bonded: Table 1 with bonds at every contact);
-// specimen: the rectangle made by genesis instead (Table 1, bonded), between platens.
+// irregular: bonded, radii 0.85-1.01 of half the spacing (some neighbours apart, so the
+// contacts per disc vary); specimen: the rectangle made by genesis instead (Table 1,
+// bonded), between platens.
 BuiltCase build_case(const CaseSpec& spec);
 
 // Bytes held by the engine's stores per disc (column capacities, contacts and

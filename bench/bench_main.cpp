@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
   app.add_flag("--busy-core", spinner,
                "a shared machine: a busy process on the last core while the cases are measured "
                "(their names get a -busy suffix)");
-  app.add_option("--cases", cases, "contacts, bonded, periodic, specimen (bonded, by genesis), genesis (comma separated)");
+  app.add_option("--cases", cases, "contacts, bonded, irregular (bonded, uneven radii), periodic, specimen (bonded, by genesis), genesis (comma separated)");
   app.add_option("--sizes", sizes, "WxH in mm (comma separated)");
   app.add_option("--threads", threads, "thread counts (comma separated)");
   app.add_option("--steps", steps, "steps per repeat")->check(CLI::Range(1, 100000000));
