@@ -16,8 +16,8 @@ namespace {
 
 // A real Table-1 specimen made by genesis (radii 1 to 1.56 Rmin, about 2.4 bonds a disc,
 // in the store's cell order), between platens closing at 0.05 m/s: the lattice's step on
-// the packing the lab tests run. Why: the lab tests' gather costs about twice its lattice
-// share per disc, which the lattice cases do not show.
+// the packing the lab tests run. Why: the lab tests' gather is 35% of their step against
+// 22% on the lattice (perf, 54x108), which the lattice cases do not show.
 BuiltCase specimen_case(const CaseSpec& spec, std::chrono::steady_clock::time_point t0) {
   Settings s;
   s.threads = spec.threads;

@@ -53,7 +53,9 @@ def case_errors(groups, case, keep, measures):
     return errs, ratios, vs
 
 
-def load(folders):
+def read_groups(folders, key_of):
+    """The rows of accuracy.jsonl in each folder, grouped by specimen: key_of(row) gives
+    the row's specimen key, or None for a row of another test; the newest row of each case."""
     groups = {}
     for folder in folders:
         path = os.path.join(folder, "accuracy.jsonl")
@@ -62,11 +64,29 @@ def load(folders):
         with open(path) as f:
             for line in f:
                 r = json.loads(line)
-                if "width_mm" not in r or r.get("real") != "double" or r.get("test", "ucs") != "ucs":
-                    continue
-                key = (r["width_mm"], r["height_mm"], r["seed"])
-                groups.setdefault(key, {})[r["case"]] = r  # the newest of each
+                key = key_of(r)
+                if key is not None:
+                    groups.setdefault(key, {})[r["case"]] = r
     return groups
+
+
+def table_rows(groups, cases):
+    """(key, case, row, reference, constant-rate row) for every case of every specimen
+    whose reference completed, in specimen order."""
+    for key in sorted(groups):
+        g = groups[key]
+        ref = g.get("reference")
+        if not ref or not ref.get("completed"):
+            continue
+        for case in cases:
+            r = g.get(case)
+            if r:
+                yield key, case, r, ref, g.get("factor_0.8")
+
+
+def load(folders):
+    return read_groups(folders, lambda r: (r["width_mm"], r["height_mm"], r["seed"])
+                       if "width_mm" in r and r.get("real") == "double" and r.get("test", "ucs") == "ucs" else None)
 
 
 def main():
@@ -83,26 +103,17 @@ def main():
           "the slow reference.", "",
           "| specimen (mm) | seed | discs | case | steps | steps vs constant | UCS (MPa) | UCS error | E error | UCS vs constant |",
           "|---|---|---|---|---|---|---|---|---|---|"]
-    for key in sorted(groups):
-        g = groups[key]
-        ref = g.get("reference")
-        if not ref or not ref.get("completed"):
+    for key, case, r, ref, base in table_rows(groups, CASES):
+        if not r.get("completed"):
+            md.append("| %gx%g | %d | %d | %s | %d | | stopped: %s | | | |" % (
+                key[0], key[1], key[2], r["n"], case, r["steps"], r.get("failure", "")[:80]))
             continue
-        base = g.get("factor_0.8")
-        for case in CASES:
-            r = g.get(case)
-            if not r:
-                continue
-            if not r.get("completed"):
-                md.append("| %gx%g | %d | %d | %s | %d | | stopped: %s | | | |" % (
-                    key[0], key[1], key[2], r["n"], case, r["steps"], r.get("failure", "")[:80]))
-                continue
-            eu = (r["ucs_pa"] - ref["ucs_pa"]) / ref["ucs_pa"]
-            ee = (r["youngs_modulus_pa"] - ref["youngs_modulus_pa"]) / ref["youngs_modulus_pa"]
-            ratio = r["steps"] / base["steps"] if base else float("nan")
-            vs = 100 * (r["ucs_pa"] / base["ucs_pa"] - 1) if base and base.get("completed") else float("nan")
-            md.append("| %gx%g | %d | %d | %s | %d | %.2f | %.2f | %+.2f%% | %+.2f%% | %+.2f%% |" % (
-                key[0], key[1], key[2], r["n"], case, r["steps"], ratio, r["ucs_pa"] / 1e6, 100 * eu, 100 * ee, vs))
+        eu = (r["ucs_pa"] - ref["ucs_pa"]) / ref["ucs_pa"]
+        ee = (r["youngs_modulus_pa"] - ref["youngs_modulus_pa"]) / ref["youngs_modulus_pa"]
+        ratio = r["steps"] / base["steps"] if base else float("nan")
+        vs = 100 * (r["ucs_pa"] / base["ucs_pa"] - 1) if base and base.get("completed") else float("nan")
+        md.append("| %gx%g | %d | %d | %s | %d | %.2f | %.2f | %+.2f%% | %+.2f%% | %+.2f%% |" % (
+            key[0], key[1], key[2], r["n"], case, r["steps"], ratio, r["ucs_pa"] / 1e6, 100 * eu, 100 * ee, vs))
     sizes = sorted({(k[0], k[1]) for k in groups if "reference" in groups[k]})
     seeds = sorted({k[2] for k in groups if "reference" in groups[k]})
     md += ["", "Specimens: %s mm; seeds %s." % (", ".join("%gx%g" % s for s in sizes), ", ".join(map(str, seeds)))]
@@ -153,15 +164,8 @@ def strength_main(folders, test):
     """Shear or Brazilian rows: the strength against each specimen's own slow reference."""
     default, key_strength, (key_second, label_second), key_size, label_size, title, made = TESTS[test]
     folders = folders or [default]
-    groups = {}
-    for folder in folders:
-        path = os.path.join(folder, "accuracy.jsonl")
-        if os.path.exists(path):
-            with open(path) as f:
-                for line in f:
-                    r = json.loads(line)
-                    if r.get("test") == test and r.get("real") == "double":
-                        groups.setdefault((r[key_size], r["seed"]), {})[r["case"]] = r
+    groups = read_groups(folders, lambda r: (r[key_size], r["seed"])
+                         if r.get("test") == test and r.get("real") == "double" else None)
     md = ["# Quasi-static loading of %s against the slow reference" % title, "",
           made + ", tested with the slow reference (factor 0.2, "
           "0.004 m/s, constant rate) and with each loading case at the default factor 0.8 and 0.016 m/s. "
@@ -175,24 +179,16 @@ def strength_main(folders, test):
     def err(r, ref, key):
         return r[key] / ref[key] - 1
 
-    for key in sorted(groups):
-        g = groups[key]
-        ref, base = g.get("reference"), g.get("factor_0.8")
-        if not ref or not ref.get("completed"):
+    for key, case, r, ref, base in table_rows(groups, cases):
+        if not r.get("completed"):
+            md.append("| %g | %d | %d | %s | %d | | stopped: %s | | | |" % (
+                key[0], key[1], r["n"], case, r["steps"], r.get("failure", "")[:80]))
             continue
-        for case in cases:
-            r = g.get(case)
-            if not r:
-                continue
-            if not r.get("completed"):
-                md.append("| %g | %d | %d | %s | %d | | stopped: %s | | | |" % (
-                    key[0], key[1], r["n"], case, r["steps"], r.get("failure", "")[:80]))
-                continue
-            ratio = r["steps"] / base["steps"] if base else float("nan")
-            vs = 100 * err(r, base, key_strength) if base else float("nan")
-            md.append("| %g | %d | %d | %s | %d | %.2f | %.2f | %+.2f%% | %+.2f%% | %+.2f%% |" % (
-                key[0], key[1], r["n"], case, r["steps"], ratio, r[key_strength] / 1e6,
-                100 * err(r, ref, key_strength), 100 * err(r, ref, key_second), vs))
+        ratio = r["steps"] / base["steps"] if base else float("nan")
+        vs = 100 * err(r, base, key_strength) if base else float("nan")
+        md.append("| %g | %d | %d | %s | %d | %.2f | %.2f | %+.2f%% | %+.2f%% | %+.2f%% |" % (
+            key[0], key[1], r["n"], case, r["steps"], ratio, r[key_strength] / 1e6,
+            100 * err(r, ref, key_strength), 100 * err(r, ref, key_second), vs))
 
     def verdict(title, keep):
         md.extend(["", title, "",

@@ -70,15 +70,22 @@ class Backend {
 
   template <class Body>
   void parallel_for(Index n, Body&& body) const {
+    parallel_blocks(n, [&](Index begin, Index end) BPM_LOOP_BODY {
+      for (Index k = begin; k < end; ++k) body(k);
+    });
+  }
+
+  // block(begin, end) for every chunk of [0, n) (chunk c is [c kReduceBlock, (c + 1)
+  // kReduceBlock)), the chunks shared among the threads; in chunk order on one thread.
+  // For a pass whose chunks write outputs of their own (a buffer per chunk).
+  template <class Block>
+  void parallel_blocks(Index n, Block&& block) const {
     const Index chunks = (n + kReduceBlock - 1) / kReduceBlock;
+    auto chunk = [&](Index c) BPM_LOOP_BODY { block(c * kReduceBlock, std::min(n, (c + 1) * kReduceBlock)); };
     if (chunks < 2 || !parallel()) {
-      for (Index k = 0; k < n; ++k) body(k);
+      for (Index c = 0; c < chunks; ++c) chunk(c);
       return;
     }
-    auto chunk = [&](Index c) BPM_LOOP_BODY {
-      const Index end = std::min(n, (c + 1) * kReduceBlock);
-      for (Index k = c * kReduceBlock; k < end; ++k) body(k);
-    };
     pool_->run(chunks, chunk);
   }
 

@@ -79,13 +79,6 @@ void NeighborSearch::reorder_store(ParticleStore& p, ContactStore& contacts,
   }
 }
 
-namespace {
-// The result type of a block pass that only writes (Backend::ordered_blocks wants one).
-struct NoSum {
-  NoSum& operator+=(const NoSum&) { return *this; }
-};
-}  // namespace
-
 void NeighborSearch::find_pairs(const ParticleStore& p, Real skin, const Backend& backend) {
   const Index n = p.size();
   const Real* x = p.view().x;
@@ -140,7 +133,7 @@ void NeighborSearch::find_pairs(const ParticleStore& p, Real skin, const Backend
   Column<Index>* buffers = block_cand_.data();
   cand_count_.resize(n);
   Index* count = cand_count_.data();
-  backend.ordered_blocks<NoSum>(n, [=](Index begin, Index end) {
+  backend.parallel_blocks(n, [=](Index begin, Index end) {
     Column<Index>& buf = buffers[begin / Backend::kReduceBlock];
     buf.clear();
     for (Index a = begin; a < end; ++a) {
@@ -149,16 +142,14 @@ void NeighborSearch::find_pairs(const ParticleStore& p, Real skin, const Backend
       std::sort(buf.begin() + row, buf.end());
       count[a] = static_cast<Index>(buf.size() - row);
     }
-    return NoSum{};
   });
   const Index total = exclusive_scan(cand_count_, cand_offset_, n);
   cand_j_.resize(total);
   Index* out = cand_j_.data();
   const Index* off = cand_offset_.data();
-  backend.ordered_blocks<NoSum>(n, [=](Index begin, Index) {
+  backend.parallel_blocks(n, [=](Index begin, Index) {
     const Column<Index>& buf = buffers[begin / Backend::kReduceBlock];
     std::copy(buf.begin(), buf.end(), out + off[begin]);
-    return NoSum{};
   });
 }
 

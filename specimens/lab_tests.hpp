@@ -50,7 +50,7 @@ struct ShearTestSpec {
   // Quasi-static control of the shear platens (loading_control.hpp), the same controller
   // as the UCS's: elastic energy = the platens' work if the response were linear,
   // F_shear * displacement / 2. Auto: quasi-static from 1800 discs on, where the accuracy
-  // rows (bench/results/accuracy_shear/: 1,840-4,929 discs, the study's box) show it
+  // rows (bench/results/accuracy_shear/: 1,834-4,929 discs, the study's box) show it
   // within 1% of the slow reference.
   LoadingSpec loading{.auto_min_discs = 1800};
 };

@@ -148,9 +148,10 @@ TEST_CASE("quasi-static direct shear: the constant-rate strength in fewer steps,
   REQUIRE(quasi.completed);
   CHECK(quasi.value("loading_quasi_static") == 1);
   CHECK(constant.value("loading_quasi_static") == 0);
-  // Auto keeps a box this small (under auto_min_discs) at the constant rate.
+  // Auto keeps a box this small (under direct shear's auto_min_discs) at the constant rate.
   ShearTestSpec automatic = spec;
-  automatic.loading = LoadingSpec{};
+  automatic.loading = ShearTestSpec{}.loading;
+  REQUIRE(start.n_particles() < automatic.loading.auto_min_discs);
   Simulation auto_sim = start;
   automatic.displacement_limit = 1e-4;
   CHECK(run_direct_shear(auto_sim, automatic).value("loading_quasi_static") == 0);
