@@ -53,10 +53,14 @@ def main():
         if key not in cases:
             cases.append(key)
     load = os.getloadavg()
+    # Rows name their machine (bench/machine.hpp); binaries older than that do not.
+    machines = sorted({f"{r['cpu']} ({r['cpu_isa']}), {r['clock_ghz']:.2f} GHz measured"
+                       for r in rows["before"] + rows["after"] if "cpu" in r})
     lines = [f"# Throughput before ({a.label_before}) and after ({a.label_after})", "",
              f"`bench/ab_compare.py`, {a.rounds} alternating rounds of `bpm2d-bench {' '.join(bench_args)}`; "
              f"median over the rounds of each run's median, M particle-steps/s (min-max of the rounds). "
-             f"Load average at the end: {load[0]:.2f}.", "",
+             f"Load average at the end: {load[0]:.2f}." +
+             (f" Machine: {'; '.join(machines)}." if machines else ""), "",
              f"| case | threads | {a.label_before} | {a.label_after} | after / before |", "|---|---|---|---|---|"]
     for case, threads in cases:
         figures = {}

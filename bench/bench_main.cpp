@@ -23,6 +23,7 @@
 #include "accuracy.hpp"
 #include "bench_cases.hpp"
 #include "bench/spinner.hpp"
+#include "machine.hpp"
 
 using namespace bpm;
 using namespace bpm::bench;
@@ -108,18 +109,20 @@ Row measure_genesis(const std::string& size, double w, double h, int threads) {
   return row;
 }
 
-std::string json(const Row& r) {
-  char buf[1024];
+std::string json(const Row& r, const MachineInfo& m) {
+  char buf[1536];
   std::snprintf(buf, sizeof buf,
                 "{\"git_sha\": \"%s\", \"case\": \"%s\", \"kind\": \"%s\", \"n\": %d, \"contacts\": %d, "
                 "\"threads\": %d, \"steps\": %lld, \"particle_steps_per_s\": %.6g, \"min\": %.6g, "
                 "\"max\": %.6g, \"setup_s\": %.4g, \"bytes_per_particle\": %.1f, \"share_rebuild\": %.4f, "
                 "\"share_forces\": %.4f, \"share_walls\": %.4f, \"share_bonds\": %.4f, "
-                "\"share_integrate\": %.4f, \"rebuilds\": %lld}",
+                "\"share_integrate\": %.4f, \"rebuilds\": %lld, \"cpu\": \"%s\", \"cpu_isa\": \"%s\", "
+                "\"build_isa\": \"%s\", \"clock_ghz\": %.2f}",
                 bpm::git_sha(), r.name.c_str(), r.kind.c_str(), r.n, r.contacts, r.threads,
                 static_cast<long long>(r.steps), r.median, r.min, r.max, r.setup_s, r.bytes,
                 r.share_rebuild, r.share_forces, r.share_walls, r.share_bonds, r.share_integrate,
-                static_cast<long long>(r.rebuilds));
+                static_cast<long long>(r.rebuilds), m.cpu.c_str(), m.cpu_isa.c_str(), m.build_isa.c_str(),
+                m.clock_ghz);
   return buf;
 }
 
@@ -220,6 +223,8 @@ int main(int argc, char** argv) {
   }
   std::filesystem::create_directories(results);
   std::vector<Row> rows;
+  const MachineInfo machine = machine_info();  // before the spinner takes a core
+  std::printf("machine: %s\n", describe(machine).c_str());
   std::unique_ptr<Spinner> busy;
   if (spinner) busy = std::make_unique<Spinner>(std::max(0, static_cast<int>(std::thread::hardware_concurrency()) - 1));
   for (const std::string& kind : split(cases))
@@ -245,12 +250,13 @@ int main(int argc, char** argv) {
       }
   {
     std::ofstream out(results + "/results.jsonl", std::ios::app);
-    for (const Row& r : rows) out << json(r) << "\n";
+    for (const Row& r : rows) out << json(r, machine) << "\n";
   }
   std::ofstream md(results + "/latest.md");
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   md << "# bpm2d-bench " << (smoke ? "(smoke) " : "") << "at " << bpm::git_sha() << "\n\n"
+     << "Machine: " << describe(machine) << ".\n\n"
      << "| case | threads | N | contacts | M particle-steps/s (median) | min | max | bytes/disc | forces | integrate | walls | rebuild | setup s |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : rows) {

@@ -1,0 +1,24 @@
+// Which machine a bench row was measured on: throughput targets are figures of one
+// machine, and this workplace's VMs change between sessions (an AVX-512 machine gave
+// 36.8 M particle-steps/s on the bonded 54x108 lattice where an AVX2 one at 2.5 GHz gives
+// 13-15 M with the same code), so every row names its CPU, the ISA the binary was built
+// for and the clock measured while the bench ran.
+#pragma once
+#include <string>
+
+namespace bpm::bench {
+
+struct MachineInfo {
+  std::string cpu;        // /proc/cpuinfo "model name" ("unknown" elsewhere)
+  std::string cpu_isa;    // the widest vector ISA the CPU reports: avx512f, avx2, ... or "unknown"
+  std::string build_isa;  // the widest the binary was compiled for (-march)
+  double clock_ghz = 0;   // measured: a chain of dependent integer adds (1 cycle each); 0 off x86-64
+};
+
+// Reads the CPU once and measures the clock (about 0.1 s).
+MachineInfo machine_info();
+
+// One line for a results table's header: "AMD EPYC (avx2, binary avx2), 2.50 GHz measured".
+std::string describe(const MachineInfo& m);
+
+}  // namespace bpm::bench
