@@ -54,8 +54,11 @@ def main():
             cases.append(key)
     load = os.getloadavg()
     # Rows name their machine (bench/machine.hpp); binaries older than that do not.
-    machines = sorted({f"{r['cpu']} ({r['cpu_isa']}), {r['clock_ghz']:.2f} GHz measured"
-                       for r in rows["before"] + rows["after"] if "cpu" in r})
+    clocks = {}
+    for r in rows["before"] + rows["after"]:
+        if "cpu" in r:
+            clocks.setdefault(f"{r['cpu']} ({r['cpu_isa']})", []).append(r["clock_ghz"])
+    machines = [f"{m}, {min(c):.2f}-{max(c):.2f} GHz measured" for m, c in sorted(clocks.items())]
     lines = [f"# Throughput before ({a.label_before}) and after ({a.label_after})", "",
              f"`bench/ab_compare.py`, {a.rounds} alternating rounds of `bpm2d-bench {' '.join(bench_args)}`; "
              f"median over the rounds of each run's median, M particle-steps/s (min-max of the rounds). "

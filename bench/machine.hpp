@@ -1,7 +1,7 @@
 // Which machine a bench row was measured on: throughput targets are figures of one
 // machine, and this workplace's VMs change between sessions (an AVX-512 machine gave
-// 36.8 M particle-steps/s on the bonded 54x108 lattice where an AVX2 one at 2.5 GHz gives
-// 13-15 M with the same code), so every row names its CPU, the ISA the binary was built
+// 36.8 M particle-steps/s on the bonded 54x108 lattice where an AVX2 one at 2.4-3.0 GHz gives
+// 10.5-15 M with the same code), so every row names its CPU, the ISA the binary was built
 // for and the clock measured while the bench ran.
 #pragma once
 #include <string>
@@ -18,7 +18,7 @@ struct MachineInfo {
 // Reads the CPU once and measures the clock (about 0.1 s).
 MachineInfo machine_info();
 
-// One line for a results table's header: "AMD EPYC (avx2, binary avx2), 2.50 GHz measured".
+// One line for a results table's header: "AMD EPYC (avx2; binary built for avx2), 2.50 GHz measured".
 std::string describe(const MachineInfo& m);
 
 }  // namespace bpm::bench
