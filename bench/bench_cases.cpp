@@ -41,6 +41,7 @@ BuiltCase specimen_case(const CaseSpec& spec, std::chrono::steady_clock::time_po
   out.walls_bottom =
       sim.add_wall({.name = "bottom", .x0 = x_lo - span, .y0 = y_lo, .x1 = x_hi + span, .y1 = y_lo, .vy = 0.05});
   out.walls_top = sim.add_wall({.name = "top", .x0 = x_hi + span, .y0 = y_hi, .x1 = x_lo - span, .y1 = y_hi, .vy = -0.05});
+  sim.set_track_energy(spec.energy);
   sim.step(2000);
   out.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
@@ -84,6 +85,7 @@ BuiltCase build_case(const CaseSpec& spec) {
     x.max_strain_rate = 10 * 0.1 / (ny * row);
     sim.set_cell_control(1, y);
     sim.set_cell_control(0, x);
+    sim.set_track_energy(spec.energy);
     sim.step(2000);
     out.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;
@@ -96,6 +98,7 @@ BuiltCase build_case(const CaseSpec& spec) {
   sim.add_wall({.name = "right", .x0 = w, .y0 = -h, .x1 = w, .y1 = 2 * h});
   sim.add_wall({.name = "left", .x0 = lo + 0.5 * a - rmean, .y0 = 2 * h, .x1 = lo + 0.5 * a - rmean, .y1 = -h});
   if (spec.kind == "bonded" || irregular) sim.install_bonds({.max_gap = 0});
+  sim.set_track_energy(spec.energy);
   sim.step(2000);  // settle the lattice overlaps before timing
   out.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

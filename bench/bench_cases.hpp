@@ -16,6 +16,7 @@ struct CaseSpec {
   double width = 0.054, height = 0.108;
   double rmin = 0.27e-3;
   int threads = 1;
+  bool energy = false;  // energy terms every step, as the lab tests run (docs/physics.md "Energy")
 };
 
 struct BuiltCase {

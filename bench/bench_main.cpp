@@ -38,6 +38,7 @@ struct Row {
   double median = 0, min = 0, max = 0;  // particle-steps/s
   double setup_s = 0, bytes = 0;
   std::int64_t rebuilds = 0;  // in the timed steps
+  double steal = 0;           // share of the machine's CPU time stolen by the hypervisor while timed
   double share_rebuild = 0, share_forces = 0, share_walls = 0, share_bonds = 0, share_integrate = 0;
 };
 
@@ -59,11 +60,13 @@ Row measure(const CaseSpec& spec, std::int64_t steps, int repeats) {
   sim.step(steps / 4 + 1);  // warm-up
   const PhaseTimers before = sim.timers();
   std::vector<double> rates;
+  const CpuTicks ticks0 = cpu_ticks();
   for (int r = 0; r < repeats; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
     sim.step(steps);
     rates.push_back(sim.n_particles() * double(steps) / seconds(t0));
   }
+  const CpuTicks ticks1 = cpu_ticks();
   std::sort(rates.begin(), rates.end());
   const PhaseTimers& after = sim.timers();
   const double total = after.total() - before.total();
@@ -80,6 +83,7 @@ Row measure(const CaseSpec& spec, std::int64_t steps, int repeats) {
   row.setup_s = c.setup_seconds;
   row.bytes = engine_bytes_per_particle(sim);
   row.rebuilds = after.rebuilds - before.rebuilds;
+  row.steal = steal_share(ticks0, ticks1);
   row.share_rebuild = (after.rebuild - before.rebuild) / total;
   row.share_forces = (after.forces - before.forces) / total;
   row.share_walls = (after.walls - before.walls) / total;
@@ -117,12 +121,12 @@ std::string json(const Row& r, const MachineInfo& m) {
                 "\"max\": %.6g, \"setup_s\": %.4g, \"bytes_per_particle\": %.1f, \"share_rebuild\": %.4f, "
                 "\"share_forces\": %.4f, \"share_walls\": %.4f, \"share_bonds\": %.4f, "
                 "\"share_integrate\": %.4f, \"rebuilds\": %lld, \"cpu\": \"%s\", \"cpu_isa\": \"%s\", "
-                "\"build_isa\": \"%s\", \"clock_ghz\": %.2f}",
+                "\"build_isa\": \"%s\", \"clock_ghz\": %.2f, \"steal_share\": %.4f}",
                 bpm::git_sha(), r.name.c_str(), r.kind.c_str(), r.n, r.contacts, r.threads,
                 static_cast<long long>(r.steps), r.median, r.min, r.max, r.setup_s, r.bytes,
                 r.share_rebuild, r.share_forces, r.share_walls, r.share_bonds, r.share_integrate,
                 static_cast<long long>(r.rebuilds), m.cpu.c_str(), m.cpu_isa.c_str(), m.build_isa.c_str(),
-                m.clock_ghz);
+                m.clock_ghz, r.steal);
   return buf;
 }
 
@@ -140,6 +144,9 @@ int main(int argc, char** argv) {
   app.add_flag("--busy-core", spinner,
                "a shared machine: a busy process on the last core while the cases are measured "
                "(their names get a -busy suffix)");
+  bool energy = false;
+  app.add_flag("--energy", energy,
+               "energy terms every step, as the lab tests run (their names get an -energy suffix)");
   app.add_option("--cases", cases, "contacts, bonded, irregular (bonded, uneven radii), periodic, specimen (bonded, by genesis), genesis (comma separated)");
   app.add_option("--sizes", sizes, "WxH in mm (comma separated)");
   app.add_option("--threads", threads, "thread counts (comma separated)");
@@ -237,14 +244,15 @@ int main(int argc, char** argv) {
         }
         const int nt = std::stoi(t);
         Row r = kind == "genesis" ? measure_genesis(size, w * 1e-3, h * 1e-3, nt)
-                                  : measure({kind + "-" + size, kind, w * 1e-3, h * 1e-3, 0.27e-3, nt},
+                                  : measure({kind + "-" + size, kind, w * 1e-3, h * 1e-3, 0.27e-3, nt, energy},
                                             steps, repeats);
+        if (energy) r.name += "-energy";
         if (spinner) r.name += "-busy";
         std::printf("%-18s threads %d  N %7d  %8.2f M particle-steps/s (min %.2f, max %.2f)  %5.0f B/disc  "
-                    "forces %2.0f%% integrate %2.0f%% walls %2.0f%% rebuild %2.0f%% (%lld)\n",
+                    "forces %2.0f%% integrate %2.0f%% walls %2.0f%% rebuild %2.0f%% (%lld)  steal %.0f%%\n",
                     r.name.c_str(), r.threads, r.n, r.median / 1e6, r.min / 1e6, r.max / 1e6, r.bytes,
                     100 * r.share_forces, 100 * r.share_integrate, 100 * r.share_walls, 100 * r.share_rebuild,
-                    static_cast<long long>(r.rebuilds));
+                    static_cast<long long>(r.rebuilds), 100 * r.steal);
         std::fflush(stdout);
         rows.push_back(r);
       }
@@ -257,13 +265,14 @@ int main(int argc, char** argv) {
   getrusage(RUSAGE_SELF, &ru);
   md << "# bpm2d-bench " << (smoke ? "(smoke) " : "") << "at " << bpm::git_sha() << "\n\n"
      << "Machine: " << describe(machine) << ".\n\n"
-     << "| case | threads | N | contacts | M particle-steps/s (median) | min | max | bytes/disc | forces | integrate | walls | rebuild | setup s |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+     << "| case | threads | N | contacts | M particle-steps/s (median) | min | max | bytes/disc | forces | integrate | walls | rebuild | setup s | steal |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : rows) {
     char buf[512];
-    std::snprintf(buf, sizeof buf, "| %s | %d | %d | %d | %.2f | %.2f | %.2f | %.0f | %.0f%% | %.0f%% | %.0f%% | %.0f%% | %.2f |\n",
+    std::snprintf(buf, sizeof buf, "| %s | %d | %d | %d | %.2f | %.2f | %.2f | %.0f | %.0f%% | %.0f%% | %.0f%% | %.0f%% | %.2f | %.0f%% |\n",
                   r.name.c_str(), r.threads, r.n, r.contacts, r.median / 1e6, r.min / 1e6, r.max / 1e6, r.bytes,
-                  100 * r.share_forces, 100 * r.share_integrate, 100 * r.share_walls, 100 * r.share_rebuild, r.setup_s);
+                  100 * r.share_forces, 100 * r.share_integrate, 100 * r.share_walls, 100 * r.share_rebuild, r.setup_s,
+                  100 * r.steal);
     md << buf;
   }
   md << "\nPeak resident memory of the bench process: " << ru.ru_maxrss / 1024.0 << " MiB.\n";

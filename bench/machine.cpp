@@ -97,6 +97,26 @@ MachineInfo machine_info() {
   return m;
 }
 
+CpuTicks cpu_ticks() {
+  CpuTicks t;
+  std::ifstream in("/proc/stat");
+  std::string label;
+  if (!(in >> label) || label != "cpu") return t;
+  // user nice system idle iowait irq softirq steal (guest time is already in user).
+  for (int k = 0; k < 8; ++k) {
+    double v = 0;
+    if (!(in >> v)) return CpuTicks{};
+    t.total += v;
+    if (k == 7) t.steal = v;
+  }
+  return t;
+}
+
+double steal_share(const CpuTicks& before, const CpuTicks& after) {
+  const double total = after.total - before.total;
+  return total > 0 ? (after.steal - before.steal) / total : 0;
+}
+
 std::string describe(const MachineInfo& m) {
   char buf[256];
   std::snprintf(buf, sizeof buf, "%s (%s; binary built for %s), %.2f GHz measured", m.cpu.c_str(), m.cpu_isa.c_str(),

@@ -18,6 +18,18 @@ struct MachineInfo {
 // Reads the CPU once and measures the clock (about 0.1 s).
 MachineInfo machine_info();
 
+// The machine's CPU time so far, all cores, in the kernel's ticks (/proc/stat "cpu"):
+// `steal` is time a VM's vCPUs were ready but the hypervisor ran someone else. The
+// noisy VM of 2026-12-21 lost 2-12% of its CPU time this way over 10-s spells (41% in
+// one `top` frame) while one of our runs was going, which no repeat of ours can see; each
+// row reports its share (0 where /proc/stat is absent).
+struct CpuTicks {
+  double total = 0, steal = 0;
+};
+CpuTicks cpu_ticks();
+// Steal over the interval between two readings, as a fraction of all CPU time.
+double steal_share(const CpuTicks& before, const CpuTicks& after);
+
 // One line for a results table's header: "AMD EPYC (avx2; binary built for avx2), 2.50 GHz measured".
 std::string describe(const MachineInfo& m);
 

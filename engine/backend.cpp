@@ -13,19 +13,44 @@ void ThreadGovernor::reset(bool parallel) {
   parallel_ = parallel;
   count_ = 0;
   sum_ = 0;
-  cost_[0] = cost_[1] = 0;
+  kept_[0] = kept_[1] = 0;
   since_check_ = 0;
   probing_ = false;
+  probe_windows_ = 0;
+  stalled_ = false;
   recheck_ = kRecheck;
+}
+
+void ThreadGovernor::keep(bool mode, double mean) {
+  double* w = window_[mode];
+  for (int k = kKeep - 1; k > 0; --k) w[k] = w[k - 1];
+  w[0] = mean;
+  kept_[mode] = std::min(kept_[mode] + 1, kKeep);
+}
+
+double ThreadGovernor::estimate(bool mode) const {
+  if (kept_[mode] == 0) return 0;
+  return *std::min_element(window_[mode], window_[mode] + kept_[mode]);
+}
+
+void ThreadGovernor::start_probe() {
+  since_check_ = 0;
+  probing_ = true;
+  probe_windows_ = 0;
+  parallel_ = !parallel_;
+  kept_[parallel_] = 0;  // the mode tried is measured afresh
 }
 
 void ThreadGovernor::record(std::uint64_t ticks) {
   if (pinned_) return;
-  // A probe of the threads whose step costs more than kStall serial steps has waited for
-  // a worker that lost its core to another process (a wait of a scheduler time slice, ms):
-  // it ends at that step, as lost: one such wait per probe instead of a window of 32
-  // (bench/README.md, target 5 on the machine of 2026-12-21).
-  if (probing_ && parallel_ && cost_[0] > 0 && static_cast<double>(ticks) > kStall * cost_[0]) {
+  sum_ += ticks;
+  ++count_;
+  const double serial = estimate(false);
+  // A try of the threads that has already cost kStallBudget serial steps more than one
+  // thread would have has waited for a worker that lost its core to another process (a
+  // scheduler time slice, ms): it ends here, as lost.
+  if (probing_ && parallel_ && serial > 0 && static_cast<double>(sum_) > (count_ + kStallBudget) * serial) {
+    keep(true, static_cast<double>(sum_) / count_);  // what the try measured
     probing_ = false;
     parallel_ = false;
     count_ = 0;
@@ -33,33 +58,42 @@ void ThreadGovernor::record(std::uint64_t ticks) {
     recheck_ = std::min(2 * recheck_, kMaxRecheck);
     return;
   }
-  sum_ += ticks;
-  if (++count_ < kWindow) return;
-  cost_[parallel_] = static_cast<double>(sum_) / count_;
+  if (count_ < kWindow) return;
+  const double mean = static_cast<double>(sum_) / count_;
   count_ = 0;
   sum_ = 0;
   since_check_ += kWindow;
+  keep(parallel_, mean);
   if (probing_) {
-    // A window in the other mode is measured: keep whichever was cheaper (5% margin
-    // against noise, in favour of the mode we came from).
+    if (++probe_windows_ < kProbeWindows) return;
+    // The other mode is measured: keep whichever was cheaper (5% margin against noise,
+    // in favour of the mode we came from).
     probing_ = false;
-    const bool other = !parallel_;
-    if (cost_[other] > 0 && cost_[parallel_] > 0.95 * cost_[other]) {
-      parallel_ = other;
+    const bool tried = parallel_, before = !parallel_;
+    if (estimate(before) > 0 && estimate(tried) > 0.95 * estimate(before)) {
+      parallel_ = before;
       recheck_ = std::min(2 * recheck_, kMaxRecheck);  // the same answer again: ask less often
     } else {
-      recheck_ = kRecheck;
+      // Off the threads after a stall: try them again soon (a VM's stolen time passes in
+      // tens of ms; a busy core stays, and the tries that lose come ever less often).
+      recheck_ = stalled_ ? kQuickRecheck : kRecheck;
     }
+    stalled_ = false;
     return;
   }
   // Time to try the other mode: never measured, due, or the threads now cost more than a
   // step on one thread did (another process has come to share the cores).
-  const bool threads_lost = parallel_ && cost_[0] > 0 && cost_[1] > cost_[0];
-  if (cost_[!parallel_] == 0 || since_check_ >= recheck_ || threads_lost) {
-    since_check_ = 0;
-    probing_ = true;
-    parallel_ = !parallel_;
+  bool threads_lost = false;
+  if (parallel_ && serial > 0) {
+    if (mean > kLostFactor * serial) {
+      window_[1][0] = mean;  // stalled: the cheaper windows before it are history
+      kept_[1] = 1;
+      threads_lost = stalled_ = true;
+    } else {
+      threads_lost = kept_[1] == kKeep && estimate(true) > serial;
+    }
   }
+  if (kept_[!parallel_] == 0 || since_check_ >= recheck_ || threads_lost) start_probe();
 }
 
 }  // namespace bpm

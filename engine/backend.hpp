@@ -23,6 +23,16 @@ namespace bpm {
 
 // Chooses, from the measured cost of whole steps, between one thread and all of them;
 // the choice changes no result (sums are kept in chunk order either way).
+//
+// Each mode's cost is the cheapest of its last few windows of 32 steps: noise (a VM's
+// stolen time, an interrupt) only ever adds time, so one slow window is not evidence.
+// The threads count as lost at once when a window averages over twice a serial step (a
+// core taken by another process stalls every step), else when all their recent windows
+// cost more than a serial step. A try of the other mode runs two windows, and a try of
+// the threads ends early once it has cost a window of serial steps more than one thread
+// would have. After a stall the threads are tried again within 128 steps: stolen time
+// passes, a busy core does not (and its tries then come ever less often). (bench/README.md, "The governor on a noisy VM", 2026-12-21: the old rule,
+// one window against one, left the 54x108 UCS on one thread for two thirds of its steps.)
 class ThreadGovernor {
  public:
   bool parallel() const { return parallel_; }
@@ -32,16 +42,26 @@ class ThreadGovernor {
 
  private:
   static constexpr int kWindow = 32;         // steps measured per estimate
+  static constexpr int kKeep = 3;            // windows a mode's estimate is the cheapest of
+  static constexpr int kProbeWindows = 2;    // windows a try of the other mode measures
+  static constexpr int kQuickRecheck = 4 * kWindow;  // steps to the next try of the threads after a stall
   static constexpr int kRecheck = 2048;      // steps between tries of the other mode ...
   static constexpr int kMaxRecheck = 65536;  // ... doubled after each try that lost, to this
-  static constexpr double kStall = 1.5;      // a parallel probe step dearer than this many serial steps ends the probe
+  static constexpr double kLostFactor = 2;   // a parallel window dearer than this many serial steps: lost at once
+  static constexpr double kStallBudget = kWindow;  // serial steps a try of the threads may lose before it ends
+  void keep(bool mode, double mean);
+  double estimate(bool mode) const;  // ticks per step (0: unknown)
+  void start_probe();
   bool parallel_ = true;
   int recheck_ = kRecheck;
   int count_ = 0;
   std::uint64_t sum_ = 0;
-  double cost_[2] = {0, 0};  // ticks per step, serial and parallel (0: unknown)
+  double window_[2][kKeep] = {};  // the last window means of each mode, serial and parallel
+  int kept_[2] = {0, 0};          // how many of them are filled
   int since_check_ = 0;
   bool probing_ = false;
+  int probe_windows_ = 0;
+  bool stalled_ = false;  // the running try of one thread was started by a stalled window
   bool pinned_ = false;  // BPM2D_THREAD_MODE=parallel|serial: no probing (tests, profiling)
 };
 

@@ -67,14 +67,19 @@ struct GovernorRun {
   ThreadGovernor g;
   int parallel_steps = 0;
   GovernorRun() { g.reset(true); }
-  // `steps` steps, each costing serial or parallel ticks in the mode the governor chose.
-  void run(int steps, std::uint64_t serial, std::uint64_t parallel) {
+  // `steps` steps, each costing serial or parallel ticks in the mode the governor chose;
+  // every `spike_every`-th step of the serial mode, and twice as often on the threads
+  // (either core may be hit), costs `spike` ticks more (a VM's stolen time).
+  void run(int steps, std::uint64_t serial, std::uint64_t parallel, int spike_every = 0, std::uint64_t spike = 0) {
     for (int k = 0; k < steps; ++k) {
       const bool p = g.parallel();
       parallel_steps += p;
-      g.record(p ? parallel : serial);
+      ++step;
+      const bool spiked = spike_every > 0 && (step % spike_every == 0 || (p && step % spike_every == spike_every / 2));
+      g.record((p ? parallel : serial) + (spiked ? spike : 0));
     }
   }
+  long step = 0;
 };
 }  // namespace
 
@@ -83,9 +88,35 @@ TEST_CASE("the governor keeps the threads while they pay", "[governor]") {
   GovernorRun r;
   r.run(10000, 100, 60);
   CHECK(r.g.parallel());
-  // Serial only for its probes, a window of 32 steps each: at step 32, then 4,096 steps
-  // later (the wait doubles each time the probe loses): 64 serial steps in 10,000.
-  CHECK(r.parallel_steps >= 10000 - 64);
+  // Serial only for its probes, two windows of 32 steps each: at step 32, then 4,096
+  // steps later (the wait doubles each time the probe loses): 128 serial steps in 10,000.
+  CHECK(r.parallel_steps >= 10000 - 128);
+}
+
+TEST_CASE("stolen time in single steps does not drive the governor off the threads", "[governor]") {
+  GovernorRun r;
+  // A spike of 30 serial steps every 500 steps on the threads (every 1000 on one core):
+  // 10% of the threads' time, as the VM of 2026-12-21 stole while the UCS ran. One
+  // window of 32 steps in 16 has a spike, and then costs over a serial step's mean; the
+  // governor that compared one window against one left the threads for 2048 steps each
+  // time (the 54x108 UCS ran on one thread for two thirds of its steps: 220 s, 99 s
+  // with the threads pinned).
+  r.run(200000, 100, 60, 1000, 3000);
+  CHECK(r.g.parallel());
+  CHECK(r.parallel_steps >= 0.97 * 200000);
+}
+
+TEST_CASE("after a burst of stalled steps the governor soon tries the threads again", "[governor]") {
+  GovernorRun r;
+  // 64 steps every 5000 in which a parallel step costs 10 serial ones (a worker's vCPU
+  // taken for a while): the governor leaves the threads in each burst and is back on
+  // them within 128 steps after it (it took 2048 before: 58% of the steps on threads).
+  for (int burst = 0; burst < 40; ++burst) {
+    r.run(64, 100, 1000);
+    r.run(5000 - 64, 100, 60);
+  }
+  CHECK(r.g.parallel());
+  CHECK(r.parallel_steps >= 0.93 * 200000);
 }
 
 TEST_CASE("a probe of the threads that stalls on a busy core ends at its first step", "[governor]") {
@@ -99,11 +130,11 @@ TEST_CASE("a probe of the threads that stalls on a busy core ends at its first s
   CHECK(!r.g.parallel());
   CHECK(r.parallel_steps <= 32);
   // While the core stays busy, each later try of the threads costs one stalled step:
-  // 100,000 steps (tries after 2048, 4096, ... 32768 steps) see five of them.
+  // 100,000 steps (tries after 128, 256, ... 65536 steps) see nine of them.
   r.parallel_steps = 0;
   r.run(100000, 100, 10000);
   CHECK(!r.g.parallel());
-  CHECK(r.parallel_steps <= 8);
+  CHECK(r.parallel_steps <= 10);
   // The core is free again: the next try keeps the threads.
   r.run(70000, 100, 60);
   CHECK(r.g.parallel());
