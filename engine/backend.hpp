@@ -31,8 +31,9 @@ namespace bpm {
 // cost more than a serial step. A try of the other mode runs two windows, and a try of
 // the threads ends early once it has cost a window of serial steps more than one thread
 // would have. After a stall the threads are tried again within 128 steps: stolen time
-// passes, a busy core does not (and its tries then come ever less often). (bench/README.md, "The governor on a noisy VM", 2026-12-21: the old rule,
-// one window against one, left the 54x108 UCS on one thread for two thirds of its steps.)
+// passes, a busy core does not (and its tries then come ever less often). The old rule,
+// one window against one, kept the 54x108 UCS on one thread for most of its steps on a
+// noisy VM (bench/results/machine_2026-12-21/governor/README.md).
 class ThreadGovernor {
  public:
   bool parallel() const { return parallel_; }

@@ -96,11 +96,11 @@ TEST_CASE("the governor keeps the threads while they pay", "[governor]") {
 TEST_CASE("stolen time in single steps does not drive the governor off the threads", "[governor]") {
   GovernorRun r;
   // A spike of 30 serial steps every 500 steps on the threads (every 1000 on one core):
-  // 10% of the threads' time, as the VM of 2026-12-21 stole while the UCS ran. One
+  // 10% of the threads' time (the VM of 2026-12-21 stole 2-12% over 10-s spells). One
   // window of 32 steps in 16 has a spike, and then costs over a serial step's mean; the
   // governor that compared one window against one left the threads for 2048 steps each
-  // time (the 54x108 UCS ran on one thread for two thirds of its steps: 220 s, 99 s
-  // with the threads pinned).
+  // time (the 54x108 UCS ran on one thread for most of its steps: 220 s, 99 s with the
+  // threads pinned on).
   r.run(200000, 100, 60, 1000, 3000);
   CHECK(r.g.parallel());
   CHECK(r.parallel_steps >= 0.97 * 200000);
