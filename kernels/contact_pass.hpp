@@ -148,13 +148,18 @@ BPM_HD inline void disc_contact_body(const ContactView& c, const ParticleView& p
 
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__) && defined(__AVX512F__) && !defined(BPM_REAL_FLOAT)
 #define BPM_FIRST_DISC_PERMUTE 1
-// Contacts are sorted by their first disc, so 8 consecutive contacts nearly always have
-// their first discs among 8 consecutive rows of the store (a disc is first in about 2.4
-// of them). Such a block reads those rows with one load per field and permutes them in
-// registers (vpermpd), in place of six gathers of 8: the gathers were about half the
+// Contacts are sorted by their first disc, so 16 consecutive contacts nearly always have
+// their first discs among 16 consecutive rows of the store (a disc is first in about 2.4
+// of them). Such a block reads those rows with two loads per field and permutes them in
+// registers (vpermt2pd), in place of six gathers: the gathers were about half the
 // contact pass on Zen 4 (bench/results/machine_2026-12-21/README.md). Every contact's
 // arithmetic is the one of disc_contact_pair; only where its first disc is read from
 // changes, so forces are bit-identical (the block's slip loss is summed per block).
+// Blocks of 16, not 8: GCC sizes a loop's vectors by its narrowest type (the 32-bit
+// indices and slots), so 16 iterations let the doubles fill 512-bit registers, where a
+// block of 8 ran in 256-bit halves with its gathers done by scalar loads (1.3x on the
+// bonded lattice on Zen 5; bench/results/machine_2026-12-21_zen5/).
+inline constexpr Index kFirstDiscBlock = 16;
 template <class Model, class F>
 BPM_HD inline void first_disc_block(const ContactView& cv, const ParticleView& pv,
                                     const PairTableView<typename Model::Pair>& lv,
@@ -163,15 +168,21 @@ BPM_HD inline void first_disc_block(const ContactView& cv, const ParticleView& p
   typedef long long LaneIndex __attribute__((vector_size(64)));
   typedef Index FirstDiscs __attribute__((vector_size(8 * sizeof(Index))));
   const Index a0 = cv.i[k];
-  FirstDiscs first;
-  __builtin_memcpy(&first, cv.i + k, sizeof first);
-  const LaneIndex lane = __builtin_convertvector(first - a0, LaneIndex);
-  alignas(64) Real x[8], y[8], radius[8], vx[8], vy[8], omega[8];
+  FirstDiscs first_lo, first_hi;
+  __builtin_memcpy(&first_lo, cv.i + k, sizeof first_lo);
+  __builtin_memcpy(&first_hi, cv.i + k + 8, sizeof first_hi);
+  const LaneIndex lane_lo = __builtin_convertvector(first_lo - a0, LaneIndex);
+  const LaneIndex lane_hi = __builtin_convertvector(first_hi - a0, LaneIndex);
+  alignas(64) Real x[16], y[16], radius[16], vx[16], vy[16], omega[16];
+  // The 16 rows from a0 as two vectors; each contact's row picked from both (vpermt2pd).
   auto permute = [&](const Real* column, Real* out) __attribute__((always_inline)) {
-    Lanes rows;
-    __builtin_memcpy(&rows, column + a0, sizeof rows);
-    const Lanes picked = __builtin_shuffle(rows, lane);
-    __builtin_memcpy(out, &picked, sizeof picked);
+    Lanes rows_lo, rows_hi;
+    __builtin_memcpy(&rows_lo, column + a0, sizeof rows_lo);
+    __builtin_memcpy(&rows_hi, column + a0 + 8, sizeof rows_hi);
+    const Lanes picked_lo = __builtin_shuffle(rows_lo, rows_hi, lane_lo);
+    const Lanes picked_hi = __builtin_shuffle(rows_lo, rows_hi, lane_hi);
+    __builtin_memcpy(out, &picked_lo, sizeof picked_lo);
+    __builtin_memcpy(out + 8, &picked_hi, sizeof picked_hi);
   };
   permute(pv.x, x);
   permute(pv.y, y);
@@ -188,8 +199,8 @@ BPM_HD inline void first_disc_block(const ContactView& cv, const ParticleView& p
   pa.omega = omega;
   CellSums unused;
   Real block_slip = Real(0);
-  BPM_SIMD(simdlen(8) reduction(+ : block_slip))
-  for (Index l = 0; l < 8; ++l)
+  BPM_SIMD(simdlen(16) reduction(+ : block_slip))
+  for (Index l = 0; l < kFirstDiscBlock; ++l)
     disc_contact_pair<Model, F, true>(cv, pv, pa, l, lv, bv, dt, k + l, block_slip, unused);
   slip += block_slip;
 }
@@ -242,15 +253,16 @@ BPM_HD inline ContactPassResult disc_contact_block(const ContactView& c, const P
     if (lv.n_materials == 1) {
       Index k = begin;
 #if defined(BPM_FIRST_DISC_PERMUTE)
-      // Blocks of 8: permuted where their first discs lie within 8 rows (and 8 rows
+      // Blocks of 16: permuted where their first discs lie within 16 rows (and 16 rows
       // before the store's end), gathered where not.
-      for (; k + 8 <= end; k += 8) {
+      constexpr Index B = kFirstDiscBlock;
+      for (; k + B <= end; k += B) {
         const Index a0 = cv.i[k];
-        if (cv.i[k + 7] - a0 < 8 && a0 + 8 <= pv.n) {
+        if (cv.i[k + B - 1] - a0 < B && a0 + B <= pv.n) {
           first_disc_block<Model, F>(cv, pv, lv, bv, dt, k, slip);
         } else {
           BPM_SIMD(reduction(+ : slip))
-          for (Index m = k; m < k + 8; ++m) disc_contact_body<Model, F, true>(cv, pv, lv, bv, dt, m, slip, unused);
+          for (Index m = k; m < k + B; ++m) disc_contact_body<Model, F, true>(cv, pv, lv, bv, dt, m, slip, unused);
         }
       }
 #endif

@@ -71,14 +71,14 @@ BPM_HD inline void gather_forces_body(const ParticleView& p, const ContactView& 
 // kGravity, kExternal: whether the step has gravity, external forces (decided per
 // loop, so that the loop has no branch).
 template <class F, bool kGravity, bool kExternal>
-BPM_HD inline void integrate_body(const ParticleView& p, const StepConstants& k, Index q, Real& damping_loss,
+BPM_HD inline void integrate_body(const ParticleView& p, const StepConstants& k, Index q, std::int32_t flags, Real& damping_loss,
                                   Real& kinetic, Real& boundary_work, Real& max_disp2, Real& max_jump) {
   const Real inv_m = p.inv_mass[q];
   Real fx = p.fx[q], fy = p.fy[q], t = p.torque[q];
   // A clump member keeps its velocity here too: its clump moves it (kernels/clump_pass.hpp),
   // gravity acting at the clump's centre of mass, and the clump's energy terms stand for
   // its members'.
-  const bool member = (p.flags[q] & kFlagClump) != 0;
+  const bool member = (flags & kFlagClump) != 0;
   if constexpr (kGravity) {
     fx += member ? Real(0) : k.gx / inv_m;
     fy += member ? Real(0) : k.gy / inv_m;
@@ -97,7 +97,7 @@ BPM_HD inline void integrate_body(const ParticleView& p, const StepConstants& k,
   p.fx[q] = fx;
   p.fy[q] = fy;
   p.torque[q] = t;
-  const bool fixed = (p.flags[q] & (kFlagFixed | kFlagClump)) != 0;
+  const bool fixed = (flags & (kFlagFixed | kFlagClump)) != 0;
   const Real vx0 = p.vx[q], vy0 = p.vy[q], w0 = p.omega[q];
   Real dfx = fx, dfy = fy, dt_ = t;
   if constexpr (F::kDamping) {
@@ -180,9 +180,19 @@ template <class F, bool kGravity, bool kExternal>
 BPM_HD inline IntegrateResult integrate_update_block(const ParticleView pv, const StepConstants kv, Index begin,
                                                      Index end) {
   Real damping_loss = Real(0), kinetic = Real(0), boundary_work = Real(0), max_disp2 = Real(0), max_jump = -kHugeReal;
-  BPM_SIMD(reduction(+ : damping_loss, kinetic, boundary_work) reduction(max : max_disp2, max_jump))
-  for (Index q = begin; q < end; ++q)
-    integrate_body<F, kGravity, kExternal>(pv, kv, q, damping_loss, kinetic, boundary_work, max_disp2, max_jump);
+  // Tiles whose flags are widened to 32 bits first: a byte column read in the vectorised
+  // loop made GCC size it for 64 discs a vector (each double then spread over 8
+  // registers, and the loop spilled); with 32-bit flags it takes 16.
+  constexpr Index kTile = 256;
+  for (Index t0 = begin; t0 < end; t0 += kTile) {
+    const Index t1 = end - t0 > kTile ? t0 + kTile : end;
+    alignas(64) std::int32_t flags[kTile];
+    for (Index q = t0; q < t1; ++q) flags[q - t0] = pv.flags[q];
+    BPM_SIMD(reduction(+ : damping_loss, kinetic, boundary_work) reduction(max : max_disp2, max_jump))
+    for (Index q = t0; q < t1; ++q)
+      integrate_body<F, kGravity, kExternal>(pv, kv, q, flags[q - t0], damping_loss, kinetic, boundary_work,
+                                             max_disp2, max_jump);
+  }
   IntegrateResult r;
   r.damping_loss = damping_loss;
   r.kinetic = kinetic;

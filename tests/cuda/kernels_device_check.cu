@@ -46,7 +46,7 @@ __global__ void integrate_kernel(ParticleView p, ContactView c, WallContactView 
   if (q < p.n) {
     gather_forces_body(p, c, wc, g, q);
     IntegrateResult r;
-    integrate_body<F, true, true>(p, k, q, r.damping_loss, r.kinetic, r.boundary_work, r.max_disp2, r.max_jump);
+    integrate_body<F, true, true>(p, k, q, p.flags[q], r.damping_loss, r.kinetic, r.boundary_work, r.max_disp2, r.max_jump);
     out[q] = r;
   }
 }
