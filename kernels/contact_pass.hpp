@@ -159,7 +159,7 @@ BPM_HD inline void disc_contact_body(const ContactView& c, const ParticleView& p
 // indices and slots), so 16 iterations let the doubles fill 512-bit registers, where a
 // block of 8 ran in 256-bit halves with its gathers done by scalar loads (1.3x on the
 // bonded lattice on Zen 5; bench/results/machine_2026-12-21_zen5/).
-inline constexpr Index kFirstDiscBlock = 16;
+inline constexpr Index kFirstDiscBlock = 16;  // also the simdlen below (a pragma takes no constant)
 template <class Model, class F>
 BPM_HD inline void first_disc_block(const ContactView& cv, const ParticleView& pv,
                                     const PairTableView<typename Model::Pair>& lv,
@@ -167,6 +167,7 @@ BPM_HD inline void first_disc_block(const ContactView& cv, const ParticleView& p
   typedef double Lanes __attribute__((vector_size(64)));
   typedef long long LaneIndex __attribute__((vector_size(64)));
   typedef Index FirstDiscs __attribute__((vector_size(8 * sizeof(Index))));
+  static_assert(kFirstDiscBlock == 2 * sizeof(Lanes) / sizeof(Real), "a block is two vectors of rows");
   const Index a0 = cv.i[k];
   FirstDiscs first_lo, first_hi;
   __builtin_memcpy(&first_lo, cv.i + k, sizeof first_lo);

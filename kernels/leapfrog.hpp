@@ -70,9 +70,11 @@ BPM_HD inline void gather_forces_body(const ParticleView& p, const ContactView& 
 // vectorises. Adds the disc's energy terms and extremes to `r`.
 // kGravity, kExternal: whether the step has gravity, external forces (decided per
 // loop, so that the loop has no branch).
+// flags: the disc's ParticleView::flags, passed in 32 bits (see integrate_update_block).
 template <class F, bool kGravity, bool kExternal>
-BPM_HD inline void integrate_body(const ParticleView& p, const StepConstants& k, Index q, std::int32_t flags, Real& damping_loss,
-                                  Real& kinetic, Real& boundary_work, Real& max_disp2, Real& max_jump) {
+BPM_HD inline void integrate_body(const ParticleView& p, const StepConstants& k, Index q, std::int32_t flags,
+                                  Real& damping_loss, Real& kinetic, Real& boundary_work, Real& max_disp2,
+                                  Real& max_jump) {
   const Real inv_m = p.inv_mass[q];
   Real fx = p.fx[q], fy = p.fy[q], t = p.torque[q];
   // A clump member keeps its velocity here too: its clump moves it (kernels/clump_pass.hpp),

@@ -1,6 +1,6 @@
 // The contact pass over a chunk (kernels/contact_pass.hpp disc_contact_block): on an
-// AVX-512 build it reads the first discs of 8 contacts with one load per field and a
-// permutation where they lie within 8 store rows, and by gathers where not. Either way
+// AVX-512 build it reads the first discs of 16 contacts with two loads per field and a
+// permutation where they lie within 16 store rows, and by gathers where not. Either way
 // each contact must come out as the contact law gives it alone: the same bits as the
 // law applied contact by contact (on other builds both are the same loop), and the
 // hand-computed force where one is known.
@@ -59,7 +59,8 @@ struct Scene {
 
 // 60 discs on a wavy row, 1 mm apart, radius 0.6 mm: each disc's next neighbour touches
 // it, the one after is 2 mm off (held by a bond or open), and discs 25-39 are first in
-// no contact, so that the blocks around them span more than 8 rows.
+// no contact, so that the block around them spans more than 16 rows (discs 21-40), and
+// the last whole block runs into the store's end: both fall back to gathers.
 Scene make_scene() {
   Scene s;
   const int n = 60;
