@@ -3,6 +3,9 @@
 #pragma once
 #include <cstddef>
 #include <new>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 #include <vector>
 
 namespace bpm {
@@ -17,10 +20,26 @@ struct AlignedAllocator {
   AlignedAllocator() noexcept = default;
   template <class U>
   AlignedAllocator(const AlignedAllocator<U, kAlign>&) noexcept {}
+  // Columns of 2 MB and more (models of about 250,000 discs and up) start on a 2 MB
+  // boundary and ask the kernel for transparent huge pages. A step streams every column
+  // of the model; with 4 KB pages a 300 MB model needs ~75,000 page-table entries a
+  // step, more than the TLBs and, likely, the caches hold (this VM has no counters to
+  // show it). On 901,875 bonded discs: 1.04x on 2 threads alone, 1.16-1.19x with the
+  // streamed slots (kernels/contact_pass.hpp; bench/results/machine_2026-12-21_zen5/
+  // million_stream/). The size alone decides, so deallocate finds allocate's alignment.
+  static constexpr std::size_t kHugePage = std::size_t(2) << 20;
+  static bool huge(std::size_t n) { return n * sizeof(T) >= kHugePage; }
   T* allocate(std::size_t n) {
-    return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(kAlign)));
+    if (!huge(n)) return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(kAlign)));
+    void* p = ::operator new(n * sizeof(T), std::align_val_t(kHugePage));
+#if defined(__linux__)
+    madvise(p, n * sizeof(T), MADV_HUGEPAGE);  // advice only: without THP the pages stay small
+#endif
+    return static_cast<T*>(p);
   }
-  void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, std::align_val_t(kAlign)); }
+  void deallocate(T* p, std::size_t n) noexcept {
+    ::operator delete(p, std::align_val_t(huge(n) ? kHugePage : kAlign));
+  }
   friend bool operator==(const AlignedAllocator&, const AlignedAllocator&) { return true; }
 };
 

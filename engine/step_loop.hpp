@@ -44,8 +44,9 @@ std::int64_t step_loop(World& w, const ContactLaw<Model>& law_tables, std::int64
     // Force increments use the step that moved the discs to where they are now.
     const Real dt_inc = w.dt_prev > 0 ? w.dt_prev : w.dt;
 
+    const bool large = large_model_slots(cv.n);
     const ContactPassResult cres = be.ordered_blocks<ContactPassResult>(cv.n, [=](Index begin, Index end) BPM_LOOP_BODY {
-      return disc_contact_block<Model, F, kPeriodic>(cv, pv, law, bonds, dt_inc, begin, end);
+      return disc_contact_block<Model, F, kPeriodic>(cv, pv, law, bonds, dt_inc, begin, end, large);
     });
     std::uint64_t t1 = clock_ticks();
     w.timers.forces += t1 - t0;

@@ -4,9 +4,15 @@
 // (docs/physics.md "Contact models", "Parallel bond"); the features are compile-time
 // switches, so a scene without friction or bonds runs none of their arithmetic.
 #pragma once
+#include <cstddef>
+
 #include "pair_kinematics.hpp"
 #include "parallel_bond.hpp"
 #include "views.hpp"
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__) && defined(__AVX512F__) && !defined(BPM_REAL_FLOAT)
+#include <cstdint>
+#include <immintrin.h>  // the permuted blocks' streaming stores
+#endif
 
 namespace bpm {
 
@@ -56,11 +62,15 @@ BPM_HD inline void clear_contact_slot(const ContactView& c, Index k) {
 //
 // The first disc's motion is read from `pa` at row ia (x, y, radius, vx, vy, omega): the
 // store itself at row a, or a block's copy of those rows (first_disc_block below).
-template <class Model, class F, bool kOneMaterial = false, bool kPeriodic = false>
+//
+// kLaneSlots: the force slot goes to lanes[ia + 16 * column] (fx, fy, ti, tj), a block's
+// copy that first_disc_block writes out whole, not to the contact's row.
+template <class Model, class F, bool kOneMaterial = false, bool kPeriodic = false, bool kLaneSlots = false>
 BPM_HD inline void disc_contact_pair(const ContactView& c, const ParticleView& p, const ParticleView& pa, Index ia,
                                      const PairTableView<typename Model::Pair>& law,
                                      const PairTableView<ParallelBond::Pair>& bonds, Real dt, Index k,
-                                     Real& slip, CellSums& cell, const PeriodicBox& box = {}) {
+                                     Real& slip, CellSums& cell, const PeriodicBox& box = {},
+                                     Real32* lanes = nullptr) {
   const Index a = c.i[k], b = c.j[k];
   Real dx = p.x[b] - pa.x[ia], dy = p.y[b] - pa.y[ia];
   if constexpr (kPeriodic) min_image(box, dx, dy);
@@ -115,8 +125,19 @@ BPM_HD inline void disc_contact_pair(const ContactView& c, const ParticleView& p
   const Real sx = -g.ny, sy = g.nx;
   const Real fx = active ? fn * g.nx + fs * sx : Real(0);
   const Real fy = active ? fn * g.ny + fs * sy : Real(0);
-  c.fx[k] = fx;
-  c.fy[k] = fy;
+  const Real ti = active ? -g.arm_a * fs - moment : Real(0);
+  const Real tj = active ? -g.arm_b * fs + moment : Real(0);
+  if constexpr (kLaneSlots) {
+    lanes[ia] = fx;
+    lanes[16 + ia] = fy;
+    lanes[32 + ia] = ti;
+    lanes[48 + ia] = tj;
+  } else {
+    c.fx[k] = fx;
+    c.fy[k] = fy;
+    c.ti[k] = ti;
+    c.tj[k] = tj;
+  }
   if constexpr (kPeriodic) {
     // Love-Weber: sigma_ij A = sum f_i d_j, f on B, d = xB - xA (compression positive).
     cell.sxx += fx * dx;
@@ -134,8 +155,6 @@ BPM_HD inline void disc_contact_pair(const ContactView& c, const ParticleView& p
     cell.kxx += dx * dx * (kn * nx2 + ks * ny2);
     cell.kyy += dy * dy * (kn * ny2 + ks * nx2);
   }
-  c.ti[k] = active ? -g.arm_a * fs - moment : Real(0);
-  c.tj[k] = active ? -g.arm_b * fs + moment : Real(0);
 }
 
 template <class Model, class F, bool kOneMaterial = false, bool kPeriodic = false>
@@ -159,11 +178,12 @@ BPM_HD inline void disc_contact_body(const ContactView& c, const ParticleView& p
 // indices and slots), so 16 iterations let the doubles fill 512-bit registers, where a
 // block of 8 ran in 256-bit halves with its gathers done by scalar loads (1.3x on the
 // bonded lattice on Zen 5; bench/results/machine_2026-12-21_zen5/).
-inline constexpr Index kFirstDiscBlock = 16;  // also the simdlen below (a pragma takes no constant)
+inline constexpr Index kFirstDiscBlock = 16;
 template <class Model, class F>
 BPM_HD inline void first_disc_block(const ContactView& cv, const ParticleView& pv,
                                     const PairTableView<typename Model::Pair>& lv,
-                                    const PairTableView<ParallelBond::Pair>& bv, Real dt, Index k, Real& slip) {
+                                    const PairTableView<ParallelBond::Pair>& bv, Real dt, Index k, Real& slip,
+                                    bool stream) {
   typedef double Lanes __attribute__((vector_size(64)));
   typedef long long LaneIndex __attribute__((vector_size(64)));
   typedef Index FirstDiscs __attribute__((vector_size(8 * sizeof(Index))));
@@ -200,12 +220,31 @@ BPM_HD inline void first_disc_block(const ContactView& cv, const ParticleView& p
   pa.omega = omega;
   CellSums unused;
   Real block_slip = Real(0);
+  // The block's force slots, written out below as four whole cache lines.
+  alignas(64) Real32 lanes[4 * kFirstDiscBlock];
   BPM_SIMD(simdlen(16) reduction(+ : block_slip))
   for (Index l = 0; l < kFirstDiscBlock; ++l)
-    disc_contact_pair<Model, F, true>(cv, pv, pa, l, lv, bv, dt, k + l, block_slip, unused);
+    disc_contact_pair<Model, F, true, false, true>(cv, pv, pa, l, lv, bv, dt, k + l, block_slip, unused, {}, lanes);
   slip += block_slip;
+  Real32* const slots[4] = {cv.fx + k, cv.fy + k, cv.ti + k, cv.tj + k};
+  if (stream) {
+    // A model whose slots outgrow the caches: the gather reads them back from memory
+    // anyway, so they are streamed past the caches, without first reading the lines they
+    // replace (16 B a contact, of the ~600 B a bonded disc-step moves by estimate;
+    // bench/results/machine_2026-12-21_zen5/million_stream/). disc_contact_block fences.
+    for (int s = 0; s < 4; ++s) _mm512_stream_ps(slots[s], _mm512_load_ps(lanes + 16 * s));
+  } else {
+    for (int s = 0; s < 4; ++s) __builtin_memcpy(slots[s], lanes + 16 * s, 16 * sizeof(Real32));
+  }
 }
 #endif
+
+// Whether a model of n contacts counts as large for disc_contact_block: its force slots
+// take 8 MB or more. Measured on the bonded lattice (Zen 5, 2026-12-22): streaming paid
+// from 672,791 contacts (1.16x on 1 thread, 1.09x on 2) and cost up to 8% at 167,449 and
+// 331,648, whose slots a gather still finds in the caches.
+inline constexpr std::size_t kLargeModelSlotBytes = std::size_t(8) << 20;
+BPM_HD inline bool large_model_slots(Index n) { return std::size_t(n) * 4 * sizeof(Real32) >= kLargeModelSlotBytes; }
 
 // The periodic cell's loop: every argument a local value (a view or box read through a
 // reference may alias the slots written, and the loop then runs unvectorised).
@@ -230,19 +269,59 @@ BPM_HD inline CellSums periodic_contact_loop(const ContactView cv, const Particl
   return CellSums{sxx, syy, sxy, kxx, kyy};
 }
 
+#if defined(BPM_FIRST_DISC_PERMUTE)
+// A large model's contact pass asks for its rows kPrefetchAhead contacts ahead: the
+// contact columns' lines (written ones for writing) and the first and second discs'
+// rows half as far ahead. One core keeps more lines in flight this way than its
+// prefetchers do over ~25 streams (1.09x on 901,875 bonded discs on 1 thread, none on
+// 2, where memory is the bound; bench/results/machine_2026-12-21_zen5/million_stream/).
+inline constexpr Index kPrefetchAhead = 8 * kFirstDiscBlock;
+template <class F>
+BPM_HD inline void prefetch_block(const ContactView& cv, const ParticleView& pv, Index k) {
+  const Index kp = k + kPrefetchAhead;
+  auto read = [](const void* q) __attribute__((always_inline)) { __builtin_prefetch(q, 0, 3); };
+  auto write = [](const void* q) __attribute__((always_inline)) { __builtin_prefetch(q, 1, 3); };
+  read(cv.i + kp);
+  read(cv.j + kp);
+  for (const Real32* slot : {cv.fx, cv.fy, cv.ti, cv.tj}) write(slot + kp);
+  if constexpr (F::kShear) {
+    write(cv.fs + kp);
+    write(cv.fs + kp + 8);  // 16 doubles: two lines
+  }
+  if constexpr (F::kBonds) {
+    write(cv.bond_state + kp);
+    for (const Real* bond : {cv.bfn, cv.bfs, cv.bm}) {
+      write(bond + kp);
+      write(bond + kp + 8);
+    }
+    read(cv.sigma_c + kp);
+    read(cv.tau_c + kp);
+  }
+  const Index a = cv.i[k + kPrefetchAhead / 2], b = cv.j[k + kPrefetchAhead / 2];
+  for (const Real* col : {pv.x, pv.y, pv.radius, pv.vx, pv.vy, pv.omega}) {
+    read(col + a + 8);
+    read(col + b);
+  }
+}
+#endif
+
 // The contacts [begin, end) of one chunk, vectorised; the chunk's slip loss and breaks
-// (and with kPeriodic its cell sums).
+// (and with kPeriodic its cell sums). large_model: the model's slots outgrow the caches
+// (large_model_slots below), so the permuted blocks stream them and prefetch their rows;
+// the bits are the same either way.
 template <class Model, class F, bool kPeriodic = false>
 BPM_HD inline ContactPassResult disc_contact_block(const ContactView& c, const ParticleView& p,
                                                    const PairTableView<typename Model::Pair>& law,
                                                    const PairTableView<ParallelBond::Pair>& bonds,
-                                                   Real dt, Index begin, Index end) {
+                                                   Real dt, Index begin, Index end,
+                                                   bool large_model = false) {
   // Local copies of the views: a store could alias a view held in memory, which would make
   // the compiler reload every pointer in every iteration.
   const ContactView cv = c;
   const ParticleView pv = p;
   const PairTableView<typename Model::Pair> lv = law;
   const PairTableView<ParallelBond::Pair> bv = bonds;
+  (void)large_model;  // used by the permuted blocks only
   Real slip = Real(0);
   ContactPassResult out;
   if constexpr (kPeriodic) {
@@ -257,10 +336,16 @@ BPM_HD inline ContactPassResult disc_contact_block(const ContactView& c, const P
       // Blocks of 16: permuted where their first discs lie within 16 rows (and 16 rows
       // before the store's end), gathered where not.
       constexpr Index B = kFirstDiscBlock;
+      // Streamed slots need whole aligned lines (the columns start on one; k steps by 16).
+      const bool stream = large_model && reinterpret_cast<std::uintptr_t>(cv.fx + k) % 64 == 0 &&
+                          reinterpret_cast<std::uintptr_t>(cv.fy + k) % 64 == 0 &&
+                          reinterpret_cast<std::uintptr_t>(cv.ti + k) % 64 == 0 &&
+                          reinterpret_cast<std::uintptr_t>(cv.tj + k) % 64 == 0;
       for (; k + B <= end; k += B) {
         const Index a0 = cv.i[k];
+        if (stream && k + kPrefetchAhead + B <= end) prefetch_block<F>(cv, pv, k);
         if (cv.i[k + B - 1] - a0 < B && a0 + B <= pv.n) {
-          first_disc_block<Model, F>(cv, pv, lv, bv, dt, k, slip);
+          first_disc_block<Model, F>(cv, pv, lv, bv, dt, k, slip, stream);
         } else {
           BPM_SIMD(reduction(+ : slip))
           for (Index m = k; m < k + B; ++m) disc_contact_body<Model, F, true>(cv, pv, lv, bv, dt, m, slip, unused);
@@ -269,6 +354,9 @@ BPM_HD inline ContactPassResult disc_contact_block(const ContactView& c, const P
 #endif
       BPM_SIMD(reduction(+ : slip))
       for (Index m = k; m < end; ++m) disc_contact_body<Model, F, true>(cv, pv, lv, bv, dt, m, slip, unused);
+#if defined(BPM_FIRST_DISC_PERMUTE)
+      if (stream) _mm_sfence();  // the streamed slots visible before another thread gathers them
+#endif
     } else {
       BPM_SIMD(reduction(+ : slip))
       for (Index k = begin; k < end; ++k) disc_contact_body<Model, F, false>(cv, pv, lv, bv, dt, k, slip, unused);

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <vector>
 
+#include "engine/aligned_vector.hpp"
 #include "kernels/contact_pass.hpp"
 #include "kernels/features.hpp"
 #include "kernels/linear_contact.hpp"
@@ -19,12 +20,14 @@ using namespace bpm;
 
 namespace {
 
+// Columns as the stores keep them (64-byte aligned), so that a large model's streamed
+// slots (whole aligned lines) are taken here too.
 struct Scene {
-  std::vector<Real> x, y, vx, vy, omega, radius;
-  std::vector<Index> i, j;
-  std::vector<std::int32_t> bond_state;
-  std::vector<Real> fs, bfn, bfs, bm;
-  std::vector<Real32> fx, fy, ti, tj, sigma_c, tau_c;
+  Column<Real> x, y, vx, vy, omega, radius;
+  Column<Index> i, j;
+  Column<std::int32_t> bond_state;
+  Column<Real> fs, bfn, bfs, bm;
+  Column<Real32> fx, fy, ti, tj, sigma_c, tau_c;
 
   ParticleView particles() {
     ParticleView p;
@@ -97,9 +100,9 @@ Scene make_scene() {
   return s;
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+template <class V>
+bool same_bits(const V& a, const V& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0;
 }
 
 }  // namespace
@@ -138,6 +141,21 @@ TEST_CASE("the contact pass over a chunk gives each contact the law's own bits",
   // The slip loss is summed in another order: equal to rounding.
   CHECK(r.slip_loss == Approx(slip_one).epsilon(1e-12));
   CHECK(r.breaks > 0);
+
+  // As a large model runs it (slots streamed past the caches, rows prefetched): the same bits.
+  Scene large = make_scene();
+  const ContactPassResult rl = disc_contact_block<LinearContact, F>(large.contacts(), large.particles(), law, bonds,
+                                                                    dt, 0, large.contacts().n, true);
+  CHECK(same_bits(one.fx, large.fx));
+  CHECK(same_bits(one.fy, large.fy));
+  CHECK(same_bits(one.ti, large.ti));
+  CHECK(same_bits(one.tj, large.tj));
+  CHECK(same_bits(one.fs, large.fs));
+  CHECK(same_bits(one.bfn, large.bfn));
+  CHECK(same_bits(one.bm, large.bm));
+  CHECK(same_bits(one.bond_state, large.bond_state));
+  CHECK(rl.slip_loss == r.slip_loss);
+  CHECK(rl.breaks == r.breaks);
 
   // Independent values, from the scene as made (contacts of disc 0: (0,1), (0,2), (0,5)).
   const Scene fresh = make_scene();
