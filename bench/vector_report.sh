@@ -21,6 +21,12 @@ ContactPassResult contact_pass(const ContactView& c, const ParticleView& p, cons
                                const PairTableView<ParallelBond::Pair>& bonds, Real dt, Index b, Index e) {
   return disc_contact_block<LinearContact, LabTest>(c, p, law, bonds, dt, b, e);
 }
+// As a large model runs it (its slots streamed, its rows prefetched).
+ContactPassResult contact_pass_large(const ContactView& c, const ParticleView& p,
+                                     const PairTableView<LinearContact::Pair>& law,
+                                     const PairTableView<ParallelBond::Pair>& bonds, Real dt, Index b, Index e) {
+  return disc_contact_block<LinearContact, LabTest>(c, p, law, bonds, dt, b, e, true);
+}
 IntegrateResult update(const ParticleView& p, const ContactView& c, const WallContactView& wc, const GatherView& g,
                        const StepConstants& k, Index b, Index e) {
   return integrate_block<LabTest>(p, c, wc, g, k, b, e);
@@ -37,3 +43,4 @@ grep -o "[a-z_]*\.hpp:[0-9]*:[0-9]*: note:  \*\*\*\*\* Choosing vector mode [A-Z
   sed 's/: note:  \*\*\*\*\* Choosing vector mode / /' | sort | uniq -c
 echo "square roots: $(grep -c 'vsqrtpd.*zmm' "$work/kernels.s") in zmm, $(grep -c 'vsqrtpd.*ymm' "$work/kernels.s") in ymm"
 echo "stack references (spills): $(grep -c '(%rsp)' "$work/kernels.s")"
+echo "streaming stores (large models): $(grep -c 'vmovntps' "$work/kernels.s")"

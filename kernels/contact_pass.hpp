@@ -12,6 +12,7 @@
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__) && defined(__AVX512F__) && !defined(BPM_REAL_FLOAT)
 #include <cstdint>
 #include <immintrin.h>  // the permuted blocks' streaming stores
+#include <initializer_list>
 #endif
 
 namespace bpm {
@@ -125,18 +126,12 @@ BPM_HD inline void disc_contact_pair(const ContactView& c, const ParticleView& p
   const Real sx = -g.ny, sy = g.nx;
   const Real fx = active ? fn * g.nx + fs * sx : Real(0);
   const Real fy = active ? fn * g.ny + fs * sy : Real(0);
-  const Real ti = active ? -g.arm_a * fs - moment : Real(0);
-  const Real tj = active ? -g.arm_b * fs + moment : Real(0);
   if constexpr (kLaneSlots) {
     lanes[ia] = fx;
     lanes[16 + ia] = fy;
-    lanes[32 + ia] = ti;
-    lanes[48 + ia] = tj;
   } else {
     c.fx[k] = fx;
     c.fy[k] = fy;
-    c.ti[k] = ti;
-    c.tj[k] = tj;
   }
   if constexpr (kPeriodic) {
     // Love-Weber: sigma_ij A = sum f_i d_j, f on B, d = xB - xA (compression positive).
@@ -154,6 +149,15 @@ BPM_HD inline void disc_contact_pair(const ContactView& c, const ParticleView& p
     const Real nx2 = g.nx * g.nx, ny2 = g.ny * g.ny;
     cell.kxx += dx * dx * (kn * nx2 + ks * ny2);
     cell.kyy += dy * dy * (kn * ny2 + ks * nx2);
+  }
+  const Real ti = active ? -g.arm_a * fs - moment : Real(0);
+  const Real tj = active ? -g.arm_b * fs + moment : Real(0);
+  if constexpr (kLaneSlots) {
+    lanes[32 + ia] = ti;
+    lanes[48 + ia] = tj;
+  } else {
+    c.ti[k] = ti;
+    c.tj[k] = tj;
   }
 }
 
@@ -179,11 +183,10 @@ BPM_HD inline void disc_contact_body(const ContactView& c, const ParticleView& p
 // block of 8 ran in 256-bit halves with its gathers done by scalar loads (1.3x on the
 // bonded lattice on Zen 5; bench/results/machine_2026-12-21_zen5/).
 inline constexpr Index kFirstDiscBlock = 16;
-template <class Model, class F>
+template <class Model, class F, bool kStream>
 BPM_HD inline void first_disc_block(const ContactView& cv, const ParticleView& pv,
                                     const PairTableView<typename Model::Pair>& lv,
-                                    const PairTableView<ParallelBond::Pair>& bv, Real dt, Index k, Real& slip,
-                                    bool stream) {
+                                    const PairTableView<ParallelBond::Pair>& bv, Real dt, Index k, Real& slip) {
   typedef double Lanes __attribute__((vector_size(64)));
   typedef long long LaneIndex __attribute__((vector_size(64)));
   typedef Index FirstDiscs __attribute__((vector_size(8 * sizeof(Index))));
@@ -220,22 +223,26 @@ BPM_HD inline void first_disc_block(const ContactView& cv, const ParticleView& p
   pa.omega = omega;
   CellSums unused;
   Real block_slip = Real(0);
-  // The block's force slots, written out below as four whole cache lines.
-  alignas(64) Real32 lanes[4 * kFirstDiscBlock];
-  BPM_SIMD(simdlen(16) reduction(+ : block_slip))
-  for (Index l = 0; l < kFirstDiscBlock; ++l)
-    disc_contact_pair<Model, F, true, false, true>(cv, pv, pa, l, lv, bv, dt, k + l, block_slip, unused, {}, lanes);
-  slip += block_slip;
-  Real32* const slots[4] = {cv.fx + k, cv.fy + k, cv.ti + k, cv.tj + k};
-  if (stream) {
+  if constexpr (kStream) {
     // A model whose slots outgrow the caches: the gather reads them back from memory
-    // anyway, so they are streamed past the caches, without first reading the lines they
-    // replace (16 B a contact, of the ~600 B a bonded disc-step moves by estimate;
-    // bench/results/machine_2026-12-21_zen5/million_stream/). disc_contact_block fences.
+    // anyway, so the block's slots are kept here and streamed past the caches as four
+    // whole lines, without first reading the lines they replace (16 B a contact, of the
+    // ~600 B a bonded disc-step moves by estimate; bench/results/machine_2026-12-21_zen5/
+    // million_stream/). disc_contact_block fences.
+    alignas(64) Real32 lanes[4 * kFirstDiscBlock];
+    BPM_SIMD(simdlen(16) reduction(+ : block_slip))
+    for (Index l = 0; l < kFirstDiscBlock; ++l)
+      disc_contact_pair<Model, F, true, false, true>(cv, pv, pa, l, lv, bv, dt, k + l, block_slip, unused, {}, lanes);
+    Real32* const slots[4] = {cv.fx + k, cv.fy + k, cv.ti + k, cv.tj + k};
     for (int s = 0; s < 4; ++s) _mm512_stream_ps(slots[s], _mm512_load_ps(lanes + 16 * s));
   } else {
-    for (int s = 0; s < 4; ++s) __builtin_memcpy(slots[s], lanes + 16 * s, 16 * sizeof(Real32));
+    // Stored in place (a model whose slots the gather finds in the caches; the detour
+    // through the block's copy cost up to 9% there).
+    BPM_SIMD(simdlen(16) reduction(+ : block_slip))
+    for (Index l = 0; l < kFirstDiscBlock; ++l)
+      disc_contact_pair<Model, F, true>(cv, pv, pa, l, lv, bv, dt, k + l, block_slip, unused);
   }
+  slip += block_slip;
 }
 #endif
 
@@ -305,6 +312,36 @@ BPM_HD inline void prefetch_block(const ContactView& cv, const ParticleView& pv,
 }
 #endif
 
+#if defined(BPM_FIRST_DISC_PERMUTE)
+// One material's contacts [begin, end) in blocks of 16: permuted where their first discs
+// lie within 16 rows (and 16 rows before the store's end), gathered where not; the rest
+// one by one. kLarge: streamed slots and prefetched rows (disc_contact_block); a
+// template argument, so that a small model runs the loop it ran before (a run-time
+// test in it cost 3-5% on the bonded 54x108 lattice).
+template <class Model, class F, bool kLarge>
+BPM_HD inline void one_material_blocks(const ContactView& cv, const ParticleView& pv,
+                                       const PairTableView<typename Model::Pair>& lv,
+                                       const PairTableView<ParallelBond::Pair>& bv, Real dt, Index begin, Index end,
+                                       Real& slip) {
+  CellSums unused;
+  constexpr Index B = kFirstDiscBlock;
+  Index k = begin;
+  for (; k + B <= end; k += B) {
+    const Index a0 = cv.i[k];
+    if constexpr (kLarge)
+      if (k + kPrefetchAhead + B <= end) prefetch_block<F>(cv, pv, k);
+    if (cv.i[k + B - 1] - a0 < B && a0 + B <= pv.n) {
+      first_disc_block<Model, F, kLarge>(cv, pv, lv, bv, dt, k, slip);
+    } else {
+      BPM_SIMD(reduction(+ : slip))
+      for (Index m = k; m < k + B; ++m) disc_contact_body<Model, F, true>(cv, pv, lv, bv, dt, m, slip, unused);
+    }
+  }
+  BPM_SIMD(reduction(+ : slip))
+  for (Index m = k; m < end; ++m) disc_contact_body<Model, F, true>(cv, pv, lv, bv, dt, m, slip, unused);
+}
+#endif
+
 // The contacts [begin, end) of one chunk, vectorised; the chunk's slip loss and breaks
 // (and with kPeriodic its cell sums). large_model: the model's slots outgrow the caches
 // (large_model_slots below), so the permuted blocks stream them and prefetch their rows;
@@ -329,35 +366,26 @@ BPM_HD inline ContactPassResult disc_contact_block(const ContactView& c, const P
                    ? periodic_contact_loop<Model, F, true>(cv, pv, lv, bv, pv.box, dt, begin, end, slip)
                    : periodic_contact_loop<Model, F, false>(cv, pv, lv, bv, pv.box, dt, begin, end, slip);
   } else {
-    CellSums unused;  // never written without a cell
     if (lv.n_materials == 1) {
-      Index k = begin;
 #if defined(BPM_FIRST_DISC_PERMUTE)
-      // Blocks of 16: permuted where their first discs lie within 16 rows (and 16 rows
-      // before the store's end), gathered where not.
-      constexpr Index B = kFirstDiscBlock;
-      // Streamed slots need whole aligned lines (the columns start on one; k steps by 16).
-      const bool stream = large_model && reinterpret_cast<std::uintptr_t>(cv.fx + k) % 64 == 0 &&
-                          reinterpret_cast<std::uintptr_t>(cv.fy + k) % 64 == 0 &&
-                          reinterpret_cast<std::uintptr_t>(cv.ti + k) % 64 == 0 &&
-                          reinterpret_cast<std::uintptr_t>(cv.tj + k) % 64 == 0;
-      for (; k + B <= end; k += B) {
-        const Index a0 = cv.i[k];
-        if (stream && k + kPrefetchAhead + B <= end) prefetch_block<F>(cv, pv, k);
-        if (cv.i[k + B - 1] - a0 < B && a0 + B <= pv.n) {
-          first_disc_block<Model, F>(cv, pv, lv, bv, dt, k, slip, stream);
-        } else {
-          BPM_SIMD(reduction(+ : slip))
-          for (Index m = k; m < k + B; ++m) disc_contact_body<Model, F, true>(cv, pv, lv, bv, dt, m, slip, unused);
-        }
+      // Streamed slots need whole aligned lines (the columns start on one; blocks step by 16).
+      const bool stream = large_model && reinterpret_cast<std::uintptr_t>(cv.fx + begin) % 64 == 0 &&
+                          reinterpret_cast<std::uintptr_t>(cv.fy + begin) % 64 == 0 &&
+                          reinterpret_cast<std::uintptr_t>(cv.ti + begin) % 64 == 0 &&
+                          reinterpret_cast<std::uintptr_t>(cv.tj + begin) % 64 == 0;
+      if (stream) {
+        one_material_blocks<Model, F, true>(cv, pv, lv, bv, dt, begin, end, slip);
+        _mm_sfence();  // the streamed slots visible before another thread gathers them
+      } else {
+        one_material_blocks<Model, F, false>(cv, pv, lv, bv, dt, begin, end, slip);
       }
-#endif
+#else
+      CellSums unused;  // never written without a cell
       BPM_SIMD(reduction(+ : slip))
-      for (Index m = k; m < end; ++m) disc_contact_body<Model, F, true>(cv, pv, lv, bv, dt, m, slip, unused);
-#if defined(BPM_FIRST_DISC_PERMUTE)
-      if (stream) _mm_sfence();  // the streamed slots visible before another thread gathers them
+      for (Index k = begin; k < end; ++k) disc_contact_body<Model, F, true>(cv, pv, lv, bv, dt, k, slip, unused);
 #endif
     } else {
+      CellSums unused;  // never written without a cell
       BPM_SIMD(reduction(+ : slip))
       for (Index k = begin; k < end; ++k) disc_contact_body<Model, F, false>(cv, pv, lv, bv, dt, k, slip, unused);
     }
