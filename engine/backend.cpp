@@ -1,10 +1,60 @@
 #include "engine/backend.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#if defined(__linux__)
+#include <unistd.h>
+#endif
 
 namespace bpm {
+
+namespace {
+bool proc_stat_idle_seconds(double& out) {
+#if defined(__linux__)
+  std::FILE* f = std::fopen("/proc/stat", "r");
+  if (!f) return false;
+  unsigned long long user = 0, nice = 0, system = 0, idle = 0, iowait = 0;
+  const int got = std::fscanf(f, "cpu %llu %llu %llu %llu %llu", &user, &nice, &system, &idle, &iowait);
+  std::fclose(f);
+  static const long hz = sysconf(_SC_CLK_TCK);
+  if (got != 5 || hz <= 0) return false;
+  out = static_cast<double>(idle + iowait) / static_cast<double>(hz);
+  return true;
+#else
+  (void)out;
+  return false;
+#endif
+}
+double steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+IdleSource machine_idle_source() { return {&proc_stat_idle_seconds, &steady_seconds}; }
+
+void ThreadGovernor::mark_idle() {
+  idle_marked_ = idle_.idle_seconds && idle_.idle_seconds(idle_mark_);
+  if (idle_marked_) idle_mark_time_ = idle_.seconds();
+}
+
+bool ThreadGovernor::no_idle_core() {
+  if (!idle_marked_) {
+    mark_idle();
+    return idle_marked_;  // false without a reading: not known, so the threads are tried as before
+  }
+  // Too soon to tell (a clock read, no file read): ask again later.
+  const double now = idle_.seconds();
+  if (now - idle_mark_time_ < kIdleSpan) return true;
+  double idle = 0;
+  if (!idle_.idle_seconds(idle)) return idle_marked_ = false;
+  const double idle_cores = (idle - idle_mark_) / (now - idle_mark_time_);
+  idle_mark_ = idle;
+  idle_mark_time_ = now;
+  return idle_cores < kIdleCoreShare;
+}
 
 void ThreadGovernor::reset(bool parallel) {
   const char* mode = std::getenv("BPM2D_THREAD_MODE");
@@ -19,6 +69,8 @@ void ThreadGovernor::reset(bool parallel) {
   probe_windows_ = 0;
   stalled_ = false;
   recheck_ = kRecheck;
+  idle_marked_ = false;
+  was_parallel_ = parallel_;
 }
 
 void ThreadGovernor::keep(bool mode, double mean) {
@@ -43,6 +95,10 @@ void ThreadGovernor::start_probe() {
 
 void ThreadGovernor::record(std::uint64_t ticks) {
   if (pinned_) return;
+  // Off the threads from this step: the idle time is measured from here (while the
+  // threads ran, both cores were this run's).
+  if (!parallel_ && was_parallel_) mark_idle();
+  was_parallel_ = parallel_;
   sum_ += ticks;
   ++count_;
   const double serial = estimate(false);
@@ -92,6 +148,14 @@ void ThreadGovernor::record(std::uint64_t ticks) {
     } else {
       threads_lost = kept_[1] == kKeep && estimate(true) > serial;
     }
+  }
+  // A try of the threads while no core has been idle would wait on a worker whose core
+  // another process holds (a stalled step, a scheduler time slice): skipped, and asked
+  // again soon, as the question costs a read of /proc/stat and no step. (The tries that
+  // stalled kept a 2-thread run 1-6% under one thread's rate with a busy core.)
+  if (!parallel_ && kept_[1] > 0 && since_check_ >= recheck_ && no_idle_core()) {
+    since_check_ = std::max(0, recheck_ - kQuickRecheck);
+    return;
   }
   if (kept_[!parallel_] == 0 || since_check_ >= recheck_ || threads_lost) start_probe();
 }

@@ -31,15 +31,31 @@ namespace bpm {
 // cost more than a serial step. A try of the other mode runs two windows, and a try of
 // the threads ends early once it has cost a window of serial steps more than one thread
 // would have. After a stall the threads are tried again within 128 steps: stolen time
-// passes, a busy core does not (and its tries then come ever less often). The old rule,
+// passes, a busy core does not (and its tries then come ever less often). Off the
+// threads, a try is made only once the machine has shown an idle core (/proc/stat, read
+// at most every 20 ms): each try on a busy core cost a stalled step, and those kept a
+// 2-thread run 1-6% under one thread's rate (bench/results/machine_2026-12-21_zen5/busy_idle_gate/). The old rule,
 // one window against one, kept the 54x108 UCS on one thread for most of its steps on a
 // noisy VM (bench/results/machine_2026-12-21/governor/README.md).
+// Where the thread governor learns whether a core is idle: the machine's idle CPU time
+// so far, summed over its CPUs (Linux: /proc/stat; false where it cannot be read), and a
+// clock, both in seconds. Tests give their own.
+struct IdleSource {
+  bool (*idle_seconds)(double& out);
+  double (*seconds)();
+};
+IdleSource machine_idle_source();
+
 class ThreadGovernor {
  public:
   bool parallel() const { return parallel_; }
   // A step took `ticks` in the current mode.
   void record(std::uint64_t ticks);
   void reset(bool parallel);
+  void set_idle_source(IdleSource source) {
+    idle_ = source;
+    idle_marked_ = false;
+  }
 
  private:
   static constexpr int kWindow = 32;         // steps measured per estimate
@@ -53,6 +69,17 @@ class ThreadGovernor {
   void keep(bool mode, double mean);
   double estimate(bool mode) const;  // ticks per step (0: unknown)
   void start_probe();
+  // Whether no core has been idle since the last ask, or since the run left the threads
+  // (another process holds the core a worker needs), over at least kIdleSpan seconds:
+  // true while that span has not passed, false where the idle time cannot be read.
+  bool no_idle_core();
+  void mark_idle();
+  static constexpr double kIdleSpan = 0.02;       // s: two ticks of /proc/stat's 100 Hz clock
+  static constexpr double kIdleCoreShare = 0.25;  // idle cores (averaged) below which none is free
+  IdleSource idle_ = machine_idle_source();
+  double idle_mark_ = 0, idle_mark_time_ = 0;  // idle seconds and clock at the last reading
+  bool idle_marked_ = false;
+  bool was_parallel_ = true;
   bool parallel_ = true;
   int recheck_ = kRecheck;
   int count_ = 0;

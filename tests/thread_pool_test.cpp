@@ -63,10 +63,23 @@ TEST_CASE("phase timers read twice without a step between are equal", "[timers]"
 // The thread governor (engine/backend.hpp) from step costs it is told, in ticks: a step
 // costs 100 on one thread and 60 on two while both cores are free.
 namespace {
+// The machine as a test tells it: the seconds a step takes on this clock, and how many
+// cores stand idle meanwhile (the governor's IdleSource).
+double fake_clock = 0, fake_idle = 0, fake_idle_cores = 1;
+bool fake_idle_seconds(double& out) {
+  out = fake_idle;
+  return true;
+}
+double fake_seconds() { return fake_clock; }
+
 struct GovernorRun {
   ThreadGovernor g;
   int parallel_steps = 0;
-  GovernorRun() { g.reset(true); }
+  // No idle source by default: the governor then tries the threads by step counts alone.
+  explicit GovernorRun(IdleSource source = {nullptr, nullptr}) {
+    g.set_idle_source(source);
+    g.reset(true);
+  }
   // `steps` steps, each costing serial or parallel ticks in the mode the governor chose;
   // every `spike_every`-th step of the serial mode, and twice as often on the threads
   // (either core may be hit), costs `spike` ticks more (a VM's stolen time).
@@ -76,7 +89,10 @@ struct GovernorRun {
       parallel_steps += p;
       ++step;
       const bool spiked = spike_every > 0 && (step % spike_every == 0 || (p && step % spike_every == spike_every / 2));
-      g.record((p ? parallel : serial) + (spiked ? spike : 0));
+      const std::uint64_t ticks = (p ? parallel : serial) + (spiked ? spike : 0);
+      fake_clock += 1e-6 * static_cast<double>(ticks);  // a tick is a microsecond
+      fake_idle += 1e-6 * static_cast<double>(ticks) * fake_idle_cores;
+      g.record(ticks);
     }
   }
   long step = 0;
@@ -138,4 +154,30 @@ TEST_CASE("a probe of the threads that stalls on a busy core ends at its first s
   // The core is free again: the next try keeps the threads.
   r.run(70000, 100, 60);
   CHECK(r.g.parallel());
+}
+
+TEST_CASE("with no core idle the governor does not try the threads, and does once one is", "[governor]") {
+  fake_clock = fake_idle = 0;
+  fake_idle_cores = 1;
+  GovernorRun r(IdleSource{&fake_idle_seconds, &fake_seconds});
+  r.run(5000, 100, 60);
+  REQUIRE(r.g.parallel());
+  // Another process takes the second core: the run leaves the threads at its first
+  // stalled window, and the machine then shows no idle core (this run holds one, the
+  // other process the other). No try of the threads follows: none can pay.
+  fake_idle_cores = 0;
+  r.parallel_steps = 0;
+  r.run(64, 100, 10000);
+  REQUIRE(!r.g.parallel());
+  r.parallel_steps = 0;
+  r.run(100000, 100, 10000);
+  CHECK(!r.g.parallel());
+  CHECK(r.parallel_steps == 0);  // the source-less governor above took nine stalled tries
+  // The other process ends: a core stands idle, and the threads are back within a few
+  // hundred steps (a try soon after the idle core shows, two windows to measure it).
+  fake_idle_cores = 1;
+  r.parallel_steps = 0;
+  r.run(1000, 100, 60);
+  CHECK(r.g.parallel());
+  CHECK(r.parallel_steps >= 500);
 }
