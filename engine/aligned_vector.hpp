@@ -24,9 +24,9 @@ struct AlignedAllocator {
   // boundary and ask the kernel for transparent huge pages. A step streams every column
   // of the model; with 4 KB pages a 300 MB model needs ~75,000 page-table entries a
   // step, more than the TLBs and, likely, the caches hold (this VM has no counters to
-  // show it). On 901,875 bonded discs: 1.04x on 2 threads alone, 1.16-1.19x with the
-  // streamed slots (kernels/contact_pass.hpp; bench/results/machine_2026-12-21_zen5/
-  // million_stream/). The size alone decides, so deallocate finds allocate's alignment.
+  // show it). On 901,875 bonded discs on 2 threads: 1.04-1.09x alone, 1.12-1.19x with
+  // the streamed slots (kernels/contact_pass.hpp; bench/results/machine_2026-12-21_zen5/
+  // million_stream/levers/). The size alone decides, so deallocate finds allocate's alignment.
   static constexpr std::size_t kHugePage = std::size_t(2) << 20;
   static bool huge(std::size_t n) { return n * sizeof(T) >= kHugePage; }
   T* allocate(std::size_t n) {

@@ -228,7 +228,7 @@ BPM_HD inline void first_disc_block(const ContactView& cv, const ParticleView& p
     // anyway, so the block's slots are kept here and streamed past the caches as four
     // whole lines, without first reading the lines they replace (16 B a contact, of the
     // ~600 B a bonded disc-step moves by estimate; bench/results/machine_2026-12-21_zen5/
-    // million_stream/). disc_contact_block fences.
+    // million_stream/levers/). disc_contact_block fences.
     alignas(64) Real32 lanes[4 * kFirstDiscBlock];
     BPM_SIMD(simdlen(16) reduction(+ : block_slip))
     for (Index l = 0; l < kFirstDiscBlock; ++l)
@@ -280,8 +280,8 @@ BPM_HD inline CellSums periodic_contact_loop(const ContactView cv, const Particl
 // A large model's contact pass asks for its rows kPrefetchAhead contacts ahead: the
 // contact columns' lines (written ones for writing) and the first and second discs'
 // rows half as far ahead. One core keeps more lines in flight this way than its
-// prefetchers do over ~25 streams (1.09x on 901,875 bonded discs on 1 thread, none on
-// 2, where memory is the bound; bench/results/machine_2026-12-21_zen5/million_stream/).
+// prefetchers do over ~25 streams (1.07-1.09x on 901,875 bonded discs on 1 thread,
+// 0.98-1.00x on 2; bench/results/machine_2026-12-21_zen5/million_stream/levers/).
 inline constexpr Index kPrefetchAhead = 8 * kFirstDiscBlock;
 template <class F>
 BPM_HD inline void prefetch_block(const ContactView& cv, const ParticleView& pv, Index k) {
@@ -316,8 +316,8 @@ BPM_HD inline void prefetch_block(const ContactView& cv, const ParticleView& pv,
 // One material's contacts [begin, end) in blocks of 16: permuted where their first discs
 // lie within 16 rows (and 16 rows before the store's end), gathered where not; the rest
 // one by one. kLarge: streamed slots and prefetched rows (disc_contact_block); a
-// template argument, so that a small model runs the loop it ran before (a run-time
-// test in it cost 3-5% on the bonded 54x108 lattice).
+// template argument, so that a small model runs the loop it ran before (one loop for
+// both, testing the mode per block, cost 2-9% on the bonded 54x108 lattice).
 template <class Model, class F, bool kLarge>
 BPM_HD inline void one_material_blocks(const ContactView& cv, const ParticleView& pv,
                                        const PairTableView<typename Model::Pair>& lv,
