@@ -21,6 +21,15 @@
 
 namespace bpm {
 
+// Where the thread governor learns whether a core is idle: the machine's idle CPU time
+// so far, summed over its CPUs (Linux: /proc/stat; false where it cannot be read), and a
+// clock, both in seconds. Tests give their own.
+struct IdleSource {
+  bool (*idle_seconds)(double& out);
+  double (*seconds)();
+};
+IdleSource machine_idle_source();
+
 // Chooses, from the measured cost of whole steps, between one thread and all of them;
 // the choice changes no result (sums are kept in chunk order either way).
 //
@@ -31,21 +40,14 @@ namespace bpm {
 // cost more than a serial step. A try of the other mode runs two windows, and a try of
 // the threads ends early once it has cost a window of serial steps more than one thread
 // would have. After a stall the threads are tried again within 128 steps: stolen time
-// passes, a busy core does not (and its tries then come ever less often). Off the
-// threads, a try is made only once the machine has shown an idle core (/proc/stat, read
-// at most every 20 ms): each try on a busy core cost a stalled step, and those kept a
-// 2-thread run 1-6% under one thread's rate (bench/results/machine_2026-12-21_zen5/busy_idle_gate/). The old rule,
+// passes, a busy core does not (and its tries then come ever less often). The old rule,
 // one window against one, kept the 54x108 UCS on one thread for most of its steps on a
 // noisy VM (bench/results/machine_2026-12-21/governor/README.md).
-// Where the thread governor learns whether a core is idle: the machine's idle CPU time
-// so far, summed over its CPUs (Linux: /proc/stat; false where it cannot be read), and a
-// clock, both in seconds. Tests give their own.
-struct IdleSource {
-  bool (*idle_seconds)(double& out);
-  double (*seconds)();
-};
-IdleSource machine_idle_source();
-
+//
+// Off the threads, a try is made only once the machine has shown an idle core
+// (IdleSource, read at most every 20 ms): each try on a busy core cost a stalled step,
+// and those kept a 2-thread run 1-6% under one thread's rate
+// (bench/results/machine_2026-12-21_zen5/busy_idle_gate/).
 class ThreadGovernor {
  public:
   bool parallel() const { return parallel_; }

@@ -129,15 +129,19 @@ TEST_CASE("the contact pass over a chunk gives each contact the law's own bits",
   const ContactPassResult r =
       disc_contact_block<LinearContact, F>(chunk.contacts(), chunk.particles(), law, bonds, dt, 0, chunk.contacts().n);
 
-  CHECK(same_bits(one.fx, chunk.fx));
-  CHECK(same_bits(one.fy, chunk.fy));
-  CHECK(same_bits(one.ti, chunk.ti));
-  CHECK(same_bits(one.tj, chunk.tj));
-  CHECK(same_bits(one.fs, chunk.fs));
-  CHECK(same_bits(one.bfn, chunk.bfn));
-  CHECK(same_bits(one.bfs, chunk.bfs));
-  CHECK(same_bits(one.bm, chunk.bm));
-  CHECK(same_bits(one.bond_state, chunk.bond_state));
+  // Every slot and history column to the bit.
+  auto same_contacts = [&](const Scene& a, const Scene& b) {
+    CHECK(same_bits(a.fx, b.fx));
+    CHECK(same_bits(a.fy, b.fy));
+    CHECK(same_bits(a.ti, b.ti));
+    CHECK(same_bits(a.tj, b.tj));
+    CHECK(same_bits(a.fs, b.fs));
+    CHECK(same_bits(a.bfn, b.bfn));
+    CHECK(same_bits(a.bfs, b.bfs));
+    CHECK(same_bits(a.bm, b.bm));
+    CHECK(same_bits(a.bond_state, b.bond_state));
+  };
+  same_contacts(one, chunk);
   // The slip loss is summed in another order: equal to rounding.
   CHECK(r.slip_loss == Approx(slip_one).epsilon(1e-12));
   CHECK(r.breaks > 0);
@@ -146,14 +150,7 @@ TEST_CASE("the contact pass over a chunk gives each contact the law's own bits",
   Scene large = make_scene();
   const ContactPassResult rl = disc_contact_block<LinearContact, F>(large.contacts(), large.particles(), law, bonds,
                                                                     dt, 0, large.contacts().n, true);
-  CHECK(same_bits(one.fx, large.fx));
-  CHECK(same_bits(one.fy, large.fy));
-  CHECK(same_bits(one.ti, large.ti));
-  CHECK(same_bits(one.tj, large.tj));
-  CHECK(same_bits(one.fs, large.fs));
-  CHECK(same_bits(one.bfn, large.bfn));
-  CHECK(same_bits(one.bm, large.bm));
-  CHECK(same_bits(one.bond_state, large.bond_state));
+  same_contacts(one, large);
   CHECK(rl.slip_loss == r.slip_loss);
   CHECK(rl.breaks == r.breaks);
 
