@@ -20,7 +20,8 @@ struct AlignedAllocator {
   AlignedAllocator() noexcept = default;
   template <class U>
   AlignedAllocator(const AlignedAllocator<U, kAlign>&) noexcept {}
-  // Columns of 2 MB and more (models of about 250,000 discs and up) start on a 2 MB
+  // Columns of 2 MB and more (a double column of 262,144 rows: the bonded lattice's
+  // contact columns from about 90,000 discs, its disc columns from 262,144) start on a 2 MB
   // boundary and ask the kernel for transparent huge pages. A step streams every column
   // of the model; with 4 KB pages a 300 MB model needs ~75,000 page-table entries a
   // step, more than the TLBs and, likely, the caches hold (this VM has no counters to

@@ -6,19 +6,26 @@
 #include <cstdlib>
 #include <cstring>
 #if defined(__linux__)
+#include <fcntl.h>
 #include <unistd.h>
 #endif
 
 namespace bpm {
 
 namespace {
+// Read with open/read into the stack, not stdio: the governor asks from the step loop,
+// which allocates nothing (fopen allocates its buffer).
 bool proc_stat_idle_seconds(double& out) {
 #if defined(__linux__)
-  std::FILE* f = std::fopen("/proc/stat", "r");
-  if (!f) return false;
+  const int fd = ::open("/proc/stat", O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  char line[512];  // the first line, "cpu  user nice system idle iowait ...", is ~100 bytes
+  const ssize_t got_bytes = ::read(fd, line, sizeof line - 1);
+  ::close(fd);
+  if (got_bytes <= 0) return false;
+  line[got_bytes] = '\0';
   unsigned long long user = 0, nice = 0, system = 0, idle = 0, iowait = 0;
-  const int got = std::fscanf(f, "cpu %llu %llu %llu %llu %llu", &user, &nice, &system, &idle, &iowait);
-  std::fclose(f);
+  const int got = std::sscanf(line, "cpu %llu %llu %llu %llu %llu", &user, &nice, &system, &idle, &iowait);
   static const long hz = sysconf(_SC_CLK_TCK);
   if (got != 5 || hz <= 0) return false;
   out = static_cast<double>(idle + iowait) / static_cast<double>(hz);

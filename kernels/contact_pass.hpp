@@ -64,8 +64,9 @@ BPM_HD inline void clear_contact_slot(const ContactView& c, Index k) {
 // The first disc's motion is read from `pa` at row ia (x, y, radius, vx, vy, omega): the
 // store itself at row a, or a block's copy of those rows (first_disc_block below).
 //
-// kLaneSlots: the force slot goes to lanes[ia + 16 * column] (fx, fy, ti, tj), a block's
-// copy that first_disc_block writes out whole, not to the contact's row.
+// kLaneSlots: the force slot goes to lanes[ia + kLaneStride * column] (fx, fy, ti, tj), a
+// block's copy that first_disc_block writes out whole, not to the contact's row.
+inline constexpr Index kLaneStride = 16;  // = kFirstDiscBlock below (static_assert there)
 template <class Model, class F, bool kOneMaterial = false, bool kPeriodic = false, bool kLaneSlots = false>
 BPM_HD inline void disc_contact_pair(const ContactView& c, const ParticleView& p, const ParticleView& pa, Index ia,
                                      const PairTableView<typename Model::Pair>& law,
@@ -128,7 +129,7 @@ BPM_HD inline void disc_contact_pair(const ContactView& c, const ParticleView& p
   const Real fy = active ? fn * g.ny + fs * sy : Real(0);
   if constexpr (kLaneSlots) {
     lanes[ia] = fx;
-    lanes[16 + ia] = fy;
+    lanes[kLaneStride + ia] = fy;
   } else {
     c.fx[k] = fx;
     c.fy[k] = fy;
@@ -153,8 +154,8 @@ BPM_HD inline void disc_contact_pair(const ContactView& c, const ParticleView& p
   const Real ti = active ? -g.arm_a * fs - moment : Real(0);
   const Real tj = active ? -g.arm_b * fs + moment : Real(0);
   if constexpr (kLaneSlots) {
-    lanes[32 + ia] = ti;
-    lanes[48 + ia] = tj;
+    lanes[2 * kLaneStride + ia] = ti;
+    lanes[3 * kLaneStride + ia] = tj;
   } else {
     c.ti[k] = ti;
     c.tj[k] = tj;
@@ -183,6 +184,7 @@ BPM_HD inline void disc_contact_body(const ContactView& c, const ParticleView& p
 // block of 8 ran in 256-bit halves with its gathers done by scalar loads (1.3x on the
 // bonded lattice on Zen 5; bench/results/machine_2026-12-21_zen5/).
 inline constexpr Index kFirstDiscBlock = 16;
+static_assert(kLaneStride == kFirstDiscBlock, "a block's slot copy holds one block per column");
 template <class Model, class F, bool kStream>
 BPM_HD inline void first_disc_block(const ContactView& cv, const ParticleView& pv,
                                     const PairTableView<typename Model::Pair>& lv,
@@ -234,10 +236,10 @@ BPM_HD inline void first_disc_block(const ContactView& cv, const ParticleView& p
     for (Index l = 0; l < kFirstDiscBlock; ++l)
       disc_contact_pair<Model, F, true, false, true>(cv, pv, pa, l, lv, bv, dt, k + l, block_slip, unused, {}, lanes);
     Real32* const slots[4] = {cv.fx + k, cv.fy + k, cv.ti + k, cv.tj + k};
-    for (int s = 0; s < 4; ++s) _mm512_stream_ps(slots[s], _mm512_load_ps(lanes + 16 * s));
+    for (int s = 0; s < 4; ++s) _mm512_stream_ps(slots[s], _mm512_load_ps(lanes + kLaneStride * s));
   } else {
-    // Stored in place (a model whose slots the gather finds in the caches; the detour
-    // through the block's copy cost up to 9% there).
+    // Stored in place: a model whose slots the gather finds in the caches (one loop for
+    // both ways cost 2-9% there; one_material_blocks).
     BPM_SIMD(simdlen(16) reduction(+ : block_slip))
     for (Index l = 0; l < kFirstDiscBlock; ++l)
       disc_contact_pair<Model, F, true>(cv, pv, pa, l, lv, bv, dt, k + l, block_slip, unused);
@@ -279,8 +281,8 @@ BPM_HD inline CellSums periodic_contact_loop(const ContactView cv, const Particl
 #if defined(BPM_FIRST_DISC_PERMUTE)
 // A large model's contact pass asks for its rows kPrefetchAhead contacts ahead: the
 // contact columns' lines (written ones for writing) and the first and second discs'
-// rows half as far ahead. One core keeps more lines in flight this way than its
-// prefetchers do over ~25 streams (1.07-1.09x on 901,875 bonded discs on 1 thread,
+// rows half as far ahead. Over ~25 streams the hardware prefetchers seem to keep too few
+// lines in flight for one core (1.07-1.09x on 901,875 bonded discs on 1 thread,
 // 0.98-1.00x on 2; bench/results/machine_2026-12-21_zen5/million_stream/levers/).
 inline constexpr Index kPrefetchAhead = 8 * kFirstDiscBlock;
 template <class F>
@@ -304,15 +306,15 @@ BPM_HD inline void prefetch_block(const ContactView& cv, const ParticleView& pv,
     read(cv.sigma_c + kp);
     read(cv.tau_c + kp);
   }
-  const Index a = cv.i[k + kPrefetchAhead / 2], b = cv.j[k + kPrefetchAhead / 2];
+  // The first disc's row a line past the one its block loads (within the store).
+  const Index a_next = cv.i[k + kPrefetchAhead / 2] + 8, b = cv.j[k + kPrefetchAhead / 2];
+  const Index a = a_next < pv.n ? a_next : pv.n - 1;
   for (const Real* col : {pv.x, pv.y, pv.radius, pv.vx, pv.vy, pv.omega}) {
-    read(col + a + 8);
+    read(col + a);
     read(col + b);
   }
 }
-#endif
 
-#if defined(BPM_FIRST_DISC_PERMUTE)
 // One material's contacts [begin, end) in blocks of 16: permuted where their first discs
 // lie within 16 rows (and 16 rows before the store's end), gathered where not; the rest
 // one by one. kLarge: streamed slots and prefetched rows (disc_contact_block); a
@@ -369,10 +371,8 @@ BPM_HD inline ContactPassResult disc_contact_block(const ContactView& c, const P
     if (lv.n_materials == 1) {
 #if defined(BPM_FIRST_DISC_PERMUTE)
       // Streamed slots need whole aligned lines (the columns start on one; blocks step by 16).
-      const bool stream = large_model && reinterpret_cast<std::uintptr_t>(cv.fx + begin) % 64 == 0 &&
-                          reinterpret_cast<std::uintptr_t>(cv.fy + begin) % 64 == 0 &&
-                          reinterpret_cast<std::uintptr_t>(cv.ti + begin) % 64 == 0 &&
-                          reinterpret_cast<std::uintptr_t>(cv.tj + begin) % 64 == 0;
+      auto on_line = [&](const Real32* slot) { return reinterpret_cast<std::uintptr_t>(slot + begin) % 64 == 0; };
+      const bool stream = large_model && on_line(cv.fx) && on_line(cv.fy) && on_line(cv.ti) && on_line(cv.tj);
       if (stream) {
         one_material_blocks<Model, F, true>(cv, pv, lv, bv, dt, begin, end, slip);
         _mm_sfence();  // the streamed slots visible before another thread gathers them
