@@ -119,6 +119,11 @@ target_include_directories(bpm_kernels INTERFACE $<BUILD_INTERFACE:${PROJECT_SOU
 target_compile_features(bpm_kernels INTERFACE cxx_std_20)
 # BPM_SIMD loops (kernels/config.hpp): OpenMP's simd construct without its runtime.
 target_compile_options(bpm_kernels INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-fopenmp-simd>)
+# The same bits on every CPU (docs/physics-notes.md "Reproducibility"): GCC fuses a * b + c
+# into one FMA wherever the target has FMA (its default for C++ is -ffp-contract=fast),
+# so a -march=native build and a portable one rounded differently and parted after a
+# few thousand steps. Off for every object that compiles the kernels, consumers too.
+target_compile_options(bpm_kernels INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-ffp-contract=off>)
 if(BPM_REAL_FLOAT)
   target_compile_definitions(bpm_kernels INTERFACE BPM_REAL_FLOAT)
 endif()

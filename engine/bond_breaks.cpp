@@ -5,6 +5,7 @@
 
 #include "kernels/pair_kinematics.hpp"
 #include "kernels/parallel_bond.hpp"
+#include "kernels/det_math.hpp"
 
 namespace bpm {
 
@@ -25,7 +26,7 @@ void record_cracks(World& w, Real dt_inc) {
     Crack cr;
     cr.x = wrap_into(p.x[a] + g.arm_a * g.nx, p.box.lx, p.box.inv_lx);
     cr.y = wrap_into(p.y[a] + g.arm_a * g.ny, p.box.ly, p.box.inv_ly);
-    cr.angle = std::atan2(g.ny, g.nx) + 0.5 * std::numbers::pi;
+    cr.angle = det::atan2(g.ny, g.nx) + 0.5 * std::numbers::pi;
     cr.length = 2 * bg.rbar;
     cr.type = kind == kBondBrokenTension ? 0 : 1;
     cr.step = w.step;

@@ -5,6 +5,7 @@
 #include "kernels/energy.hpp"
 #include "kernels/pair_kinematics.hpp"
 #include "kernels/segment_wall.hpp"
+#include "kernels/det_math.hpp"
 
 namespace bpm {
 namespace {
@@ -45,16 +46,16 @@ double unbalanced_force_ratio(World& w) {
   const ContactView c = w.contacts.view();
   const Sum2 net = w.backend.ordered_reduce<Sum2>(p.n, [=](Index q) {
     if (p.flags[q] & kFlagFixed) return Sum2{};
-    return Sum2{std::hypot(p.fx[q], p.fy[q]), 1.0};
+    return Sum2{det::hypot(p.fx[q], p.fy[q]), 1.0};
   });
   const Sum2 cf = w.backend.ordered_reduce<Sum2>(c.n, [=](Index k) {
-    const double f = std::hypot(c.fx[k], c.fy[k]);
+    const double f = det::hypot(c.fx[k], c.fy[k]);
     return f > 0 ? Sum2{f, 1.0} : Sum2{};
   });
   Sum2 all = cf;
   const WallContactView& wc = w.wall_contacts.view();
   for (Index k = 0; k < wc.n; ++k) {
-    const double f = std::hypot(wc.fx[k], wc.fy[k]);
+    const double f = det::hypot(wc.fx[k], wc.fy[k]);
     if (f > 0) all += Sum2{f, 1.0};
   }
   if (net.b == 0) return 0;

@@ -5,6 +5,7 @@
 
 #include "kernels/parallel_bond.hpp"
 #include "kernels/segment_wall.hpp"
+#include "kernels/det_math.hpp"
 
 namespace bpm {
 
@@ -313,7 +314,7 @@ void NeighborSearch::find_free_gaps(ParticleStore& particles, const ContactStore
             for (Index m = start[c]; m < start[c + 1]; ++m) {
               const Index b = items[m];
               if (b == a) continue;
-              gap = std::min(gap, std::hypot(p.x[b] - p.x[a], p.y[b] - p.y[a]) - p.radius[a] - p.radius[b]);
+              gap = std::min(gap, det::hypot(p.x[b] - p.x[a], p.y[b] - p.y[a]) - p.radius[a] - p.radius[b]);
             }
           }
         }

@@ -18,6 +18,7 @@
 #include "kernels/pair_kinematics.hpp"
 #include "kernels/parallel_bond.hpp"
 #include "kernels/rng.hpp"
+#include "kernels/det_math.hpp"
 
 // The ABI guard engine/simulation.hpp refers to.
 #ifdef BPM_REAL_FLOAT
@@ -221,7 +222,7 @@ ClumpState Simulation::clump(Index k) const {
 Index Simulation::add_wall(const WallInit& w) {
   if (!finite(w.x0) || !finite(w.y0) || !finite(w.x1) || !finite(w.y1))
     fail_value("wall '" + w.name + "' end points", w.x0, "are not finite", "give finite coordinates");
-  if (std::hypot(w.x1 - w.x0, w.y1 - w.y0) <= 0)
+  if (det::hypot(w.x1 - w.x0, w.y1 - w.y0) <= 0)
     fail_value("wall '" + w.name + "' length", 0, "is zero",
                "give two different end points (x0, y0) and (x1, y1)");
   if (!finite(w.vx) || !finite(w.vy))
@@ -342,7 +343,7 @@ void Simulation::scale_radii(Real factor) {
   for (Index q = 0; q < c.n; ++q) {
     c.inv_mass[q] /= factor * factor;
     c.inv_inertia[q] /= factor * factor * factor * factor;
-    const Real cs = std::cos(c.theta[q]), sn = std::sin(c.theta[q]);
+    const Real cs = det::cos(c.theta[q]), sn = det::sin(c.theta[q]);
     const Real n = static_cast<Real>(c.count[q]);
     for (Index e = c.first[q]; e < c.first[q] + c.count[q]; ++e) {
       const Index i = ps.index_of(cm.id[e]);
@@ -426,7 +427,7 @@ Index Simulation::install_bonds(const BondInstallOptions& opt) {
     const Index a = c.i[k], b = c.j[k];
     Real dx, dy;
     pair_branch(p, a, b, dx, dy);
-    const Real gap = std::hypot(dx, dy) - p.radius[a] - p.radius[b];
+    const Real gap = det::hypot(dx, dy) - p.radius[a] - p.radius[b];
     if (gap > opt.max_gap) continue;
     const std::int64_t lo = std::min(p.id[a], p.id[b]), hi = std::max(p.id[a], p.id[b]);
     if (opt.pairs && !wanted.erase({lo, hi})) continue;

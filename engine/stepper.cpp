@@ -14,6 +14,7 @@
 #include "engine/feature_dispatch.hpp"
 #include "engine/step_loop.hpp"
 #include "kernels/timestep.hpp"
+#include "kernels/det_math.hpp"
 
 namespace bpm {
 namespace {
@@ -153,7 +154,7 @@ Real estimate_timestep(World& w, bool count_candidates) {
               const Index q = cm.particle[e];
               const StiffnessSum s = bonds ? stiffness_sum_body<Model, true>(pv, cv, wcv, wv, g, pl, wl, bl, query, q)
                                            : stiffness_sum_body<Model, false>(pv, cv, wcv, wv, g, pl, wl, bl, query, q);
-              const Real a = std::hypot(cm.dx[e], cm.dy[e]) + pv.radius[q];
+              const Real a = det::hypot(cm.dx[e], cm.dy[e]) + pv.radius[q];
               kt += s.kt;
               kr += s.kr + s.kt * a * a;
             }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include "kernels/det_math.hpp"
 
 namespace bpm {
 
@@ -52,7 +53,7 @@ double move_walls(World& w) {
     ws.x1[k] += dx;
     ws.y0[k] += dy;
     ws.y1[k] += dy;
-    ws.disp_since_build[k] += std::hypot(dx, dy);
+    ws.disp_since_build[k] += det::hypot(dx, dy);
   }
   return work;
 }

@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "kernels/segment_wall.hpp"
+#include "kernels/det_math.hpp"
 
 namespace bpm {
 
@@ -83,7 +84,7 @@ void WallStore::set_servo(Index w, const ServoSettings& s) {
 
 Real WallStore::length(Index w) const {
   const WallColumns& v = view();
-  return std::hypot(v.x1[w] - v.x0[w], v.y1[w] - v.y0[w]);
+  return det::hypot(v.x1[w] - v.x0[w], v.y1[w] - v.y0[w]);
 }
 
 void WallStore::inward_normal(Index w, Real& nx, Real& ny) const {

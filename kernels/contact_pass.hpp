@@ -6,6 +6,7 @@
 #pragma once
 #include <cstddef>
 
+#include "lane_sum.hpp"
 #include "pair_kinematics.hpp"
 #include "parallel_bond.hpp"
 #include "views.hpp"
@@ -178,17 +179,18 @@ BPM_HD inline void disc_contact_body(const ContactView& c, const ParticleView& p
 // registers (vpermt2pd), in place of six gathers: the gathers were about half the
 // contact pass on Zen 4 (bench/results/machine_2026-12-21/README.md). Every contact's
 // arithmetic is the one of disc_contact_pair; only where its first disc is read from
-// changes, so forces are bit-identical (the block's slip loss is summed per block).
+// changes, so forces are bit-identical (and each contact adds its slip loss to its own lane).
 // Blocks of 16, not 8: GCC sizes a loop's vectors by its narrowest type (the 32-bit
 // indices and slots), so 16 iterations let the doubles fill 512-bit registers, where a
 // block of 8 ran in 256-bit halves with its gathers done by scalar loads (1.3x on the
 // bonded lattice on Zen 5; bench/results/machine_2026-12-21_zen5/).
 inline constexpr Index kFirstDiscBlock = 16;
 static_assert(kLaneStride == kFirstDiscBlock, "a block's slot copy holds one block per column");
+static_assert(kSumLanes == kFirstDiscBlock, "a block's contacts add to the slip loss's lanes one to one");
 template <class Model, class F, bool kStream>
 BPM_HD inline void first_disc_block(const ContactView& cv, const ParticleView& pv,
                                     const PairTableView<typename Model::Pair>& lv,
-                                    const PairTableView<ParallelBond::Pair>& bv, Real dt, Index k, Real& slip) {
+                                    const PairTableView<ParallelBond::Pair>& bv, Real dt, Index k, LaneSum& slip) {
   typedef double Lanes __attribute__((vector_size(64)));
   typedef long long LaneIndex __attribute__((vector_size(64)));
   typedef Index FirstDiscs __attribute__((vector_size(8 * sizeof(Index))));
@@ -224,7 +226,6 @@ BPM_HD inline void first_disc_block(const ContactView& cv, const ParticleView& p
   pa.vy = vy;
   pa.omega = omega;
   CellSums unused;
-  Real block_slip = Real(0);
   if constexpr (kStream) {
     // A model whose slots outgrow the caches: the gather reads them back from memory
     // anyway, so the block's slots are kept here and streamed past the caches as four
@@ -232,19 +233,18 @@ BPM_HD inline void first_disc_block(const ContactView& cv, const ParticleView& p
     // ~600 B a bonded disc-step moves by estimate; bench/results/machine_2026-12-21_zen5/
     // million_stream/levers/). disc_contact_block fences.
     alignas(64) Real32 lanes[4 * kFirstDiscBlock];
-    BPM_SIMD(simdlen(16) reduction(+ : block_slip))
+    BPM_SIMD(simdlen(16))
     for (Index l = 0; l < kFirstDiscBlock; ++l)
-      disc_contact_pair<Model, F, true, false, true>(cv, pv, pa, l, lv, bv, dt, k + l, block_slip, unused, {}, lanes);
+      disc_contact_pair<Model, F, true, false, true>(cv, pv, pa, l, lv, bv, dt, k + l, slip.lane[l], unused, {}, lanes);
     Real32* const slots[4] = {cv.fx + k, cv.fy + k, cv.ti + k, cv.tj + k};
     for (int s = 0; s < 4; ++s) _mm512_stream_ps(slots[s], _mm512_load_ps(lanes + kLaneStride * s));
   } else {
     // Stored in place: a model whose slots the gather finds in the caches (one loop for
     // both ways cost 2-9% there; one_material_blocks).
-    BPM_SIMD(simdlen(16) reduction(+ : block_slip))
+    BPM_SIMD(simdlen(16))
     for (Index l = 0; l < kFirstDiscBlock; ++l)
-      disc_contact_pair<Model, F, true>(cv, pv, pa, l, lv, bv, dt, k + l, block_slip, unused);
+      disc_contact_pair<Model, F, true>(cv, pv, pa, l, lv, bv, dt, k + l, slip.lane[l], unused);
   }
-  slip += block_slip;
 }
 #endif
 
@@ -262,20 +262,42 @@ BPM_HD inline CellSums periodic_contact_loop(const ContactView cv, const Particl
                                              const PairTableView<typename Model::Pair> lv,
                                              const PairTableView<ParallelBond::Pair> bv, const PeriodicBox box, Real dt,
                                              Index begin, Index end, Real& slip_out) {
-  // Scalars for the reductions (a struct member cannot be an OpenMP reduction).
-  Real slip = 0, sxx = 0, syy = 0, sxy = 0, kxx = 0, kyy = 0;
-  BPM_SIMD(reduction(+ : slip, sxx, syy, sxy, kxx, kyy))
-  for (Index k = begin; k < end; ++k) {
-    CellSums s;
-    disc_contact_body<Model, F, kOneMaterial, true>(cv, pv, lv, bv, dt, k, slip, s, box);
-    sxx += s.sxx;
-    syy += s.syy;
-    sxy += s.sxy;
-    kxx += s.kxx;
-    kyy += s.kyy;
+  // The sums in fixed lanes (lane_sum.hpp): their bits do not depend on the vector width.
+  LaneSum slip, sxx, syy, sxy, kxx, kyy;
+  for (Index k0 = begin; k0 < end; k0 += kSumLanes) {
+    const Index n = end - k0 >= kSumLanes ? kSumLanes : end - k0;
+    BPM_SIMD()
+    for (Index l = 0; l < n; ++l) {
+      CellSums s;
+      disc_contact_body<Model, F, kOneMaterial, true>(cv, pv, lv, bv, dt, k0 + l, slip.lane[l], s, box);
+      sxx.lane[l] += s.sxx;
+      syy.lane[l] += s.syy;
+      sxy.lane[l] += s.sxy;
+      kxx.lane[l] += s.kxx;
+      kyy.lane[l] += s.kyy;
+    }
   }
-  slip_out += slip;
-  return CellSums{sxx, syy, sxy, kxx, kyy};
+  slip_out += slip.total();
+  return CellSums{sxx.total(), syy.total(), sxy.total(), kxx.total(), kyy.total()};
+}
+
+// Contacts [begin, end) in groups of kSumLanes, contact k adding its slip loss to lane
+// (k - begin) mod kSumLanes; whole groups run a loop of constant length.
+template <class Model, class F, bool kOneMaterial>
+BPM_HD inline void contact_groups(const ContactView& cv, const ParticleView& pv,
+                                  const PairTableView<typename Model::Pair>& lv,
+                                  const PairTableView<ParallelBond::Pair>& bv, Real dt, Index begin, Index end,
+                                  LaneSum& slip) {
+  CellSums unused;  // never written without a cell
+  Index k = begin;
+  for (; k + kSumLanes <= end; k += kSumLanes) {
+    BPM_SIMD()
+    for (Index l = 0; l < kSumLanes; ++l)
+      disc_contact_body<Model, F, kOneMaterial>(cv, pv, lv, bv, dt, k + l, slip.lane[l], unused);
+  }
+  const Index n = end - k;
+  BPM_SIMD()
+  for (Index l = 0; l < n; ++l) disc_contact_body<Model, F, kOneMaterial>(cv, pv, lv, bv, dt, k + l, slip.lane[l], unused);
 }
 
 #if defined(BPM_FIRST_DISC_PERMUTE)
@@ -324,7 +346,7 @@ template <class Model, class F, bool kLarge>
 BPM_HD inline void one_material_blocks(const ContactView& cv, const ParticleView& pv,
                                        const PairTableView<typename Model::Pair>& lv,
                                        const PairTableView<ParallelBond::Pair>& bv, Real dt, Index begin, Index end,
-                                       Real& slip) {
+                                       LaneSum& slip) {
   CellSums unused;
   constexpr Index B = kFirstDiscBlock;
   Index k = begin;
@@ -335,12 +357,11 @@ BPM_HD inline void one_material_blocks(const ContactView& cv, const ParticleView
     if (cv.i[k + B - 1] - a0 < B && a0 + B <= pv.n) {
       first_disc_block<Model, F, kLarge>(cv, pv, lv, bv, dt, k, slip);
     } else {
-      BPM_SIMD(reduction(+ : slip))
-      for (Index m = k; m < k + B; ++m) disc_contact_body<Model, F, true>(cv, pv, lv, bv, dt, m, slip, unused);
+      BPM_SIMD()
+      for (Index l = 0; l < B; ++l) disc_contact_body<Model, F, true>(cv, pv, lv, bv, dt, k + l, slip.lane[l], unused);
     }
   }
-  BPM_SIMD(reduction(+ : slip))
-  for (Index m = k; m < end; ++m) disc_contact_body<Model, F, true>(cv, pv, lv, bv, dt, m, slip, unused);
+  contact_groups<Model, F, true>(cv, pv, lv, bv, dt, k, end, slip);  // the last, partial group
 }
 #endif
 
@@ -361,6 +382,7 @@ BPM_HD inline ContactPassResult disc_contact_block(const ContactView& c, const P
   const PairTableView<typename Model::Pair> lv = law;
   const PairTableView<ParallelBond::Pair> bv = bonds;
   (void)large_model;  // used by the permuted blocks only
+  LaneSum slip_lanes;
   Real slip = Real(0);
   ContactPassResult out;
   if constexpr (kPeriodic) {
@@ -374,21 +396,18 @@ BPM_HD inline ContactPassResult disc_contact_block(const ContactView& c, const P
       auto on_line = [&](const Real32* slot) { return reinterpret_cast<std::uintptr_t>(slot + begin) % 64 == 0; };
       const bool stream = large_model && on_line(cv.fx) && on_line(cv.fy) && on_line(cv.ti) && on_line(cv.tj);
       if (stream) {
-        one_material_blocks<Model, F, true>(cv, pv, lv, bv, dt, begin, end, slip);
+        one_material_blocks<Model, F, true>(cv, pv, lv, bv, dt, begin, end, slip_lanes);
         _mm_sfence();  // the streamed slots visible before another thread gathers them
       } else {
-        one_material_blocks<Model, F, false>(cv, pv, lv, bv, dt, begin, end, slip);
+        one_material_blocks<Model, F, false>(cv, pv, lv, bv, dt, begin, end, slip_lanes);
       }
 #else
-      CellSums unused;  // never written without a cell
-      BPM_SIMD(reduction(+ : slip))
-      for (Index k = begin; k < end; ++k) disc_contact_body<Model, F, true>(cv, pv, lv, bv, dt, k, slip, unused);
+      contact_groups<Model, F, true>(cv, pv, lv, bv, dt, begin, end, slip_lanes);
 #endif
     } else {
-      CellSums unused;  // never written without a cell
-      BPM_SIMD(reduction(+ : slip))
-      for (Index k = begin; k < end; ++k) disc_contact_body<Model, F, false>(cv, pv, lv, bv, dt, k, slip, unused);
+      contact_groups<Model, F, false>(cv, pv, lv, bv, dt, begin, end, slip_lanes);
     }
+    slip = slip_lanes.total();
   }
   // Breaks counted from the flags, after the loop (GCC 12 mis-vectorises an integer
   // reduction next to the double one: counts came out as garbage).

@@ -2,6 +2,7 @@
 // the net force never round-trips through memory before it is used
 // (docs/physics.md "Local damping and time integration").
 #pragma once
+#include "lane_sum.hpp"
 #include "math.hpp"
 #include "views.hpp"
 
@@ -181,24 +182,40 @@ BPM_SCALAR_LOOPS inline void gather_forces_block(const ParticleView& p, const Co
 template <class F, bool kGravity, bool kExternal>
 BPM_HD inline IntegrateResult integrate_update_block(const ParticleView pv, const StepConstants kv, Index begin,
                                                      Index end) {
-  Real damping_loss = Real(0), kinetic = Real(0), boundary_work = Real(0), max_disp2 = Real(0), max_jump = -kHugeReal;
+  // The energy sums in fixed lanes (lane_sum.hpp): disc q adds to lane (q - begin) mod 16,
+  // so their bits do not depend on the vector width. The maxima are exact in any order.
+  LaneSum damping_loss, kinetic, boundary_work;
+  Real max_disp2 = Real(0), max_jump = -kHugeReal;
   // Tiles whose flags are widened to 32 bits first: a byte column read in the vectorised
   // loop made GCC size it for 64 discs a vector (each double then spread over 8
   // registers, and the loop spilled); with 32-bit flags it takes 16.
   constexpr Index kTile = 256;
+  static_assert(kTile % kSumLanes == 0, "a tile holds whole lane groups");
   for (Index t0 = begin; t0 < end; t0 += kTile) {
     const Index t1 = end - t0 > kTile ? t0 + kTile : end;
     alignas(64) std::int32_t flags[kTile];
     for (Index q = t0; q < t1; ++q) flags[q - t0] = pv.flags[q];
-    BPM_SIMD(reduction(+ : damping_loss, kinetic, boundary_work) reduction(max : max_disp2, max_jump))
-    for (Index q = t0; q < t1; ++q)
-      integrate_body<F, kGravity, kExternal>(pv, kv, q, flags[q - t0], damping_loss, kinetic, boundary_work,
-                                             max_disp2, max_jump);
+    for (Index q0 = t0; q0 < t1; q0 += kSumLanes) {
+      const std::int32_t* f = flags + (q0 - t0);
+      // Whole groups run a loop of constant length (no remainder loop to vectorise).
+      const Index n = t1 - q0 >= kSumLanes ? kSumLanes : t1 - q0;
+      if (n == kSumLanes) {
+        BPM_SIMD(reduction(max : max_disp2, max_jump))
+        for (Index l = 0; l < kSumLanes; ++l)
+          integrate_body<F, kGravity, kExternal>(pv, kv, q0 + l, f[l], damping_loss.lane[l], kinetic.lane[l],
+                                                 boundary_work.lane[l], max_disp2, max_jump);
+      } else {
+        BPM_SIMD(reduction(max : max_disp2, max_jump))
+        for (Index l = 0; l < n; ++l)
+          integrate_body<F, kGravity, kExternal>(pv, kv, q0 + l, f[l], damping_loss.lane[l], kinetic.lane[l],
+                                                 boundary_work.lane[l], max_disp2, max_jump);
+      }
+    }
   }
   IntegrateResult r;
-  r.damping_loss = damping_loss;
-  r.kinetic = kinetic;
-  r.boundary_work = boundary_work;
+  r.damping_loss = damping_loss.total();
+  r.kinetic = kinetic.total();
+  r.boundary_work = boundary_work.total();
   r.max_disp2 = max_disp2;
   r.max_jump = max_jump;
   return r;

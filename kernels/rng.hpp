@@ -5,6 +5,7 @@
 #include <math.h>
 
 #include "config.hpp"
+#include "det_math.hpp"
 
 namespace bpm {
 
@@ -29,7 +30,7 @@ BPM_HD inline double uniform01(std::uint64_t bits) {
 BPM_HD inline double normal01(std::uint64_t key, std::uint64_t counter) {
   const double u1 = uniform01(mix64(key ^ (2 * counter)));
   const double u2 = uniform01(mix64(key ^ (2 * counter + 1) ^ 0xD1B54A32D192ED03ull));
-  return ::sqrt(-2.0 * ::log(u1)) * ::cos(6.283185307179586 * u2);
+  return ::sqrt(-2.0 * det::log(u1)) * det::cos(6.283185307179586 * u2);
 }
 
 // Normal(mean, std) redrawn while not positive (std = 0 gives the mean itself).

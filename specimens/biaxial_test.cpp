@@ -8,6 +8,7 @@
 #include "engine/error.hpp"
 #include "lab_test_parts.hpp"
 #include "measure.hpp"
+#include "kernels/det_math.hpp"
 
 namespace bpm {
 namespace {
@@ -228,7 +229,7 @@ MohrCoulombFit fit_mohr_coulomb(const std::vector<double>& sigma3, const std::ve
     throw Error("Mohr-Coulomb fit: slope " + std::to_string(f.slope) +
                 " of peak against confining stress is not above 1 (no positive friction angle)");
   const double sin_phi = (f.slope - 1) / (f.slope + 1);
-  f.friction_angle_deg = std::asin(sin_phi) * 180 / std::numbers::pi;
+  f.friction_angle_deg = det::asin(sin_phi) * 180 / std::numbers::pi;
   f.cohesion_pa = f.ucs_pa * (1 - sin_phi) / (2 * std::sqrt(1 - sin_phi * sin_phi));
   double ss = 0;
   for (std::size_t k = 0; k < sigma3.size(); ++k) {

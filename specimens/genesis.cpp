@@ -7,6 +7,7 @@
 #include "engine/error.hpp"
 #include "kernels/rng.hpp"
 #include "measure.hpp"
+#include "kernels/det_math.hpp"
 
 namespace bpm {
 
@@ -60,7 +61,7 @@ Index replace_by_clumps(Simulation& sim, Real fraction, std::uint64_t seed) {
   for (std::int64_t id : chosen) {
     const DiscState d = sim.disc(id);
     const double angle = 2 * kPi * uniform01(hash_key(seed, static_cast<std::uint64_t>(id), 1, kClumpStream));
-    const double rho = rho_over_r * d.radius, hx = 0.5 * rho * std::cos(angle), hy = 0.5 * rho * std::sin(angle);
+    const double rho = rho_over_r * d.radius, hx = 0.5 * rho * det::cos(angle), hy = 0.5 * rho * det::sin(angle);
     ClumpInit c;
     c.members = {{.x = d.x - hx, .y = d.y - hy, .radius = rho, .material = d.material},
                  {.x = d.x + hx, .y = d.y + hy, .radius = rho, .material = d.material}};

@@ -9,6 +9,7 @@
 #include "kernels/periodic_box.hpp"
 #include "kernels/rng.hpp"
 #include "kernels/segment_wall.hpp"
+#include "kernels/det_math.hpp"
 
 namespace bpm {
 
@@ -126,13 +127,13 @@ void place_discs(const VesselSpec& s, const std::vector<Real>& radius, bool peri
 // study's 1.56 that is 8 stages.
 void expand_to_full_size(Simulation& sim, const VesselSpec& s) {
   const Real scale = s.placement_scale;
-  const double growth = 1 - std::exp(std::log(scale) / std::max(1, s.expansion_stages));
+  const double growth = 1 - det::exp(det::log(scale) / std::max(1, s.expansion_stages));
   const int stages = std::max(
       s.expansion_stages,
       growth * s.size_ratio <= 0.1 ? 0
-                                   : static_cast<int>(std::ceil(std::log(1 / scale) /
-                                                                -std::log(1 - 0.1 / s.size_ratio))));
-  const Real stage = std::pow(Real(1) / scale, Real(1) / stages);
+                                   : static_cast<int>(std::ceil(det::log(1 / scale) /
+                                                                -det::log(1 - 0.1 / s.size_ratio))));
+  const Real stage = det::pow(Real(1) / scale, Real(1) / stages);
   for (int k = 0; k < stages; ++k) {
     sim.scale_radii(stage);
     sim.step(s.steps_per_stage);
@@ -181,7 +182,7 @@ Real mean_wall_stress(const Simulation& sim, const Vessel& v) {
     Real nx, ny;
     wall_inward_normal(s.init.x0, s.init.y0, s.init.x1, s.init.y1, nx, ny);
     const Real fn = -(s.fx * nx + s.fy * ny);
-    const Real length = std::hypot(s.init.x1 - s.init.x0, s.init.y1 - s.init.y0);
+    const Real length = det::hypot(s.init.x1 - s.init.x0, s.init.y1 - s.init.y0);
     sum += fn / (length * sim.settings().thickness);
   }
   return sum / 4;
@@ -218,12 +219,12 @@ Real install_isotropic_stress(Simulation& sim, const Vessel& v, const IsotropicS
     }
     Real strain = std::clamp((spec.target - sigma) / slope, Real(-0.02), Real(0.02));
     if (has_below && has_above) {
-      const Real next_log = log_scale + std::log1p(strain);
+      const Real next_log = log_scale + det::log1p(strain);
       if (!(next_log > std::min(below, above) && next_log < std::max(below, above)))
-        strain = std::expm1(Real(0.5) * (below + above) - log_scale);
+        strain = det::expm1(Real(0.5) * (below + above) - log_scale);
     }
     sim.scale_radii(1 + strain);
-    log_scale += std::log1p(strain);
+    log_scale += det::log1p(strain);
     const Real next = relax();
     const Real secant = (next - sigma) / strain;
     if (secant > 0 && std::isfinite(secant)) slope = secant;

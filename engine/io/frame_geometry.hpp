@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/types.hpp"
+#include "kernels/det_math.hpp"
 
 namespace bpm {
 
@@ -40,7 +41,7 @@ struct CrackSegments {
 inline CrackSegments crack_segments(const std::vector<Crack>& cracks) {
   CrackSegments s;
   for (const Crack& c : cracks) {
-    const double hx = 0.5 * c.length * std::cos(c.angle), hy = 0.5 * c.length * std::sin(c.angle);
+    const double hx = 0.5 * c.length * det::cos(c.angle), hy = 0.5 * c.length * det::sin(c.angle);
     const auto k = static_cast<std::int64_t>(s.points.size() / 3);
     s.points.insert(s.points.end(), {c.x - hx, c.y - hy, 0, c.x + hx, c.y + hy, 0});
     s.ends.insert(s.ends.end(), {k, k + 1});

@@ -10,6 +10,7 @@
 #include "engine/error.hpp"
 #include "engine/instability.hpp"
 #include "h5_columns.hpp"
+#include "kernels/det_math.hpp"
 
 namespace bpm {
 namespace {
@@ -111,7 +112,7 @@ void check_overlaps(const std::vector<PackedDisc>& discs, const std::string& pat
           if (b <= a) continue;
           const PackedDisc& q = discs[b];
           if (p.clump != 0 && p.clump == q.clump) continue;  // members of one clump overlap by design
-          const double overlap = p.radius + q.radius - std::hypot(p.x - q.x, p.y - q.y);
+          const double overlap = p.radius + q.radius - det::hypot(p.x - q.x, p.y - q.y);
           const double smaller = std::min(p.radius, q.radius);
           if (overlap > kMaxOverlapFraction * smaller)
             throw Error("packing_file = " + path + ": discs " + std::to_string(a) + " and " + std::to_string(b) +

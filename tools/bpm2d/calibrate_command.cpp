@@ -24,6 +24,7 @@
 #include "tools/scene/scene.hpp"
 #include "tools/scene/scripts.hpp"
 #include "tools/scene/shortcuts.hpp"
+#include "kernels/det_math.hpp"
 
 namespace bpm::cli {
 namespace {
@@ -326,19 +327,19 @@ Factors next_factors(const CalibrateOptions& o, const Material& m0, const Factor
   Factors n = f;
   const bool have = s.have_prev;
   if (asked(o.nu)) {
-    s.nu_slope = secant(have, std::log(f.ratio / s.prev.ratio), m.nu - s.prev_m.nu, s.nu_slope, Search{}.nu_slope);
+    s.nu_slope = secant(have, det::log(f.ratio / s.prev.ratio), m.nu - s.prev_m.nu, s.nu_slope, Search{}.nu_slope);
     // E's response to kn/ks from the last step, once E's own share (the moduli) is taken out.
-    const double dr = have ? std::log(f.ratio / s.prev.ratio) : 0;
+    const double dr = have ? det::log(f.ratio / s.prev.ratio) : 0;
     if (have && std::abs(dr) > 0.1) {
-      const double a = (std::log(m.e / s.prev_m.e) - std::log(f.modulus / s.prev.modulus)) / dr;
+      const double a = (det::log(m.e / s.prev_m.e) - det::log(f.modulus / s.prev.modulus)) / dr;
       if (std::isfinite(a)) s.e_ratio_slope = std::clamp(a, -1.6, -0.4);
     }
     const double want = (o.nu - m.nu) / s.nu_slope;
-    n.ratio = f.ratio * std::exp(std::clamp(want, -kMaxLogRatioStep, kMaxLogRatioStep));
+    n.ratio = f.ratio * det::exp(std::clamp(want, -kMaxLogRatioStep, kMaxLogRatioStep));
     const double lo = std::max(kRatioLo / m0.kn_over_ks, kRatioLo / m0.pb_kn_over_ks);
     const double hi = std::min(kRatioHi / m0.kn_over_ks, kRatioHi / m0.pb_kn_over_ks);
     // Out of reach: already at a bound and asked past it, or asked more than 2x past one.
-    const double needed = f.ratio * std::exp(want);
+    const double needed = f.ratio * det::exp(want);
     if ((n.ratio < lo && f.ratio <= lo * 1.0001) || (n.ratio > hi && f.ratio >= hi * 0.9999) || needed < lo / 2 ||
         needed > 2 * hi)
       throw Error("--target-nu " + number(o.nu) + ": out of reach: nu = " + number(m.nu) +
@@ -349,25 +350,25 @@ Factors next_factors(const CalibrateOptions& o, const Material& m0, const Factor
   }
   // E from the moduli (proportional), less what the kn/ks move will do to it.
   if (asked(o.e_gpa))
-    n.modulus = f.modulus * o.e_gpa / m.e * std::exp(-s.e_ratio_slope * std::log(n.ratio / f.ratio));
+    n.modulus = f.modulus * o.e_gpa / m.e * det::exp(-s.e_ratio_slope * det::log(n.ratio / f.ratio));
   const bool bts = asked(o.bts_mpa), ucs = asked(o.ucs_mpa);
   if (bts || ucs) {
     // The strength level: both strengths by one factor, toward BTS when asked, else UCS.
     const double level = std::sqrt(f.tensile * f.shear), prev_level = have ? std::sqrt(s.prev.tensile * s.prev.shear) : level;
     const double got = bts ? m.bts : m.ucs, prev_got = bts ? s.prev_m.bts : s.prev_m.ucs;
     s.strength_power =
-        secant(have, std::log(level / prev_level), std::log(got / prev_got), s.strength_power, Search{}.strength_power);
-    const double step = std::clamp(std::log((bts ? o.bts_mpa : o.ucs_mpa) / got) / s.strength_power, -kMaxLogStep, kMaxLogStep);
+        secant(have, det::log(level / prev_level), det::log(got / prev_got), s.strength_power, Search{}.strength_power);
+    const double step = std::clamp(det::log((bts ? o.bts_mpa : o.ucs_mpa) / got) / s.strength_power, -kMaxLogStep, kMaxLogStep);
     double ratio = f.shear / f.tensile;  // tau_c / sigma_c over the start's
     if (bts && ucs) {
       const double prev_ratio = have ? s.prev.shear / s.prev.tensile : ratio;
-      s.ratio_power = secant(have, std::log(ratio / prev_ratio), std::log((m.ucs / m.bts) / (s.prev_m.ucs / s.prev_m.bts)),
+      s.ratio_power = secant(have, det::log(ratio / prev_ratio), det::log((m.ucs / m.bts) / (s.prev_m.ucs / s.prev_m.bts)),
                              s.ratio_power, Search{}.ratio_power);
-      const double want = std::log((o.ucs_mpa / o.bts_mpa) / (m.ucs / m.bts)) / s.ratio_power;
+      const double want = det::log((o.ucs_mpa / o.bts_mpa) / (m.ucs / m.bts)) / s.ratio_power;
       const double start_ratio = m0.pb_shear_mean / m0.pb_tensile_mean;
       // Out of reach: the ratio the measured power asks for lies more than 2x past a bound.
-      const double absolute = ratio * std::exp(want) * start_ratio;
-      ratio *= std::exp(std::clamp(want, -kMaxLogRatioStep, kMaxLogRatioStep));
+      const double absolute = ratio * det::exp(want) * start_ratio;
+      ratio *= det::exp(std::clamp(want, -kMaxLogRatioStep, kMaxLogRatioStep));
       if (absolute < kStrengthRatioLo / 2 || absolute > 2 * kStrengthRatioHi || ratio * start_ratio < kStrengthRatioLo ||
           ratio * start_ratio > kStrengthRatioHi)
         throw Error("--target-ucs " + number(o.ucs_mpa) + " with --target-bts " + number(o.bts_mpa) + ": out of reach: "
@@ -376,7 +377,7 @@ Factors next_factors(const CalibrateOptions& o, const Material& m0, const Factor
                     ", outside [" + number(kStrengthRatioLo) + ", " + number(kStrengthRatioHi) +
                     "]; ask UCS and BTS nearer the measured ratio, or one of them");
     }
-    const double new_level = level * std::exp(step);
+    const double new_level = level * det::exp(step);
     n.tensile = new_level / std::sqrt(ratio);
     n.shear = new_level * std::sqrt(ratio);
   }
