@@ -25,6 +25,14 @@ include(GNUInstallDirs)
 # is worth 1.6x on the contact pass (bench/README.md). OFF gives portable libraries.
 option(BPM_NATIVE "Optimise for this machine's CPU (-march=native)" ${PROJECT_IS_TOP_LEVEL})
 option(BPM_REAL_FLOAT "Use float instead of double for Real" OFF)
+option(BPM_REFERENCE_PRECISION "Every force slot, net force and strength stored in Real (the reference build)" OFF)
+# A portable build carries the step loop for x86-64-v3 and -v4 too and runs the highest
+# level the CPU has (engine/isa_dispatch.cpp); the same bits at every level.
+set(_dispatch_default OFF)
+if(NOT BPM_NATIVE AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(_dispatch_default ON)
+endif()
+option(BPM_ISA_DISPATCH "Portable build: run-time dispatch of the step loop to x86-64-v3 / v4" ${_dispatch_default})
 option(BPM_WITH_IO "HDF5 run files and checkpoints (bpm2d::io)" ${PROJECT_IS_TOP_LEVEL})
 option(BPM_WITH_VDB "OpenVDB export in bpm2d::io (when OpenVDB is found)" ON)
 option(BPM_BUILD_TOOLS "The bpm2d command (needs toml++ and CLI11)" ${PROJECT_IS_TOP_LEVEL})
@@ -127,9 +135,12 @@ target_compile_options(bpm_kernels INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Cla
 if(BPM_REAL_FLOAT)
   target_compile_definitions(bpm_kernels INTERFACE BPM_REAL_FLOAT)
 endif()
+if(BPM_REFERENCE_PRECISION)
+  target_compile_definitions(bpm_kernels INTERFACE BPM_REFERENCE_PRECISION)
+endif()
 
 set(BPM_PUBLIC_ENGINE_HEADERS
-  engine/column_types.hpp engine/error.hpp engine/fields.hpp engine/material.hpp engine/model_list.hpp
+  engine/column_types.hpp engine/error.hpp engine/fields.hpp engine/isa.hpp engine/material.hpp engine/model_list.hpp
   engine/simulation.hpp engine/types.hpp engine/version.hpp)
 set(BPM_PUBLIC_IO_HEADERS
   engine/io/checkpoint.hpp engine/io/packing_file.hpp engine/io/run_file.hpp

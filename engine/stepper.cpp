@@ -1,6 +1,8 @@
 // Preparing a run and dispatching its steps: the run's contact law (a variant over
 // ContactModels) and its features become template arguments here, the one file where
-// every supported combination of step_loop is instantiated.
+// every supported combination of step_loop is instantiated. A portable build compiles
+// it (with stepper_periodic.cpp and neighbor_search.cpp) once more for each ISA level
+// it dispatches to (engine/isa_dispatch.cpp).
 #include "engine/stepper.hpp"
 
 #include <algorithm>
@@ -215,7 +217,9 @@ void restore(World& w) {
   w.prepared = true;
 }
 
-void step(World& w, std::int64_t n) {
+// bpm::step for the instruction set this file was compiled for: engine/isa_dispatch.cpp
+// calls this one, or the copy built for the CPU's level (engine/CMakeLists.txt).
+extern "C" void bpm_step_on_this_isa(World& w, std::int64_t n) {
   if (!w.prepared) prepare(w);
   if (n > 0) check_step_taken(w);
   while (n > 0) {

@@ -42,8 +42,14 @@ using Real = double;
 // Storage precision of values a step computes afresh (force slots, net forces) or that
 // are set once and read (bond strengths, inverse masses): single precision halves their
 // bytes; all arithmetic stays in Real. The state a step carries forward (positions,
-// velocities, shear and bond forces) stays Real.
+// velocities, shear and bond forces) stays Real. BPM_REFERENCE_PRECISION (CMake
+// -DBPM_REFERENCE_PRECISION=ON): these too in Real, the reference the default is
+// compared with (bench/results/precision/).
+#ifdef BPM_REFERENCE_PRECISION
+using Real32 = Real;
+#else
 using Real32 = float;
+#endif
 
 // 32-bit indices: a million discs have a few million contacts, well inside int32,
 // and halving index width halves the bandwidth of the gather.

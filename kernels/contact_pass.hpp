@@ -10,7 +10,8 @@
 #include "pair_kinematics.hpp"
 #include "parallel_bond.hpp"
 #include "views.hpp"
-#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__) && defined(__AVX512F__) && !defined(BPM_REAL_FLOAT)
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__) && defined(__AVX512F__) && !defined(BPM_REAL_FLOAT) && \
+    !defined(BPM_REFERENCE_PRECISION)
 #include <cstdint>
 #include <immintrin.h>  // the permuted blocks' streaming stores
 #include <initializer_list>
@@ -171,7 +172,8 @@ BPM_HD inline void disc_contact_body(const ContactView& c, const ParticleView& p
   disc_contact_pair<Model, F, kOneMaterial, kPeriodic>(c, p, p, c.i[k], law, bonds, dt, k, slip, cell, box);
 }
 
-#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__) && defined(__AVX512F__) && !defined(BPM_REAL_FLOAT)
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__) && defined(__AVX512F__) && !defined(BPM_REAL_FLOAT) && \
+    !defined(BPM_REFERENCE_PRECISION)
 #define BPM_FIRST_DISC_PERMUTE 1
 // Contacts are sorted by their first disc, so 16 consecutive contacts nearly always have
 // their first discs among 16 consecutive rows of the store (a disc is first in about 2.4

@@ -7,6 +7,7 @@ add_executable(bpm_tests
   clump_test.cpp
   contact_law_test.cpp
   contact_pass_test.cpp
+  det_math_test.cpp
   determinism_test.cpp
   thread_pool_test.cpp
   energy_test.cpp
@@ -92,6 +93,19 @@ if(Python3_EXECUTABLE)
                                            ${Python3_EXECUTABLE} ${CMAKE_BINARY_DIR}/paraview-readers)
   endif()
 endif()
+
+# Same bits at every ISA level (a portable build at x86-64-v2 / v3 / best against this
+# one, libm's dispatch masked) and beside busy cores (docs/physics-notes.md
+# "Reproducibility"); the portable build is kept in repro-portable between runs.
+add_test(NAME repro_isa_levels COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repro/isa_levels.sh $<TARGET_FILE:bpm2d>
+                                       ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(repro_isa_levels PROPERTIES LABELS repro TIMEOUT 1800 RUN_SERIAL ON)
+add_test(NAME repro_busy_cores COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repro/busy_cores.sh $<TARGET_FILE:bpm2d>
+                                       ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/repro-busy 1)
+set_tests_properties(repro_busy_cores PROPERTIES LABELS repro RUN_SERIAL ON)
+add_test(NAME repro_busy_cores_5x COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repro/busy_cores.sh $<TARGET_FILE:bpm2d>
+                                          ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/repro-busy-5x 5)
+set_tests_properties(repro_busy_cores_5x PROPERTIES LABELS validation RUN_SERIAL ON)
 
 # An outside project embeds the installed engine (find_package(bpm2d COMPONENTS engine)).
 add_test(NAME consumer_project COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR})

@@ -7,6 +7,7 @@
 
 #include "engine/error.hpp"
 #include "engine/io/output_file.hpp"
+#include "engine/isa.hpp"
 #include "engine/simulation.hpp"
 #include "engine/version.hpp"
 #include "kernels/config.hpp"
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   app.add_subcommand("info", "Version, build options and threads")->callback([] {
     std::printf("bpm2d %s\nreal type: %s\nthreads available: %d\n", bpm::kVersion,
                 sizeof(bpm::Real) == 8 ? "double" : "float", bpm::available_cores());
+    std::printf("step loop isa: %s (built for: %s)\n", bpm::kernel_isa(), bpm::kernel_isas_built().c_str());
   });
   bpm::cli::install_interrupt_handler();
   try {
