@@ -195,6 +195,14 @@ BPM_HD inline IntegrateResult integrate_update_block(const ParticleView pv, cons
     const Index t1 = end - t0 > kTile ? t0 + kTile : end;
     alignas(64) std::int32_t flags[kTile];
     for (Index q = t0; q < t1; ++q) flags[q - t0] = pv.flags[q];
+    if constexpr (!F::kEnergy) {
+      // No sums to keep (the maxima are exact in any order): one loop over the tile.
+      BPM_SIMD(reduction(max : max_disp2, max_jump))
+      for (Index q = t0; q < t1; ++q)
+        integrate_body<F, kGravity, kExternal>(pv, kv, q, flags[q - t0], damping_loss.lane[0], kinetic.lane[0],
+                                               boundary_work.lane[0], max_disp2, max_jump);
+      continue;
+    }
     for (Index q0 = t0; q0 < t1; q0 += kSumLanes) {
       const std::int32_t* f = flags + (q0 - t0);
       // Whole groups run a loop of constant length (no remainder loop to vectorise).

@@ -63,9 +63,9 @@ TEST_CASE("det::cbrt, atan2, asin, log1p, expm1, pow within a few ulp", "[det_ma
   CHECK(worst_ulps([](double x) { return det::log1p(x); }, [](double x) { return std::log1p(x); }, -1e-3, 1e-3) <= 2);
   CHECK(worst_ulps([](double x) { return det::expm1(x); }, [](double x) { return std::expm1(x); }, -1e-3, 1e-3) <= 2);
   CHECK(worst_ulps([](double x) { return det::expm1(x); }, [](double x) { return std::expm1(x); }, -5, 5) <= 2);
-  // pow as exp(y log x): |y log x| ulps, here |y log x| < 4.
+  // pow as exp(y log x): the rounding of y log x, |y log x| ulps, plus exp's; here |y log x| < 4.
   CHECK(worst_ulps([](double x) { return det::pow(x, 1.0 / 3); }, [](double x) { return std::pow(x, 1.0 / 3); },
-                   1e-5, 1e5) <= 4);
+                   1e-5, 1e5) <= 6);
 }
 
 TEST_CASE("det:: special values and exact points", "[det_math]") {

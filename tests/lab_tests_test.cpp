@@ -94,14 +94,18 @@ TEST_CASE("a bonded rectangle loaded to a small strain and unloaded retraces its
     return std::pair{strain, stress};
   };
   std::vector<std::pair<double, double>> up, down;
+  // 2e-4 of strain past the last sample at zero stress: a coarse packing's platens may
+  // take most of a fixed strain to seat (measured: seated at 1.97e-4 of 2e-4, peak 300 Pa).
   const double target = 2e-4;
-  while (sample().first < target) {
+  double unseated_strain = 0;  // the strain of the last loading sample at zero stress
+  while (sample().first < unseated_strain + target) {
     sim.step(50);
     up.push_back(sample());
+    if (up.back().second <= 0) unseated_strain = up.back().first;
   }
   sim.set_wall_velocity(bottom, 0, -v);
   sim.set_wall_velocity(top, 0, v);
-  while (sample().first > target / 4) {
+  while (sample().first > unseated_strain + target / 4) {
     sim.step(50);
     down.push_back(sample());
   }
@@ -125,6 +129,8 @@ TEST_CASE("a bonded rectangle loaded to a small strain and unloaded retraces its
         worst = std::max(worst, std::abs(stress - loading) / peak);
       }
   }
+  INFO("peak " << peak << " Pa at strain " << up.back().first << "; seated at sample " << seated << " of "
+                << up.size());
   CHECK(worst < 0.1);
 }
 
