@@ -3,7 +3,8 @@
 # governor switches between serial and parallel stepping on measured time, so a run
 # beside a busy core steps differently; its results must not. A 12x24 mm UCS on 2
 # threads idle, then REPEATS times beside a busy loop pinned to core 0 and beside one
-# on every core, each compared bit for bit with the idle run.
+# on every core, each compared bit for bit with the idle run; and once with the
+# governor pinned to serial and to parallel stepping.
 # Usage: busy_cores.sh BPM2D PYTHON SOURCE_DIR OUT [REPEATS]
 set -euo pipefail
 bpm2d=$1 py=$2 src=$3 out=$4 repeats=${5:-1}
@@ -28,6 +29,12 @@ trap stop_busy EXIT
 
 cores=$(nproc)
 status=0
+# The governor's two modes, each pinned for the whole run (BPM2D_THREAD_MODE), give the
+# same bits: whichever it picks on a busy machine cannot change the results.
+for mode in serial parallel; do
+  BPM2D_THREAD_MODE=$mode "$bpm2d" "${case_flags[@]}" --out "$out/mode_$mode" >/dev/null
+  "$py" "$src/tools/repro/compare_runs.py" "$out/idle" "$out/mode_$mode" || status=1
+done
 for ((r = 1; r <= repeats; r++)); do
   start_busy 0
   "$bpm2d" "${case_flags[@]}" --out "$out/busy_one_$r" >/dev/null
