@@ -4,6 +4,7 @@
 # build (-DBPM_REFERENCE_PRECISION=ON) keeps them in double. SEEDS seeds of the 12x24 mm
 # UCS and of the 54 mm Brazilian disc (Table 1, the commands' defaults) with each binary,
 # two runs at a time (1 thread each), then bench/precision_report.py tabulates means,
+# (over the completed runs; a seed whose genesis fails in either build is left out and named)
 # spreads, standard errors and Welch's t for each result.
 #   bash bench/precision_compare.sh DEFAULT_BPM2D REFERENCE_BPM2D SEEDS OUTDIR
 set -euo pipefail
@@ -23,5 +24,5 @@ done
 printf '%s\n' "${jobs[@]}" | while read -r line; do
   dir=${line##*--out }
   [[ -f $dir/summary.json ]] || echo "$line"
-done | xargs -P 2 -I{} bash -c '{} > /dev/null'
+done | xargs -P 2 -I{} bash -c '{} > /dev/null' || true  # a seed whose genesis fails is reported, not fatal
 /usr/bin/python3 "$here/precision_report.py" "$out"

@@ -24,6 +24,8 @@ def load(folder):
     rows = {}
     for path in sorted(glob.glob(os.path.join(folder, "seed*", "summary.json"))):
         d = json.load(open(path))
+        if d.get("status") != "completed":
+            continue
         d["cracks"] = d.get("cracks_tensile", 0) + d.get("cracks_shear", 0)
         rows[int(os.path.basename(os.path.dirname(path))[4:])] = d
     return rows
@@ -40,7 +42,10 @@ def main(out):
         seeds = sorted(set(d) & set(r))
         if not seeds:
             continue
-        lines += [f"## {test} ({len(seeds)} seeds)", "",
+        every = sorted(int(os.path.basename(p)[4:]) for p in glob.glob(os.path.join(out, test, "*", "seed*")))
+        left_out = sorted(set(every) - set(seeds))
+        lines += [f"## {test} ({len(seeds)} seeds" + (f"; left out, not completed in one build: {left_out}" if left_out else "")
+                  + ")", "",
                   "| result | default mean | sd | se | reference mean | sd | se | t | sd ratio |",
                   "|---|---|---|---|---|---|---|---|---|"]
         for key, name, scale, unit in fields:

@@ -14,11 +14,9 @@ import numpy as np
 
 def positions(path):
     with h5py.File(path, "r") as f:
-        found = {}
-        f.visit(lambda n: found.setdefault(n.split("/")[-1], n) if isinstance(f[n], h5py.Dataset) else None)
-        ids = f[found["id"]][()]
+        ids = f["particles/id"][()]
         order = np.argsort(ids)
-        x, y, r = (f[found[k]][()][order] for k in ("x", "y", "radius"))
+        x, y, r = (f["particles/" + k][()][order] for k in ("x", "y", "radius"))
         return ids[order], x, y, r
 
 

@@ -100,6 +100,9 @@ endif()
 add_test(NAME repro_isa_levels COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repro/isa_levels.sh $<TARGET_FILE:bpm2d>
                                        ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(repro_isa_levels PROPERTIES LABELS repro TIMEOUT 1800 RUN_SERIAL ON)
+add_test(NAME repro_no_isa_dependent_math COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repro/no_isa_dependent_math.sh
+                                                  ${PROJECT_SOURCE_DIR})
+set_tests_properties(repro_no_isa_dependent_math PROPERTIES LABELS repro)
 add_test(NAME repro_busy_cores COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repro/busy_cores.sh $<TARGET_FILE:bpm2d>
                                        ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/repro-busy 1)
 set_tests_properties(repro_busy_cores PROPERTIES LABELS repro RUN_SERIAL ON)

@@ -3,7 +3,9 @@
 // test on the study's 25 x 50 mm specimen.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
+#include <sstream>
 #include <vector>
 
 #include "helpers.hpp"
@@ -59,7 +61,10 @@ TEST_CASE("elastic Brazilian disc: horizontal stress at the centre is 2F/(pi D t
   // under 30%: a broken stress measure, load or bond law (off by a factor, a sign or a
   // lost term) fails it.
   std::vector<double> ratios;
-  for (std::uint64_t seed = 1; seed <= 16; ++seed) {
+  // BPM_VALIDATION_SEEDS=N runs seeds 1..N (the spread comparisons of bench/results/precision/).
+  const char* seeds_env = std::getenv("BPM_VALIDATION_SEEDS");
+  const std::uint64_t seeds = seeds_env ? std::strtoull(seeds_env, nullptr, 10) : 16;
+  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
     Material m = table1_concrete();
     m.pb_tensile_mean = m.pb_shear_mean = 1e15;
     const double d = 0.02;
@@ -93,7 +98,10 @@ TEST_CASE("elastic Brazilian disc: horizontal stress at the centre is 2F/(pi D t
   for (double r : ratios) mean += r / ratios.size();
   for (double r : ratios) var += (r - mean) * (r - mean) / (ratios.size() - 1);
   const double std_error = std::sqrt(var / ratios.size());
-  INFO("mean ratio " << mean << ", seed-to-seed std " << std::sqrt(var) << ", standard error " << std_error);
+  std::ostringstream each;
+  for (double r : ratios) each << ' ' << r;
+  WARN("elastic Brazilian, " << ratios.size() << " seeds: mean ratio " << mean << ", seed-to-seed std "
+                             << std::sqrt(var) << ", standard error " << std_error << "; ratios" << each.str());
   CHECK(std::abs(mean - 1) < 0.20);
   CHECK(std::sqrt(var) < 0.30);
 }
