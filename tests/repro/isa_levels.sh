@@ -45,14 +45,20 @@ run() {  # NAME ENV... -- BINARY
 }
 run native "$bpm2d"
 run base BPM2D_ISA=base "$portable"
-run v3 BPM2D_ISA=x86-64-v3 "$portable"
+runs=(base)
+best=$("$portable" info | sed -n 's/^step loop isa: \([^ ]*\).*/\1/p')
+if [[ $best == x86-64-v3 || $best == x86-64-v4 ]]; then  # a CPU without AVX2 has only the base level
+  run v3 BPM2D_ISA=x86-64-v3 "$portable"
+  runs+=(v3)
+fi
 run best "$portable"
 run base_libm_sse2 BPM2D_ISA=base GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX512F,-AVX2,-FMA,-AVX "$portable"
+runs+=(best base_libm_sse2)
 
 echo "portable build: $("$portable" info | grep -i 'isa')"
 status=0
-for name in base v3 best base_libm_sse2; do
+for name in "${runs[@]}"; do
   "$py" "$src/tools/repro/compare_runs.py" "$out/native" "$out/$name" || status=1
 done
-((status == 0)) && echo "isa_levels: native, x86-64-v2, x86-64-v3, best level and masked libm give the same bits"
+((status == 0)) && echo "isa_levels: native and the portable build at ${runs[*]} (best: $best) give the same bits"
 exit $status
