@@ -6,7 +6,7 @@
 # linker keeps one copy of each such COMDAT symbol, any copy; were it this level's, base
 # code on an older CPU would call AVX-512 instructions. `ld -r` joins the files,
 # objcopy drops the COMDAT groups and makes every symbol local but the entry, so this
-# object's copies serve only itself (tests/repro/isa_objects.sh checks that).
+# object's copies serve only itself (tests/repro/isa_levels.sh checks that).
 find_program(BPM_OBJCOPY NAMES objcopy ${CMAKE_OBJCOPY} REQUIRED)
 set(BPM_ISA_VARIANT_SOURCES stepper.cpp stepper_periodic.cpp neighbor_search.cpp)
 

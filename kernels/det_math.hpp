@@ -33,11 +33,11 @@ BPM_HD inline bool is_nan(double x) { return x != x; }
 BPM_HD inline double infinity() { return from_bits(0x7ff0000000000000ull); }
 // 2^k for -1022 <= k <= 1023 (a normal number: the exponent field alone).
 BPM_HD inline double pow2i(int k) { return from_bits(std::uint64_t(k + 1023) << 52); }
-// Nearest integer of |x| < 2^51, ties away from zero: exact in any IEEE arithmetic.
-BPM_HD inline double round_half_away(double x) {
-  const double big = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
-  const double r = x >= 0 ? (x + big) - big : (x - big) + big;
-  return r;
+// Nearest integer of |x| < 2^51, ties to even (IEEE's default rounding, the same on
+// every CPU): adding 1.5 * 2^52 leaves no fraction bits.
+BPM_HD inline double nearest_integer(double x) {
+  const double big = 6755399441055744.0;
+  return x >= 0 ? (x + big) - big : (x - big) + big;
 }
 
 // e^x.
@@ -47,7 +47,7 @@ BPM_HD inline double exp(double x) {
   if (x < -745.13321910194110842) return 0.0;
   const double ln2_hi = 6.93147180369123816490e-01, ln2_lo = 1.90821492927058770002e-10;
   const double inv_ln2 = 1.44269504088896338700e+00;
-  const double kd = round_half_away(x * inv_ln2);
+  const double kd = nearest_integer(x * inv_ln2);
   const int k = static_cast<int>(kd);
   const double hi = x - kd * ln2_hi;  // exact: ln2_hi has 32 significant bits, |k| < 2^11
   const double lo = kd * ln2_lo;
@@ -146,7 +146,7 @@ BPM_HD inline SinCos sincos(double x) {
   const double inv_pio2 = 6.36619772367581382433e-01;
   const double pio2_1 = 1.57079632673412561417e+00, pio2_2 = 6.07710050630396597660e-11,
                pio2_3 = 2.02226624871116645580e-21;
-  const double n = round_half_away(x * inv_pio2);
+  const double n = nearest_integer(x * inv_pio2);
   const double r = ((x - n * pio2_1) - n * pio2_2) - n * pio2_3;
   const double s = sin_kernel(r), c = cos_kernel(r);
   const int q = static_cast<int>(static_cast<std::int64_t>(n) & 3);  // the quadrant (two's complement)

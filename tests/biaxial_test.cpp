@@ -70,6 +70,11 @@ TEST_CASE("a biaxial test at zero confinement gives the UCS of the same specimen
   CHECK(std::abs(sum / seeds) <= 0.02);
 }
 
+// Issue #14 asks for the side stress within 2% through the peak: met on the 25 x 50 mm
+// Table-1 specimen (1.0-1.7% on seeds 1-3; ctest -L validation checks seed 1). On this
+// 12 x 24 mm one (~700 discs) bond-break bursts push the sample-mean side stress 1.6-4.6%
+// off for a few hundred steps before the servo recovers (2-3 samples of ~2300 beyond 2%);
+// this test asserts what holds here on any seed.
 TEST_CASE("at 5 MPa confinement the side servos hold the confining stress through the peak", "[biaxial]") {
   Simulation sim = specimen(12, 24, 3);
   BiaxialTestSpec spec;

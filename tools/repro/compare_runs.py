@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Compares two bpm2d output folders bit for bit: every number of summary.json and every
-dataset and attribute of run.h5 (and history.csv when present), except the few values
-that are wall-clock readings or name the build (docs/physics-notes.md "Reproducibility").
+"""Compares two bpm2d output folders bit for bit: every value of summary.json and every
+dataset and attribute of run.h5, except the few that are wall-clock readings or name the
+build (docs/physics-notes.md "Reproducibility").
 
 Usage: compare_runs.py DIR_A DIR_B      exit 0 when equal, 1 with the differences listed.
 Needs Debian's python3 with h5py and numpy (/usr/bin/python3).
@@ -14,8 +14,7 @@ import h5py
 import numpy as np
 
 # Readings of the clock and descriptions of the binary: not results.
-NOT_RESULTS = {"wall_time_s", "particle_steps_per_s", "genesis_seconds", "git_sha", "engine_version",
-               "seconds", "wall_seconds", "build", "isa", "threads_used", "created", "host"}
+NOT_RESULTS = {"wall_time_s", "particle_steps_per_s", "genesis_seconds", "git_sha", "engine_version"}
 
 
 def same_value(a, b):
