@@ -144,7 +144,7 @@ if(BPM_REFERENCE_PRECISION)
 endif()
 
 set(BPM_PUBLIC_ENGINE_HEADERS
-  engine/column_types.hpp engine/error.hpp engine/fields.hpp engine/isa.hpp engine/material.hpp engine/model_list.hpp
+  engine/column_types.hpp engine/error.hpp engine/fields.hpp engine/isa.hpp engine/material.hpp
   engine/simulation.hpp engine/types.hpp engine/version.hpp)
 set(BPM_PUBLIC_IO_HEADERS
   engine/io/checkpoint.hpp engine/io/packing_file.hpp engine/io/run_file.hpp
@@ -158,13 +158,13 @@ if(BPM_WITH_IO)
   add_subdirectory(engine/io)
 endif()
 if(BPM_BUILD_CAPI)
-  add_subdirectory(engine/capi)
+  add_subdirectory(tools/capi capi)
 endif()
 if(BPM_BUILD_TOOLS OR BPM_BUILD_PYTHON)
   add_subdirectory(tools)
 endif()
 if(BPM_BUILD_PYTHON)
-  add_subdirectory(python)
+  add_subdirectory(tools/python python)
 endif()
 if(BPM_BUILD_BENCH)
   add_subdirectory(bench)

@@ -4,7 +4,7 @@ include(CMakePackageConfigHelpers)
 set(BPM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/bpm2d)
 set(BPM_INCLUDE_DIR ${CMAKE_INSTALL_INCLUDEDIR}/bpm2d)
 
-install(TARGETS bpm_kernels bpm_engine EXPORT bpm2dEngineTargets
+install(TARGETS bpm_kernels bpm_engine bpm_specimens EXPORT bpm2dEngineTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT bpm2dEngineTargets NAMESPACE bpm2d:: DESTINATION ${BPM_CMAKE_DIR})
 install(DIRECTORY kernels/ DESTINATION ${BPM_INCLUDE_DIR}/kernels FILES_MATCHING PATTERN "*.hpp")
@@ -20,7 +20,7 @@ endif()
 if(BPM_BUILD_CAPI)
   install(TARGETS bpm2d_c EXPORT bpm2dCapiTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(EXPORT bpm2dCapiTargets NAMESPACE bpm2d:: DESTINATION ${BPM_CMAKE_DIR})
-  install(FILES engine/capi/bpm2d.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(FILES tools/capi/bpm2d.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endif()
 if(BPM_BUILD_TOOLS)
   install(TARGETS bpm2d EXPORT bpm2dCommandTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

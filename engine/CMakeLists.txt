@@ -4,31 +4,33 @@ add_custom_target(bpm_git_sha
           -P ${PROJECT_SOURCE_DIR}/cmake/GitVersion.cmake
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
   COMMENT "git sha")
-# bpm2d::engine: the engine and the specimen builders and lab tests (specimens/ adds
-# its sources). Needs only the C++ standard library (threads) and Eigen.
-add_library(bpm_engine STATIC
-  backend.cpp
-  bond_breaks.cpp
-  column_table.cpp
-  contact_laws.cpp
-  contact_store.cpp
-  diagnostics.cpp
-  fast_clock.cpp
-  instability.cpp
-  isa_dispatch.cpp
-  material.cpp
-  neighbor_search.cpp
-  particle_store.cpp
-  simulation.cpp
-  stepper.cpp
-  stepper_periodic.cpp
-  periodic_cell.cpp
-  thread_pool.cpp
-  wall_motion.cpp
-  wall_store.cpp
-  clump_store.cpp
-  world.cpp
+# bpm2d::engine: the stores, the stepper and the facade (specimens/ is its own library
+# above it). Needs only the C++ standard library (threads) and Eigen. The source list
+# is kept for a test build of the engine with test-only laws (tests/CMakeLists.txt).
+set(BPM_ENGINE_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/backend.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/column_table.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/contact_laws.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/contact_store.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/diagnostics.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/fast_clock.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/instability.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/isa_dispatch.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/material.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/neighbor_search.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/particle_store.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/simulation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/stepper.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/stepper_periodic.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/periodic_cell.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/thread_pool.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/wall_motion.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/wall_store.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/clump_store.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/world.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
+set(BPM_ENGINE_SOURCES ${BPM_ENGINE_SOURCES} PARENT_SCOPE)
+add_library(bpm_engine STATIC ${BPM_ENGINE_SOURCES})
 add_library(bpm::engine ALIAS bpm_engine)
 set_target_properties(bpm_engine PROPERTIES OUTPUT_NAME bpm2d_engine EXPORT_NAME engine)
 add_dependencies(bpm_engine bpm_git_sha)

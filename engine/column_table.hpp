@@ -131,6 +131,20 @@ class ColumnTable {
     rebind();
   }
 
+  // Declares a column bound into the view by bind(view, data): a member no pointer to
+  // member can name (one of a fixed-size block, kernels/state_columns.hpp).
+  template <class T, class Bind>
+  void declare_bound(const ColumnSpec& spec, Bind bind) {
+    if (const AnyColumn* c = find(spec.name)) {
+      if (c->type() != column_type_of<T>()) throw_type_clash(spec.name, c->type(), column_type_of<T>());
+      return;
+    }
+    auto col = std::make_unique<TypedColumn<T>>(spec);
+    col->resize(size_);
+    entries_.push_back({std::move(col), [bind](View& v, void* p) { bind(v, static_cast<T*>(p)); }});
+    rebind();
+  }
+
   Index size() const { return size_; }
   const View& view() const { return view_; }
   // Sets the view's periodic box (a view member that is no column; ParticleView only).

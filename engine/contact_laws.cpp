@@ -25,31 +25,50 @@ ContactLaw<Model> make_law(const std::vector<Material>& materials, const WallSto
   return law;
 }
 
-}  // namespace
+template <class Model>
+BondLaw<Model> make_bond_law(const std::vector<Material>& materials, Real thickness) {
+  BondLaw<Model> law;
+  const Index nm = static_cast<Index>(materials.size());
+  law.n_materials = nm;
+  law.pairs.resize(nm * nm);
+  for (Index a = 0; a < nm; ++a)
+    for (Index b = 0; b < nm; ++b) law.pairs[a * nm + b] = Model::mix(materials[a], materials[b], thickness);
+  return law;
+}
 
-void build_laws(const std::vector<Material>& materials, const WallStore& walls, Real thickness,
-                ContactLaws& contact, BondLaw& bond) {
-  const std::string& model = materials.at(0).contact_model;
+// The one law of a list every material names (`key`: contact_model or bond_model),
+// built by make(type).
+template <class Models, class Law, class Make>
+void build_one_law(const std::vector<Material>& materials, const char* key, std::string Material::*choice,
+                   const char* what, Law& out, Make&& make) {
+  const std::string& model = materials.at(0).*choice;
   for (const Material& m : materials)
-    if (m.contact_model != model)
-      throw Error("material '" + m.name + "' contact_model = \"" + m.contact_model + "\": material '" +
-                  materials[0].name + "' uses \"" + model +
-                  "\", and contacts between two laws are not defined; give every material the same contact_model");
+    if (m.*choice != model)
+      throw Error("material '" + m.name + "' " + key + " = \"" + m.*choice + "\": material '" + materials[0].name +
+                  "' uses \"" + model + "\", and " + what + " between two laws are not defined; give every material the same " +
+                  key);
   bool found = false;
-  ContactModels::for_each([&](auto type) {
+  Models::for_each([&](auto type) {
     using Model = typename decltype(type)::type;
     if (model != Model::kName) return;
-    contact = make_law<Model>(materials, walls, thickness);
+    out = make(type);
     found = true;
   });
   if (!found)
-    fail_value("contact_model", "\"" + model + "\"", "is not a contact law bpm2d has",
-               "use one of " + ContactModels::names());
-  const Index nm = static_cast<Index>(materials.size());
-  bond.n_materials = nm;
-  bond.pairs.resize(nm * nm);
-  for (Index a = 0; a < nm; ++a)
-    for (Index b = 0; b < nm; ++b) bond.pairs[a * nm + b] = ParallelBond::mix(materials[a], materials[b], thickness);
+    fail_value(key, "\"" + model + "\"", std::string("is not a ") + (choice == &Material::contact_model ? "contact" : "bonded") +
+               " law bpm2d has", "use one of " + Models::names());
+}
+
+}  // namespace
+
+void build_laws(const std::vector<Material>& materials, const WallStore& walls, Real thickness,
+                ContactLaws& contact, BondLaws& bond) {
+  build_one_law<ContactModels>(materials, "contact_model", &Material::contact_model, "contacts", contact, [&](auto type) {
+    return ContactLaws(make_law<typename decltype(type)::type>(materials, walls, thickness));
+  });
+  build_one_law<BondModels>(materials, "bond_model", &Material::bond_model, "bonds", bond, [&](auto type) {
+    return BondLaws(make_bond_law<typename decltype(type)::type>(materials, thickness));
+  });
 }
 
 bool law_has_friction(const ContactLaws& law) {

@@ -25,16 +25,22 @@ struct ContactLaw {
 // One alternative per registered contact model; the run holds the one its materials name.
 using ContactLaws = ContactModels::variant_of<ContactLaw>;
 
+template <class Model>
 struct BondLaw {
+  using Type = Model;
   Index n_materials = 0;
-  Column<ParallelBond::Pair> pairs;  // [mat_a * n_materials + mat_b]
-  PairTableView<ParallelBond::Pair> view() const { return {n_materials, pairs.data()}; }
+  Column<typename Model::Pair> pairs;  // [mat_a * n_materials + mat_b]
+  PairTableView<typename Model::Pair> view() const { return {n_materials, pairs.data()}; }
 };
 
-// Builds both tables. Every material must name the same contact model (a pair of two
-// laws has no defined force); throws bpm::Error naming the two otherwise.
+// One alternative per registered bonded model (kernels/law_list.hpp).
+using BondLaws = BondModels::variant_of<BondLaw>;
+
+// Builds both tables. Every material must name the same contact model and the same
+// bonded model (a pair of two laws has no defined force); throws bpm::Error naming the
+// two otherwise.
 void build_laws(const std::vector<Material>& materials, const WallStore& walls, Real thickness,
-                ContactLaws& contact, BondLaw& bond);
+                ContactLaws& contact, BondLaws& bond);
 
 // Whether any pair of the law has friction (the shear kernels are needed).
 bool law_has_friction(const ContactLaws& law);

@@ -8,18 +8,8 @@
 
 namespace bpm {
 
-ContactStore::ContactStore() {
-  ColumnTable<ContactView>& t = table_;
-  t.declare<Index>({"i", "", "first disc (store index, i < j)", kColumnState | kColumnParticleIndex},
-                   &ContactView::i);
-  t.declare<Index>({"j", "", "second disc (store index)", kColumnState | kColumnParticleIndex}, &ContactView::j);
-  t.declare<Real32>({"fx", "N", "force on j this step, x (on i: the opposite)", kColumnState}, &ContactView::fx);
-  t.declare<Real32>({"fy", "N", "force on j this step, y", kColumnState}, &ContactView::fy);
-  t.declare<Real32>({"ti", "N m", "torque on i this step", kColumnState}, &ContactView::ti);
-  t.declare<Real32>({"tj", "N m", "torque on j this step", kColumnState}, &ContactView::tj);
-  ContactModels::for_each([&](auto model) { decltype(model)::type::declare_history(t); });
-  ParallelBond::declare_history(t);
-}
+// The pair, the slots and every registered law's history (kernels/contact_view.hpp).
+ContactStore::ContactStore() { declare_contact_columns(table_); }
 
 void ContactStore::build_index(Index n_particles) {
   // Counting sort by i gives the offsets (contacts are sorted by i already); by j,
@@ -78,16 +68,7 @@ std::size_t ContactStore::capacity_bytes() const {
          (i_offset_.capacity() + j_offset_.capacity() + j_list_.capacity()) * sizeof(Index);
 }
 
-WallContactStore::WallContactStore() {
-  ColumnTable<WallContactView>& t = table_;
-  t.declare<Index>({"p", "", "disc (store index)", kColumnState | kColumnParticleIndex}, &WallContactView::p);
-  t.declare<Index>({"w", "", "wall index", kColumnState | kColumnWallIndex}, &WallContactView::w);
-  t.declare<Real>({"fx", "N", "force on the disc this step, x", kColumnState}, &WallContactView::fx);
-  t.declare<Real>({"fy", "N", "force on the disc this step, y", kColumnState}, &WallContactView::fy);
-  t.declare<Real>({"t", "N m", "torque on the disc this step", kColumnState}, &WallContactView::t);
-  t.declare<Real>({"kn", "N/m", "normal stiffness while touching, else 0", kColumnState}, &WallContactView::kn);
-  ContactModels::for_each([&](auto model) { decltype(model)::type::declare_wall_history(t); });
-}
+WallContactStore::WallContactStore() { declare_wall_contact_columns(table_); }
 
 void WallContactStore::build_index(Index n_particles) {
   const Index* p = view().p;

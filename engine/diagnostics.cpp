@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "engine/feature_dispatch.hpp"
 #include "kernels/energy.hpp"
 #include "kernels/pair_kinematics.hpp"
 #include "kernels/segment_wall.hpp"
@@ -26,19 +27,18 @@ StrainEnergy strain_energy(World& w) {
   const ContactView c = w.contacts.view();
   const WallContactView wc = w.wall_contacts.view();
   const WallView walls = w.walls.view();
-  const PairTableView<ParallelBond::Pair> bonds = w.bond_law.view();
-  return std::visit(
-      [&](const auto& law_tables) {
-        using Model = typename std::decay_t<decltype(law_tables)>::Type;
-        const auto law = law_tables.pair_view();
-        const auto wall_law = law_tables.wall_view();
-        const StrainEnergyTerms s = w.backend.template ordered_reduce<StrainEnergyTerms>(
-            c.n, [=](Index k) { return contact_strain_energy_body<Model>(c, p, law, bonds, k); });
-        StrainEnergy out{s.contacts, s.bonds};
-        for (Index k = 0; k < wc.n; ++k) out.contacts += wall_strain_energy_body<Model>(wc, p, walls, wall_law, k);
-        return out;
-      },
-      w.contact_law);
+  return with_laws(w, [&](const auto& law_tables, const auto& bond_tables) {
+    using Model = typename std::decay_t<decltype(law_tables)>::Type;
+    using Bond = typename std::decay_t<decltype(bond_tables)>::Type;
+    const auto law = law_tables.pair_view();
+    const auto wall_law = law_tables.wall_view();
+    const auto bonds = bond_tables.view();
+    const StrainEnergyTerms s = w.backend.template ordered_reduce<StrainEnergyTerms>(
+        c.n, [=](Index k) { return contact_strain_energy_body<Model, Bond>(c, p, law, bonds, k); });
+    StrainEnergy out{s.contacts, s.bonds};
+    for (Index k = 0; k < wc.n; ++k) out.contacts += wall_strain_energy_body<Model>(wc, p, walls, wall_law, k);
+    return out;
+  });
 }
 
 double unbalanced_force_ratio(World& w) {

@@ -12,6 +12,9 @@ void validate_material(const Material& m) {
   if (!ContactModels::contains(m.contact_model))
     fail_value(at + "contact_model", "\"" + m.contact_model + "\"", "is not a contact law bpm2d has",
                "use one of " + ContactModels::names());
+  if (!BondModels::contains(m.bond_model))
+    fail_value(at + "bond_model", "\"" + m.bond_model + "\"", "is not a bonded law bpm2d has",
+               "use one of " + BondModels::names());
   for_each_material_param(m, [&](const ParamInfo& p, const Real& v) {
     const bool low = v < p.lo || (p.lo_open && v == p.lo);
     if (std::isfinite(v) && !low && v <= p.hi) return;

@@ -16,7 +16,6 @@
 #include "engine/stepper.hpp"
 #include "engine/world.hpp"
 #include "kernels/pair_kinematics.hpp"
-#include "kernels/parallel_bond.hpp"
 #include "kernels/rng.hpp"
 #include "kernels/det_math.hpp"
 
@@ -420,29 +419,26 @@ Index Simulation::install_bonds(const BondInstallOptions& opt) {
       index_checked(y, "bond pair id");
       wanted.insert({std::min(x, y), std::max(x, y)});
     }
-  const PairTableView<ParallelBond::Pair> bonds = w.bond_law.view();
   Index made = 0;
-  for (Index k = 0; k < c.n; ++k) {
-    if (c.bond_state[k] == kBondIntact) continue;
-    const Index a = c.i[k], b = c.j[k];
-    Real dx, dy;
-    pair_branch(p, a, b, dx, dy);
-    const Real gap = det::hypot(dx, dy) - p.radius[a] - p.radius[b];
-    if (gap > opt.max_gap) continue;
-    const std::int64_t lo = std::min(p.id[a], p.id[b]), hi = std::max(p.id[a], p.id[b]);
-    if (opt.pairs && !wanted.erase({lo, hi})) continue;
-    // Strength draws keyed by (seed, smaller id, larger id): the same specimen
-    // gets the same strengths on any thread count and in any contact order.
-    const ParallelBond::Pair& law = bonds.of(p, a, b);
-    const auto ida = static_cast<std::uint64_t>(lo), idb = static_cast<std::uint64_t>(hi);
-    c.bond_state[k] = kBondIntact;
-    c.bfn[k] = c.bfs[k] = c.bm[k] = 0;
-    c.sigma_c[k] = static_cast<Real>(
-        positive_normal(hash_key(w.settings.seed, ida, idb, 1), law.pb_tensile_mean, law.pb_tensile_std));
-    c.tau_c[k] = static_cast<Real>(
-        positive_normal(hash_key(w.settings.seed, ida, idb, 2), law.pb_shear_mean, law.pb_shear_std));
-    ++made;
-  }
+  std::visit(
+      [&](const auto& law) {
+        using Bond = typename std::decay_t<decltype(law)>::Type;
+        const auto bonds = law.view();
+        for (Index k = 0; k < c.n; ++k) {
+          if (c.bond_state[k] == kBondIntact) continue;
+          const Index a = c.i[k], b = c.j[k];
+          Real dx, dy;
+          pair_branch(p, a, b, dx, dy);
+          const Real gap = det::hypot(dx, dy) - p.radius[a] - p.radius[b];
+          if (gap > opt.max_gap) continue;
+          const std::int64_t lo = std::min(p.id[a], p.id[b]), hi = std::max(p.id[a], p.id[b]);
+          if (opt.pairs && !wanted.erase({lo, hi})) continue;
+          Bond::install(bonds.of(p, a, b), c, k, w.settings.seed, static_cast<std::uint64_t>(lo),
+                        static_cast<std::uint64_t>(hi));
+          ++made;
+        }
+      },
+      w.bond_law);
   if (widened) {
     w.skin = run_skin;
     w.need_rebuild = true;

@@ -23,12 +23,13 @@ namespace bpm {
 // kPeriodic: the run has a periodic cell (engine/periodic_cell.hpp): minimum-image pairs,
 // the cell's servo between the force pass and the integration, the affine deformation
 // after it. No walls and no clumps then.
-template <class Model, class F, bool kPeriodic = false>
-std::int64_t step_loop(World& w, const ContactLaw<Model>& law_tables, std::int64_t n_steps) {
+template <class Model, class Bond, class F, bool kPeriodic = false>
+std::int64_t step_loop(World& w, const ContactLaw<Model>& law_tables, const BondLaw<Bond>& bond_tables,
+                       std::int64_t n_steps) {
   const Backend& be = w.backend;
   const PairTableView<typename Model::Pair> law = law_tables.pair_view();
   const WallTableView<typename Model::Pair> wall_law = law_tables.wall_view();
-  const PairTableView<ParallelBond::Pair> bonds = w.bond_law.view();
+  const PairTableView<typename Bond::Pair> bonds = bond_tables.view();
   for (std::int64_t s = 0; s < n_steps; ++s) {
     const bool rebuilt = w.need_rebuild;
     if (rebuilt) {
@@ -46,7 +47,7 @@ std::int64_t step_loop(World& w, const ContactLaw<Model>& law_tables, std::int64
 
     const bool large = large_model_slots(cv.n);
     const ContactPassResult cres = be.ordered_blocks<ContactPassResult>(cv.n, [=](Index begin, Index end) BPM_LOOP_BODY {
-      return disc_contact_block<Model, F, kPeriodic>(cv, pv, law, bonds, dt_inc, begin, end, large);
+      return disc_contact_block<Model, Bond, F, kPeriodic>(cv, pv, law, bonds, dt_inc, begin, end, large);
     });
     std::uint64_t t1 = clock_ticks();
     w.timers.forces += t1 - t0;
@@ -71,7 +72,7 @@ std::int64_t step_loop(World& w, const ContactLaw<Model>& law_tables, std::int64
 
     if constexpr (F::kBonds) {
       if (cres.breaks > 0) {
-        record_cracks(w, dt_inc);
+        record_cracks<Bond>(w, bond_tables, dt_inc);
         t1 = clock_ticks();
         w.timers.bonds += t1 - t0;
         t0 = t1;

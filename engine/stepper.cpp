@@ -69,11 +69,10 @@ void derive_servo_floors(World& w) {
 }
 
 // What the per-ball stiffness sums read (docs/physics.md "Time step"), for one law.
-template <class Model, class Fn>
-auto with_stiffness_inputs(World& w, const ContactLaw<Model>& law, Fn&& fn) {
+template <class Model, class Bond, class Fn>
+auto with_stiffness_inputs(World& w, const ContactLaw<Model>& law, const BondLaw<Bond>& bond, Fn&& fn) {
   return fn(w.particles.view(), w.contacts.view(), w.wall_contacts.view(), WallView(w.walls.view()),
-            w.contacts.gather_view(w.wall_contacts.offsets()), law.pair_view(), law.wall_view(),
-            w.bond_law.view());
+            w.contacts.gather_view(w.wall_contacts.offsets()), law.pair_view(), law.wall_view(), bond.view());
 }
 
 // Density scaling: m_i = kt_i (dt / f)^2 and I_i = kr_i (dt / f)^2, so that each ball's
@@ -83,21 +82,19 @@ void scale_masses(World& w) {
   const Real inv_tau2 = Real(1) / (tau * tau);
   const bool bonds = w.intact_bonds > 0;
   const StiffnessQuery query{true, w.skin};
-  std::visit(
-      [&](const auto& law) {
-        using Model = typename std::decay_t<decltype(law)>::Type;
-        with_stiffness_inputs(w, law, [&](auto pv, auto cv, auto wcv, auto wv, auto g, auto pl, auto wl, auto bl) {
-          w.backend.parallel_for(pv.n, [=](Index q) {
-            if (pv.flags[q] & kFlagFixed) return;
-            const StiffnessSum s =
-                bonds ? stiffness_sum_body<Model, true>(pv, cv, wcv, wv, g, pl, wl, bl, query, q)
-                      : stiffness_sum_body<Model, false>(pv, cv, wcv, wv, g, pl, wl, bl, query, q);
-            if (s.kt > Real(0)) pv.inv_mass[q] = inv_tau2 / s.kt;
-            if (s.kr > Real(0)) pv.inv_inertia[q] = inv_tau2 / s.kr;
-          });
-        });
-      },
-      w.contact_law);
+  with_laws(w, [&](const auto& law, const auto& bond) {
+    using Model = typename std::decay_t<decltype(law)>::Type;
+    using Bond = typename std::decay_t<decltype(bond)>::Type;
+    with_stiffness_inputs(w, law, bond, [&](auto pv, auto cv, auto wcv, auto wv, auto g, auto pl, auto wl, auto bl) {
+      w.backend.parallel_for(pv.n, [=](Index q) {
+        if (pv.flags[q] & kFlagFixed) return;
+        const StiffnessSum s = bonds ? stiffness_sum_body<Model, Bond, true>(pv, cv, wcv, wv, g, pl, wl, bl, query, q)
+                                     : stiffness_sum_body<Model, Bond, false>(pv, cv, wcv, wv, g, pl, wl, bl, query, q);
+        if (s.kt > Real(0)) pv.inv_mass[q] = inv_tau2 / s.kt;
+        if (s.kr > Real(0)) pv.inv_inertia[q] = inv_tau2 / s.kr;
+      });
+    });
+  });
 }
 
 }  // namespace
@@ -137,13 +134,14 @@ void check_step_taken(const World& w) {
 Real estimate_timestep(World& w, bool count_candidates) {
   const StiffnessQuery query{count_candidates, w.skin};
   const bool bonds = w.intact_bonds > 0;
-  const Real min_dt2 = std::visit(
-      [&](const auto& law) {
+  const Real min_dt2 = with_laws(w, 
+      [&](const auto& law, const auto& bond) {
         using Model = typename std::decay_t<decltype(law)>::Type;
-        return with_stiffness_inputs(w, law, [&](auto pv, auto cv, auto wcv, auto wv, auto g, auto pl, auto wl, auto bl) {
+        using Bond = typename std::decay_t<decltype(bond)>::Type;
+        return with_stiffness_inputs(w, law, bond, [&](auto pv, auto cv, auto wcv, auto wv, auto g, auto pl, auto wl, auto bl) {
           MinReal m = w.backend.ordered_reduce<MinReal>(pv.n, [=](Index q) {
-            return MinReal{bonds ? critical_step2_body<Model, true>(pv, cv, wcv, wv, g, pl, wl, bl, query, q)
-                                 : critical_step2_body<Model, false>(pv, cv, wcv, wv, g, pl, wl, bl, query, q)};
+            return MinReal{bonds ? critical_step2_body<Model, Bond, true>(pv, cv, wcv, wv, g, pl, wl, bl, query, q)
+                                 : critical_step2_body<Model, Bond, false>(pv, cv, wcv, wv, g, pl, wl, bl, query, q)};
           });
           // Each clump as one body (docs/physics.md "Clumps"): kt = sum of its members' kt_i,
           // kr = sum (kr_i + kt_i a_i^2) with a_i = |r_i| + R_i, the longest lever a
@@ -154,8 +152,8 @@ Real estimate_timestep(World& w, bool count_candidates) {
             Real kt = 0, kr = 0;
             for (Index e = cl.first[k]; e < cl.first[k] + cl.count[k]; ++e) {
               const Index q = cm.particle[e];
-              const StiffnessSum s = bonds ? stiffness_sum_body<Model, true>(pv, cv, wcv, wv, g, pl, wl, bl, query, q)
-                                           : stiffness_sum_body<Model, false>(pv, cv, wcv, wv, g, pl, wl, bl, query, q);
+              const StiffnessSum s = bonds ? stiffness_sum_body<Model, Bond, true>(pv, cv, wcv, wv, g, pl, wl, bl, query, q)
+                                           : stiffness_sum_body<Model, Bond, false>(pv, cv, wcv, wv, g, pl, wl, bl, query, q);
               const Real a = det::hypot(cm.dx[e], cm.dy[e]) + pv.radius[q];
               kt += s.kt;
               kr += s.kr + s.kt * a * a;
@@ -175,8 +173,7 @@ Real estimate_timestep(World& w, bool count_candidates) {
           }
           return m.v;
         });
-      },
-      w.contact_law);
+      });
   // Nothing has a stiffness, not even a first contact (contact_model "none"): no step.
   if (!(min_dt2 < kHugeReal)) return std::numeric_limits<Real>::infinity();
   return w.settings.timestep_factor * std::sqrt(min_dt2);
@@ -223,14 +220,16 @@ extern "C" void bpm_step_on_this_isa(World& w, std::int64_t n) {
   if (!w.prepared) prepare(w);
   if (n > 0) check_step_taken(w);
   while (n > 0) {
-    const std::int64_t done = w.cell.on() ? step_periodic(w, n) : std::visit(
-        [&](const auto& law) {
-          using Model = typename std::decay_t<decltype(law)>::Type;
-          std::int64_t taken = 0;
-          with_features(w.features, [&](auto features) { taken = step_loop<Model, decltype(features)>(w, law, n); });
-          return taken;
-        },
-        w.contact_law);
+    std::int64_t done = 0;
+    if (w.cell.on()) {
+      done = step_periodic(w, n);
+    } else {
+      with_run_laws(w, [&](const auto& law, const auto& bond, auto features) {
+        using Model = typename std::decay_t<decltype(law)>::Type;
+        using Bond = typename std::decay_t<decltype(bond)>::Type;
+        done = step_loop<Model, Bond, decltype(features)>(w, law, bond, n);
+      });
+    }
     n -= done;
   }
 }

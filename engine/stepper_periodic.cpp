@@ -9,15 +9,13 @@
 namespace bpm {
 
 std::int64_t step_periodic(World& w, std::int64_t n) {
-  return std::visit(
-      [&](const auto& law) {
-        using Model = typename std::decay_t<decltype(law)>::Type;
-        std::int64_t taken = 0;
-        with_features(w.features,
-                      [&](auto features) { taken = step_loop<Model, decltype(features), true>(w, law, n); });
-        return taken;
-      },
-      w.contact_law);
+  std::int64_t taken = 0;
+  with_run_laws(w, [&](const auto& law, const auto& bond, auto features) {
+    using Model = typename std::decay_t<decltype(law)>::Type;
+    using Bond = typename std::decay_t<decltype(bond)>::Type;
+    taken = step_loop<Model, Bond, decltype(features), true>(w, law, bond, n);
+  });
+  return taken;
 }
 
 }  // namespace bpm

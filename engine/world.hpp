@@ -47,7 +47,7 @@ struct World {
 
   // Derived once per run from the materials and walls (engine/contact_laws.hpp).
   ContactLaws contact_law;
-  BondLaw bond_law;
+  BondLaws bond_law;  // the bonded law the materials name (one alternative per BondModels entry)
   FeatureSet features;
   Real rmin = 0;  // smallest radius (derived): the reference size of a contact not yet made
 

@@ -8,8 +8,8 @@
 //                              validated and checkpointed generically
 //   Pair, mix(), mix_wall()    its constants per material pair and per material-wall
 //                              pair (the mixing rule), built once per run (host)
-//   declare_history(table),    the contact (and wall-contact) columns it keeps
-//   declare_wall_history(table)
+//   ContactState, WallState    the state structs (TypeLists) of the contact and the
+//                              wall-contact columns it keeps (kernels/state_columns.hpp)
 //   contact_radius(ra, rb),    the pair's effective radius, if the law needs one
 //   wall_radius(r)
 //   normal_force(), force()    force law: Fn, then the shear update with its slip loss
@@ -19,13 +19,20 @@
 // Everything called per contact is BPM_HD: the same body runs on host and device.
 #pragma once
 #include "column_spec.hpp"
+#include "state_columns.hpp"
 #include "math.hpp"
-#include "views.hpp"
+#include "particle_views.hpp"
 
 namespace bpm {
 
+// What calibration may do with a parameter (tools/bpm2d/calibrate_command.cpp): scale
+// it with the stiffness level (E), the stiffness ratio (nu), the strength level (BTS,
+// or UCS) or the shear-to-tensile strength ratio (UCS/BTS); kNone: it keeps its value.
+enum class ParamRole : std::uint8_t { kNone, kStiffness, kStiffnessRatio, kStrength, kShearStrength };
+
 // One per-material parameter of a model: the scene key and C++ field name, its
-// unit ("Pa", "m", "1", "kg/m3"), the valid range and what to write instead.
+// unit ("Pa", "m", "1", "kg/m3"), the valid range, what to write instead, and its
+// role in calibration.
 template <class P>
 struct Param {
   const char* name;
@@ -34,6 +41,7 @@ struct Param {
   double lo, hi;
   bool lo_open;  // lo itself excluded (a positive quantity)
   const char* fix;
+  ParamRole role = ParamRole::kNone;
 };
 
 // What a wall brings to a disc-wall contact (engine/wall_store.hpp: WallInit).
@@ -72,19 +80,17 @@ BPM_HD inline ContactForce coulomb_shear(Real fn, Real fs_old, Real dus, Real ks
   return f;
 }
 
-// The history of a model whose shear spring is incremental (both of bpm2d's laws):
-// the shear force along s, on disc-disc and on disc-wall contacts.
+// The history of a model whose shear spring is incremental (every law bpm2d has): the
+// shear force along s, on disc-disc and on disc-wall contacts alike.
+#define BPM_INCREMENTAL_SHEAR_COLUMNS(COLUMN, BLOCK) \
+  COLUMN(Real, fs, "N", "shear force along s (incremental, Coulomb-capped)", kColumnHistory)
+struct IncrementalShearState {
+  BPM_STATE_MEMBERS(BPM_INCREMENTAL_SHEAR_COLUMNS)
+  BPM_STATE_DECLARE(IncrementalShearState, BPM_INCREMENTAL_SHEAR_COLUMNS)
+};
 struct IncrementalShearHistory {
-  template <class Table>
-  static void declare_history(Table& t) {
-    t.template declare<Real>({"fs", "N", "shear force along s (incremental, Coulomb-capped)", kColumnHistory},
-                             &ContactView::fs);
-  }
-  template <class Table>
-  static void declare_wall_history(Table& t) {
-    t.template declare<Real>({"fs", "N", "shear force along s (incremental, Coulomb-capped)", kColumnHistory},
-                             &WallContactView::fs);
-  }
+  using ContactState = TypeList<IncrementalShearState>;
+  using WallState = TypeList<IncrementalShearState>;
 };
 
 }  // namespace bpm

@@ -1,14 +1,15 @@
 // Loop body of the disc-disc force pass: one contact in, its force slot out
 // (architecture.md "one force per contact written to the contact's own slot").
-// A contact model (kernels/contact_model.hpp) in parallel with the parallel bond
-// (docs/physics.md "Contact models", "Parallel bond"); the features are compile-time
+// A contact model (kernels/contact_model.hpp) with a bonded model (kernels/bond_model.hpp;
+// docs/physics.md "Contact models", "Parallel bond"); the features are compile-time
 // switches, so a scene without friction or bonds runs none of their arithmetic.
 #pragma once
 #include <cstddef>
 
 #include "lane_sum.hpp"
 #include "pair_kinematics.hpp"
-#include "parallel_bond.hpp"
+#include "bond_model.hpp"
+#include "contact_model.hpp"
 #include "views.hpp"
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__) && defined(__AVX512F__) && !defined(BPM_REAL_FLOAT) && \
     !defined(BPM_REFERENCE_PRECISION)
@@ -69,10 +70,10 @@ BPM_HD inline void clear_contact_slot(const ContactView& c, Index k) {
 // kLaneSlots: the force slot goes to lanes[ia + kLaneStride * column] (fx, fy, ti, tj), a
 // block's copy that first_disc_block writes out whole, not to the contact's row.
 inline constexpr Index kLaneStride = 16;  // = kFirstDiscBlock below (static_assert there)
-template <class Model, class F, bool kOneMaterial = false, bool kPeriodic = false, bool kLaneSlots = false>
+template <class Model, class Bond, class F, bool kOneMaterial = false, bool kPeriodic = false, bool kLaneSlots = false>
 BPM_HD inline void disc_contact_pair(const ContactView& c, const ParticleView& p, const ParticleView& pa, Index ia,
                                      const PairTableView<typename Model::Pair>& law,
-                                     const PairTableView<ParallelBond::Pair>& bonds, Real dt, Index k,
+                                     const PairTableView<typename Bond::Pair>& bonds, Real dt, Index k,
                                      Real& slip, CellSums& cell, const PeriodicBox& box = {},
                                      Real32* lanes = nullptr) {
   const Index a = c.i[k], b = c.j[k];
@@ -104,24 +105,17 @@ BPM_HD inline void disc_contact_pair(const ContactView& c, const ParticleView& p
     fs = touching ? cf.fs : Real(0);
     if constexpr (F::kEnergy) slip += touching ? cf.slip_loss : Model::shear_energy(law_ab, fs_old, radius);
     if constexpr (F::kBonds) {
-      const BondGeometry bg = ParallelBond::geometry(bonds.template row<kOneMaterial>(p, a, b), ra, rb);
-      bond_kn = bonded ? bg.kn_area : Real(0);
-      bond_ks = bonded ? bg.ks_area : Real(0);
-      const Real bfn0 = c.bfn[k], bfs0 = c.bfs[k], bm0 = c.bm[k];
-      const BondForces bf = bond_update(bg, {bfn0, bfs0, bm0}, inc.dun, inc.dus, inc.dtheta);
-      const std::uint8_t state = bond_failure(bg, bf, c.sigma_c[k], c.tau_c[k]);
-      // A bond that fails: its force and moment vanish at once; the columns keep the last
-      // forces the discs felt, and the crack record redoes this increment for the energy.
-      const bool fails = bonded && state != kBondIntact;
-      const bool holds = bonded && state == kBondIntact;
-      const std::int32_t state0 = c.bond_state[k];
-      c.bond_state[k] = fails ? std::int32_t(state | kBondJustBroken) : state0;
-      c.bfn[k] = holds ? bf.fn : bfn0;
-      c.bfs[k] = holds ? bf.fs : bfs0;
-      c.bm[k] = holds ? bf.m : bm0;
-      fn += holds ? bf.fn : Real(0);
-      fs += holds ? bf.fs : Real(0);
-      moment = holds ? bf.m : Real(0);
+      const BondStep bs = Bond::step(bonds.template row<kOneMaterial>(p, a, b), c, k, ra, rb, inc, bonded);
+      bond_kn = bs.kn;
+      bond_ks = bs.ks;
+      if constexpr (Bond::kReplacesContact) {
+        // The bond is the whole interface while it holds: the contact law is off.
+        fn = bonded ? Real(0) : fn;
+        fs = bonded ? Real(0) : fs;
+      }
+      fn += bs.fn;
+      fs += bs.fs;
+      moment = bs.m;
     }
   } else {
     fn = touching ? Model::normal_force(law_ab, overlap, radius) : Real(0);
@@ -164,12 +158,12 @@ BPM_HD inline void disc_contact_pair(const ContactView& c, const ParticleView& p
   }
 }
 
-template <class Model, class F, bool kOneMaterial = false, bool kPeriodic = false>
+template <class Model, class Bond, class F, bool kOneMaterial = false, bool kPeriodic = false>
 BPM_HD inline void disc_contact_body(const ContactView& c, const ParticleView& p,
                                      const PairTableView<typename Model::Pair>& law,
-                                     const PairTableView<ParallelBond::Pair>& bonds, Real dt, Index k,
+                                     const PairTableView<typename Bond::Pair>& bonds, Real dt, Index k,
                                      Real& slip, CellSums& cell, const PeriodicBox& box = {}) {
-  disc_contact_pair<Model, F, kOneMaterial, kPeriodic>(c, p, p, c.i[k], law, bonds, dt, k, slip, cell, box);
+  disc_contact_pair<Model, Bond, F, kOneMaterial, kPeriodic>(c, p, p, c.i[k], law, bonds, dt, k, slip, cell, box);
 }
 
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__) && defined(__AVX512F__) && !defined(BPM_REAL_FLOAT) && \
@@ -189,10 +183,10 @@ BPM_HD inline void disc_contact_body(const ContactView& c, const ParticleView& p
 inline constexpr Index kFirstDiscBlock = 16;
 static_assert(kLaneStride == kFirstDiscBlock, "a block's slot copy holds one block per column");
 static_assert(kSumLanes == kFirstDiscBlock, "a block's contacts add to the slip loss's lanes one to one");
-template <class Model, class F, bool kStream>
+template <class Model, class Bond, class F, bool kStream>
 BPM_HD inline void first_disc_block(const ContactView& cv, const ParticleView& pv,
                                     const PairTableView<typename Model::Pair>& lv,
-                                    const PairTableView<ParallelBond::Pair>& bv, Real dt, Index k, LaneSum& slip) {
+                                    const PairTableView<typename Bond::Pair>& bv, Real dt, Index k, LaneSum& slip) {
   typedef double Lanes __attribute__((vector_size(64)));
   typedef long long LaneIndex __attribute__((vector_size(64)));
   typedef Index FirstDiscs __attribute__((vector_size(8 * sizeof(Index))));
@@ -237,7 +231,7 @@ BPM_HD inline void first_disc_block(const ContactView& cv, const ParticleView& p
     alignas(64) Real32 lanes[4 * kFirstDiscBlock];
     BPM_SIMD(simdlen(16))
     for (Index l = 0; l < kFirstDiscBlock; ++l)
-      disc_contact_pair<Model, F, true, false, true>(cv, pv, pa, l, lv, bv, dt, k + l, slip.lane[l], unused, {}, lanes);
+      disc_contact_pair<Model, Bond, F, true, false, true>(cv, pv, pa, l, lv, bv, dt, k + l, slip.lane[l], unused, {}, lanes);
     Real32* const slots[4] = {cv.fx + k, cv.fy + k, cv.ti + k, cv.tj + k};
     for (int s = 0; s < 4; ++s) _mm512_stream_ps(slots[s], _mm512_load_ps(lanes + kLaneStride * s));
   } else {
@@ -245,7 +239,7 @@ BPM_HD inline void first_disc_block(const ContactView& cv, const ParticleView& p
     // both ways cost 2-9% there; one_material_blocks).
     BPM_SIMD(simdlen(16))
     for (Index l = 0; l < kFirstDiscBlock; ++l)
-      disc_contact_pair<Model, F, true>(cv, pv, pa, l, lv, bv, dt, k + l, slip.lane[l], unused);
+      disc_contact_pair<Model, Bond, F, true>(cv, pv, pa, l, lv, bv, dt, k + l, slip.lane[l], unused);
   }
 }
 #endif
@@ -259,10 +253,10 @@ BPM_HD inline bool large_model_slots(Index n) { return std::size_t(n) * 4 * size
 
 // The periodic cell's loop: every argument a local value (a view or box read through a
 // reference may alias the slots written, and the loop then runs unvectorised).
-template <class Model, class F, bool kOneMaterial>
+template <class Model, class Bond, class F, bool kOneMaterial>
 BPM_HD inline CellSums periodic_contact_loop(const ContactView cv, const ParticleView pv,
                                              const PairTableView<typename Model::Pair> lv,
-                                             const PairTableView<ParallelBond::Pair> bv, const PeriodicBox box, Real dt,
+                                             const PairTableView<typename Bond::Pair> bv, const PeriodicBox box, Real dt,
                                              Index begin, Index end, Real& slip_out) {
   // The sums in fixed lanes (lane_sum.hpp): their bits do not depend on the vector width.
   LaneSum slip, sxx, syy, sxy, kxx, kyy;
@@ -271,7 +265,7 @@ BPM_HD inline CellSums periodic_contact_loop(const ContactView cv, const Particl
     BPM_SIMD()
     for (Index l = 0; l < n; ++l) {
       CellSums s;
-      disc_contact_body<Model, F, kOneMaterial, true>(cv, pv, lv, bv, dt, k0 + l, slip.lane[l], s, box);
+      disc_contact_body<Model, Bond, F, kOneMaterial, true>(cv, pv, lv, bv, dt, k0 + l, slip.lane[l], s, box);
       sxx.lane[l] += s.sxx;
       syy.lane[l] += s.syy;
       sxy.lane[l] += s.sxy;
@@ -285,21 +279,21 @@ BPM_HD inline CellSums periodic_contact_loop(const ContactView cv, const Particl
 
 // Contacts [begin, end) in groups of kSumLanes, contact k adding its slip loss to lane
 // (k - begin) mod kSumLanes; whole groups run a loop of constant length.
-template <class Model, class F, bool kOneMaterial>
+template <class Model, class Bond, class F, bool kOneMaterial>
 BPM_HD inline void contact_groups(const ContactView& cv, const ParticleView& pv,
                                   const PairTableView<typename Model::Pair>& lv,
-                                  const PairTableView<ParallelBond::Pair>& bv, Real dt, Index begin, Index end,
+                                  const PairTableView<typename Bond::Pair>& bv, Real dt, Index begin, Index end,
                                   LaneSum& slip) {
   CellSums unused;  // never written without a cell
   Index k = begin;
   for (; k + kSumLanes <= end; k += kSumLanes) {
     BPM_SIMD()
     for (Index l = 0; l < kSumLanes; ++l)
-      disc_contact_body<Model, F, kOneMaterial>(cv, pv, lv, bv, dt, k + l, slip.lane[l], unused);
+      disc_contact_body<Model, Bond, F, kOneMaterial>(cv, pv, lv, bv, dt, k + l, slip.lane[l], unused);
   }
   const Index n = end - k;
   BPM_SIMD()
-  for (Index l = 0; l < n; ++l) disc_contact_body<Model, F, kOneMaterial>(cv, pv, lv, bv, dt, k + l, slip.lane[l], unused);
+  for (Index l = 0; l < n; ++l) disc_contact_body<Model, Bond, F, kOneMaterial>(cv, pv, lv, bv, dt, k + l, slip.lane[l], unused);
 }
 
 #if defined(BPM_FIRST_DISC_PERMUTE)
@@ -309,7 +303,7 @@ BPM_HD inline void contact_groups(const ContactView& cv, const ParticleView& pv,
 // lines in flight for one core (1.07-1.09x on 901,875 bonded discs on 1 thread,
 // 0.98-1.00x on 2; bench/results/machine_2026-12-21_zen5/million_stream/levers/).
 inline constexpr Index kPrefetchAhead = 8 * kFirstDiscBlock;
-template <class F>
+template <class Bond, class F>
 BPM_HD inline void prefetch_block(const ContactView& cv, const ParticleView& pv, Index k) {
   const Index kp = k + kPrefetchAhead;
   auto read = [](const void* q) __attribute__((always_inline)) { __builtin_prefetch(q, 0, 3); };
@@ -323,12 +317,7 @@ BPM_HD inline void prefetch_block(const ContactView& cv, const ParticleView& pv,
   }
   if constexpr (F::kBonds) {
     write(cv.bond_state + kp);
-    for (const Real* bond : {cv.bfn, cv.bfs, cv.bm}) {
-      write(bond + kp);
-      write(bond + kp + 8);
-    }
-    read(cv.sigma_c + kp);
-    read(cv.tau_c + kp);
+    Bond::prefetch(cv, kp, read, write);
   }
   // The first disc's row a line past the one its block loads (within the store).
   const Index a_next = cv.i[k + kPrefetchAhead / 2] + 8, b = cv.j[k + kPrefetchAhead / 2];
@@ -344,10 +333,10 @@ BPM_HD inline void prefetch_block(const ContactView& cv, const ParticleView& pv,
 // one by one. kLarge: streamed slots and prefetched rows (disc_contact_block); a
 // template argument, so that a small model runs the loop it ran before (one loop for
 // both, testing the mode per block, cost 2-9% on the bonded 54x108 lattice).
-template <class Model, class F, bool kLarge>
+template <class Model, class Bond, class F, bool kLarge>
 BPM_HD inline void one_material_blocks(const ContactView& cv, const ParticleView& pv,
                                        const PairTableView<typename Model::Pair>& lv,
-                                       const PairTableView<ParallelBond::Pair>& bv, Real dt, Index begin, Index end,
+                                       const PairTableView<typename Bond::Pair>& bv, Real dt, Index begin, Index end,
                                        LaneSum& slip) {
   CellSums unused;
   constexpr Index B = kFirstDiscBlock;
@@ -355,15 +344,15 @@ BPM_HD inline void one_material_blocks(const ContactView& cv, const ParticleView
   for (; k + B <= end; k += B) {
     const Index a0 = cv.i[k];
     if constexpr (kLarge)
-      if (k + kPrefetchAhead + B <= end) prefetch_block<F>(cv, pv, k);
+      if (k + kPrefetchAhead + B <= end) prefetch_block<Bond, F>(cv, pv, k);
     if (cv.i[k + B - 1] - a0 < B && a0 + B <= pv.n) {
-      first_disc_block<Model, F, kLarge>(cv, pv, lv, bv, dt, k, slip);
+      first_disc_block<Model, Bond, F, kLarge>(cv, pv, lv, bv, dt, k, slip);
     } else {
       BPM_SIMD()
-      for (Index l = 0; l < B; ++l) disc_contact_body<Model, F, true>(cv, pv, lv, bv, dt, k + l, slip.lane[l], unused);
+      for (Index l = 0; l < B; ++l) disc_contact_body<Model, Bond, F, true>(cv, pv, lv, bv, dt, k + l, slip.lane[l], unused);
     }
   }
-  contact_groups<Model, F, true>(cv, pv, lv, bv, dt, k, end, slip);  // the last, partial group
+  contact_groups<Model, Bond, F, true>(cv, pv, lv, bv, dt, k, end, slip);  // the last, partial group
 }
 #endif
 
@@ -371,10 +360,10 @@ BPM_HD inline void one_material_blocks(const ContactView& cv, const ParticleView
 // (and with kPeriodic its cell sums). large_model: the model's slots outgrow the caches
 // (large_model_slots below), so the permuted blocks stream them and prefetch their rows;
 // the bits are the same either way.
-template <class Model, class F, bool kPeriodic = false>
+template <class Model, class Bond, class F, bool kPeriodic = false>
 BPM_HD inline ContactPassResult disc_contact_block(const ContactView& c, const ParticleView& p,
                                                    const PairTableView<typename Model::Pair>& law,
-                                                   const PairTableView<ParallelBond::Pair>& bonds,
+                                                   const PairTableView<typename Bond::Pair>& bonds,
                                                    Real dt, Index begin, Index end,
                                                    bool large_model = false) {
   // Local copies of the views: a store could alias a view held in memory, which would make
@@ -382,15 +371,15 @@ BPM_HD inline ContactPassResult disc_contact_block(const ContactView& c, const P
   const ContactView cv = c;
   const ParticleView pv = p;
   const PairTableView<typename Model::Pair> lv = law;
-  const PairTableView<ParallelBond::Pair> bv = bonds;
+  const PairTableView<typename Bond::Pair> bv = bonds;
   (void)large_model;  // used by the permuted blocks only
   LaneSum slip_lanes;
   Real slip = Real(0);
   ContactPassResult out;
   if constexpr (kPeriodic) {
     out.cell = lv.n_materials == 1
-                   ? periodic_contact_loop<Model, F, true>(cv, pv, lv, bv, pv.box, dt, begin, end, slip)
-                   : periodic_contact_loop<Model, F, false>(cv, pv, lv, bv, pv.box, dt, begin, end, slip);
+                   ? periodic_contact_loop<Model, Bond, F, true>(cv, pv, lv, bv, pv.box, dt, begin, end, slip)
+                   : periodic_contact_loop<Model, Bond, F, false>(cv, pv, lv, bv, pv.box, dt, begin, end, slip);
   } else {
     if (lv.n_materials == 1) {
 #if defined(BPM_FIRST_DISC_PERMUTE)
@@ -398,16 +387,16 @@ BPM_HD inline ContactPassResult disc_contact_block(const ContactView& c, const P
       auto on_line = [&](const Real32* slot) { return reinterpret_cast<std::uintptr_t>(slot + begin) % 64 == 0; };
       const bool stream = large_model && on_line(cv.fx) && on_line(cv.fy) && on_line(cv.ti) && on_line(cv.tj);
       if (stream) {
-        one_material_blocks<Model, F, true>(cv, pv, lv, bv, dt, begin, end, slip_lanes);
+        one_material_blocks<Model, Bond, F, true>(cv, pv, lv, bv, dt, begin, end, slip_lanes);
         _mm_sfence();  // the streamed slots visible before another thread gathers them
       } else {
-        one_material_blocks<Model, F, false>(cv, pv, lv, bv, dt, begin, end, slip_lanes);
+        one_material_blocks<Model, Bond, F, false>(cv, pv, lv, bv, dt, begin, end, slip_lanes);
       }
 #else
-      contact_groups<Model, F, true>(cv, pv, lv, bv, dt, begin, end, slip_lanes);
+      contact_groups<Model, Bond, F, true>(cv, pv, lv, bv, dt, begin, end, slip_lanes);
 #endif
     } else {
-      contact_groups<Model, F, false>(cv, pv, lv, bv, dt, begin, end, slip_lanes);
+      contact_groups<Model, Bond, F, false>(cv, pv, lv, bv, dt, begin, end, slip_lanes);
     }
     slip = slip_lanes.total();
   }
@@ -415,7 +404,7 @@ BPM_HD inline ContactPassResult disc_contact_block(const ContactView& c, const P
   // reduction next to the double one: counts came out as garbage).
   Index breaks = 0;
   if constexpr (F::kBonds)
-    for (Index k = begin; k < end; ++k) breaks += (cv.bond_state[k] & kBondJustBroken) != 0;
+    for (Index k = begin; k < end; ++k) breaks += (cv.bond_state[k] & kBondStepFlags) != 0;
   out.slip_loss = slip;
   out.breaks = breaks;
   return out;

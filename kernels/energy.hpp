@@ -3,7 +3,7 @@
 // bond's, never re-derived elsewhere.
 #pragma once
 #include "pair_kinematics.hpp"
-#include "parallel_bond.hpp"
+#include "bond_model.hpp"
 #include "segment_wall.hpp"
 #include "views.hpp"
 
@@ -12,7 +12,7 @@ namespace bpm {
 // Sums in double whatever Real is: energies are differences of large numbers.
 struct StrainEnergyTerms {
   double contacts = 0;  // contact springs, disc-disc and disc-wall
-  double bonds = 0;     // parallel bonds
+  double bonds = 0;     // bonds
   BPM_HD StrainEnergyTerms& operator+=(const StrainEnergyTerms& o) {
     contacts += o.contacts;
     bonds += o.bonds;
@@ -20,18 +20,21 @@ struct StrainEnergyTerms {
   }
 };
 
-template <class Model>
+template <class Model, class Bond>
 BPM_HD inline StrainEnergyTerms contact_strain_energy_body(const ContactView& c, const ParticleView& p,
                                                            const PairTableView<typename Model::Pair>& law,
-                                                           const PairTableView<ParallelBond::Pair>& bonds,
+                                                           const PairTableView<typename Bond::Pair>& bonds,
                                                            Index k) {
   StrainEnergyTerms e;
   const Index a = c.i[k], b = c.j[k];
   const Real ra = p.radius[a], rb = p.radius[b];
   const Real u = pair_overlap(p, a, b);
-  if (u > Real(0)) e.contacts = Model::stored_energy(law.of(p, a, b), u, Model::contact_radius(ra, rb), c.fs[k]);
-  if (c.bond_state[k] == kBondIntact)
-    e.bonds = bond_strain_energy(ParallelBond::geometry(bonds.of(p, a, b), ra, rb), {c.bfn[k], c.bfs[k], c.bm[k]});
+  const bool bonded = c.bond_state[k] == kBondIntact;
+  // A bond that replaces the contact law while it holds leaves the contact no energy.
+  if (u > Real(0) && !(Bond::kReplacesContact && bonded))
+    e.contacts = Model::stored_energy(law.of(p, a, b), u, Model::contact_radius(ra, rb), c.fs[k]);
+  if (bonded)
+    e.bonds = Bond::stored_energy(bonds.of(p, a, b), c, k, ra, rb);
   return e;
 }
 

@@ -24,7 +24,7 @@ struct HertzContact : IncrementalShearHistory {
   };
   static constexpr Param<Params> kParams[] = {
       {"hertz_shear_modulus", &Params::hertz_shear_modulus, "Pa", 1e3, 1e15, false,
-       "give the shear modulus G of the disc material in Pa, e.g. 10e9"},
+       "give the shear modulus G of the disc material in Pa, e.g. 10e9", ParamRole::kStiffness},
       {"hertz_poisson_ratio", &Params::hertz_poisson_ratio, "1", 0, 0.5, false,
        "give Poisson's ratio nu of the disc material in [0, 0.5], e.g. 0.2"}};
 

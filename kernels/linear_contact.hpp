@@ -15,9 +15,10 @@ struct LinearContact : IncrementalShearHistory {
     Real kn_over_ks = 1.7;        // ball normal-to-shear stiffness ratio
   };
   static constexpr Param<Params> kParams[] = {
-      {"contact_modulus", &Params::contact_modulus, "Pa", 1e3, 1e15, false, "give Ec in Pa, e.g. 12e9"},
+      {"contact_modulus", &Params::contact_modulus, "Pa", 1e3, 1e15, false, "give Ec in Pa, e.g. 12e9",
+       ParamRole::kStiffness},
       {"kn_over_ks", &Params::kn_over_ks, "1", 1e-3, 1e3, false,
-       "give the normal-to-shear stiffness ratio, e.g. 1.7"}};
+       "give the normal-to-shear stiffness ratio, e.g. 1.7", ParamRole::kStiffnessRatio}};
 
   struct Pair {
     Real kn, ks, mu;

@@ -3,7 +3,7 @@
 // every contact model, the bond, the energy terms and the crack records.
 #pragma once
 #include "math.hpp"
-#include "views.hpp"
+#include "particle_views.hpp"
 
 namespace bpm {
 

@@ -6,7 +6,7 @@
 // model's tangent stiffnesses (kernels/contact_model.hpp).
 #pragma once
 #include "pair_kinematics.hpp"
-#include "parallel_bond.hpp"
+#include "bond_model.hpp"
 #include "segment_wall.hpp"
 #include "views.hpp"
 
@@ -29,10 +29,10 @@ BPM_HD inline Real overlap_bound(const StiffnessQuery& q, Real overlap) {
   return q.count_candidates ? k_max(overlap, Real(0)) + q.skin : overlap;
 }
 
-template <class Model, bool kBonds>
+template <class Model, class Bond, bool kBonds>
 BPM_HD inline void add_pair_stiffness(StiffnessSum& s, const ContactView& c, const ParticleView& p,
                                       const PairTableView<typename Model::Pair>& law,
-                                      const PairTableView<ParallelBond::Pair>& bonds,
+                                      const PairTableView<typename Bond::Pair>& bonds,
                                       const StiffnessQuery& query, Index k, bool as_a) {
   const Index a = c.i[k], b = c.j[k];
   const Real ra = p.radius[a], rb = p.radius[b];
@@ -46,24 +46,24 @@ BPM_HD inline void add_pair_stiffness(StiffnessSum& s, const ContactView& c, con
   }
   if constexpr (kBonds) {
     if (c.bond_state[k] == kBondIntact)
-      ParallelBond::add_stiffness(ParallelBond::geometry(bonds.of(p, a, b), ra, rb), arm, s.kt, s.kr);
+      Bond::add_stiffness(bonds.of(p, a, b), c, k, ra, rb, arm, s.kt, s.kr);
   }
 }
 
 // kt_i and kr_i of ball q: its contacts, bonds and walls.
-template <class Model, bool kBonds>
+template <class Model, class Bond, bool kBonds>
 BPM_HD inline StiffnessSum stiffness_sum_body(const ParticleView& p, const ContactView& c,
                                               const WallContactView& wc, const WallView& walls,
                                               const GatherView& g,
                                               const PairTableView<typename Model::Pair>& law,
                                               const WallTableView<typename Model::Pair>& wall_law,
-                                              const PairTableView<ParallelBond::Pair>& bonds,
+                                              const PairTableView<typename Bond::Pair>& bonds,
                                               const StiffnessQuery& query, Index q) {
   StiffnessSum s;
   for (Index m = g.i_offset[q]; m < g.i_offset[q + 1]; ++m)
-    add_pair_stiffness<Model, kBonds>(s, c, p, law, bonds, query, m, true);
+    add_pair_stiffness<Model, Bond, kBonds>(s, c, p, law, bonds, query, m, true);
   for (Index m = g.j_offset[q]; m < g.j_offset[q + 1]; ++m)
-    add_pair_stiffness<Model, kBonds>(s, c, p, law, bonds, query, g.j_list[m], false);
+    add_pair_stiffness<Model, Bond, kBonds>(s, c, p, law, bonds, query, g.j_list[m], false);
   for (Index m = g.wall_offset[q]; m < g.wall_offset[q + 1]; ++m) {
     const Index w = wc.w[m];
     const SegmentPoint sp = closest_on_segment(p.x[q], p.y[q], walls.x0[w], walls.y0[w],
@@ -84,18 +84,18 @@ BPM_HD inline StiffnessSum stiffness_sum_body(const ParticleView& p, const Conta
 
 // min(m_i / kt_i, I_i / kr_i): the square of ball q's critical step (kHugeReal when
 // nothing restrains it).
-template <class Model, bool kBonds>
+template <class Model, class Bond, bool kBonds>
 BPM_HD inline Real critical_step2_body(const ParticleView& p, const ContactView& c,
                                        const WallContactView& wc, const WallView& walls,
                                        const GatherView& g,
                                        const PairTableView<typename Model::Pair>& law,
                                        const WallTableView<typename Model::Pair>& wall_law,
-                                       const PairTableView<ParallelBond::Pair>& bonds,
+                                       const PairTableView<typename Bond::Pair>& bonds,
                                        const StiffnessQuery& query, Index q) {
   // A clump member's step is its clump's (engine/stepper.cpp estimate_timestep).
   if (p.flags[q] & kFlagClump) return kHugeReal;
   const StiffnessSum s =
-      stiffness_sum_body<Model, kBonds>(p, c, wc, walls, g, law, wall_law, bonds, query, q);
+      stiffness_sum_body<Model, Bond, kBonds>(p, c, wc, walls, g, law, wall_law, bonds, query, q);
   Real dt2 = kHugeReal;
   if (s.kt > Real(0)) dt2 = k_min(dt2, Real(1) / (p.inv_mass[q] * s.kt));
   if (s.kr > Real(0)) dt2 = k_min(dt2, Real(1) / (p.inv_inertia[q] * s.kr));

@@ -15,6 +15,7 @@ add_executable(bpm_tests
   genesis_test.cpp
   hertz_contact_test.cpp
   io_test.cpp
+  law_table_test.cpp
   biaxial_test.cpp
   lab_tests_test.cpp
   loading_control_test.cpp
@@ -25,6 +26,25 @@ add_executable(bpm_tests
 target_link_libraries(bpm_tests PRIVATE bpm::specimens bpm::io hdf5::hdf5_cpp hdf5::hdf5 Catch2::Catch2 bpm_options)
 target_include_directories(bpm_tests PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 catch_discover_tests(bpm_tests)
+
+# The engine built once more with two test-only laws (tests/laws/extra_laws.hpp: a fourth
+# contact law and a second bonded law, each one header and one list entry): they pass the
+# law table and run a small UCS. One ISA level and no OpenVDB: only the laws differ.
+set_source_files_properties(${CMAKE_BINARY_DIR}/engine/generated/version.cpp PROPERTIES GENERATED TRUE)
+add_library(bpm_extra_laws_engine STATIC ${BPM_ENGINE_SOURCES} ${BPM_SPECIMENS_SOURCES} ${BPM_IO_SOURCES_NO_VDB})
+add_dependencies(bpm_extra_laws_engine bpm_git_sha)
+target_compile_definitions(bpm_extra_laws_engine PUBLIC BPM_EXTRA_LAWS="tests/laws/extra_laws.hpp")
+target_link_libraries(bpm_extra_laws_engine PUBLIC bpm_kernels Threads::Threads Eigen3::Eigen hdf5::hdf5_cpp hdf5::hdf5
+                      PRIVATE bpm_options nlohmann_json::nlohmann_json)
+target_include_directories(bpm_extra_laws_engine PRIVATE ${HDF5_INCLUDE_DIRS})
+add_executable(bpm_extra_laws_test main.cpp laws/extra_laws_test.cpp)
+target_link_libraries(bpm_extra_laws_test PRIVATE bpm_extra_laws_engine Catch2::Catch2 bpm_options)
+target_include_directories(bpm_extra_laws_test PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+catch_discover_tests(bpm_extra_laws_test TEST_PREFIX "extra_laws: ")
+
+# No include runs from a lower floor to a higher one (docs/engine-design.md "Floors"),
+# in headers and sources alike.
+add_test(NAME layer_floors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers/include_floors.sh ${PROJECT_SOURCE_DIR})
 
 # Long validations, run on demand: ctest -L validation (about two minutes on 2 cores).
 add_executable(bpm_validation main.cpp validation/validation_test.cpp)

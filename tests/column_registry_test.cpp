@@ -10,27 +10,27 @@
 
 #include "engine/io/checkpoint.hpp"
 #include "helpers.hpp"
+#include "kernels/contact_view.hpp"
 #include "specimens/vessel_packing.hpp"
 
 using namespace bpm;
 
 namespace {
 
-// The linear law plus one history column of its own: a tag per pair.
-struct TaggedContact : LinearContact {
-  static constexpr ColumnSpec kTag{"test_tag", "1", "test-only pair history", kColumnHistory};
-  template <class Table>
-  static void declare_history(Table& t) {
-    LinearContact::declare_history(t);
-    t.template declare<Real>(kTag);
-  }
+// One more history column, declared as a law declares its state (kernels/state_columns.hpp):
+// a tag per pair. The view it would bind into is a test-only one.
+#define BPM_TEST_TAG_COLUMNS(COLUMN, BLOCK) COLUMN(Real, test_tag, "1", "test-only pair history", kColumnHistory)
+struct TagState {
+  BPM_STATE_MEMBERS(BPM_TEST_TAG_COLUMNS)
+  BPM_STATE_DECLARE(TagState, BPM_TEST_TAG_COLUMNS)
 };
+struct TaggedView : ContactView, TagState {};
 
 // Declares a model's history through the public face, as the engine's own store does.
 struct FacadeDeclarer {
   Simulation& sim;
-  template <class T>
-  void declare(const ColumnSpec& spec, T* ContactView::* = nullptr) {
+  template <class T, class Field>
+  void declare(const ColumnSpec& spec, Field) {
     sim.declare_column<T>(Store::kContacts, spec);
   }
 };
@@ -68,7 +68,7 @@ TEST_CASE("a model's extra history column survives rebuilds, reorders and a chec
   sim.set_friction(mat, 0.5);
   sim.step(1);
   FacadeDeclarer declarer{sim};
-  TaggedContact::declare_history(declarer);  // the only change
+  TagState::declare<TaggedView>(declarer);  // the only change
   {
     const std::span<Real> tag = sim.writable_column<Real>(Store::kContacts, "test_tag");
     for (std::size_t k = 0; k < tag.size(); ++k) tag[k] = tag_of(pair_of(sim, k));

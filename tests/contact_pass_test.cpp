@@ -124,10 +124,10 @@ TEST_CASE("the contact pass over a chunk gives each contact the law's own bits",
     const ContactView c = one.contacts();
     const ParticleView p = one.particles();
     CellSums unused;
-    for (Index k = 0; k < c.n; ++k) disc_contact_body<LinearContact, F, true>(c, p, law, bonds, dt, k, slip_one, unused);
+    for (Index k = 0; k < c.n; ++k) disc_contact_body<LinearContact, ParallelBond, F, true>(c, p, law, bonds, dt, k, slip_one, unused);
   }
   const ContactPassResult r =
-      disc_contact_block<LinearContact, F>(chunk.contacts(), chunk.particles(), law, bonds, dt, 0, chunk.contacts().n);
+      disc_contact_block<LinearContact, ParallelBond, F>(chunk.contacts(), chunk.particles(), law, bonds, dt, 0, chunk.contacts().n);
 
   // Every slot and history column to the bit.
   auto same_contacts = [&](const Scene& a, const Scene& b) {
@@ -148,7 +148,7 @@ TEST_CASE("the contact pass over a chunk gives each contact the law's own bits",
 
   // As a large model runs it (slots streamed past the caches, rows prefetched): the same bits.
   Scene large = make_scene();
-  const ContactPassResult rl = disc_contact_block<LinearContact, F>(large.contacts(), large.particles(), law, bonds,
+  const ContactPassResult rl = disc_contact_block<LinearContact, ParallelBond, F>(large.contacts(), large.particles(), law, bonds,
                                                                     dt, 0, large.contacts().n, true);
   same_contacts(one, large);
   CHECK(rl.slip_loss == r.slip_loss);

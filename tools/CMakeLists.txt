@@ -11,7 +11,7 @@ add_library(bpm_scene STATIC
   scene/shortcuts.cpp
   scene/table_reader.cpp
   scene/units.cpp)
-target_link_libraries(bpm_scene PUBLIC bpm_engine bpm_io tomlplusplus::tomlplusplus PRIVATE bpm_options)
+target_link_libraries(bpm_scene PUBLIC bpm_specimens bpm_io tomlplusplus::tomlplusplus PRIVATE bpm_options)
 target_compile_definitions(bpm_scene PRIVATE BPM_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/bpm2d")
 target_link_libraries(bpm_scene PRIVATE ${CMAKE_DL_LIBS})
 # The build tree's own share/bpm2d (found relative to bin/bpm2d and python/, as installed).

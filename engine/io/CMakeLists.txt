@@ -5,6 +5,16 @@ if(BPM_WITH_VDB)
 else()
   set(_vdb vdb_export_none.cpp)
 endif()
+set(BPM_IO_SOURCES_NO_VDB
+  ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/h5_registry.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/output_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/packing_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/run_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/summary_json.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/vtp_writer.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/vdb_export_none.cpp)
+set(BPM_IO_SOURCES_NO_VDB ${BPM_IO_SOURCES_NO_VDB} PARENT_SCOPE)
 add_library(bpm_io STATIC
   checkpoint.cpp
   h5_registry.cpp

@@ -18,6 +18,7 @@ constexpr std::int64_t kCheckpointVersion = 2;
 void write_material(H5::Group& g, const Material& m) {
   h5::write_string_attribute(g, "name", m.name);
   h5::write_string_attribute(g, "contact_model", m.contact_model);
+  h5::write_string_attribute(g, "bond_model", m.bond_model);
   for_each_material_param(m, [&](const ParamInfo& p, const Real& v) { h5::write_attribute<Real>(g, p.name, v); });
 }
 
@@ -25,6 +26,8 @@ Material read_material(const H5::Group& g) {
   Material m;
   m.name = h5::read_string_attribute(g, "name");
   m.contact_model = h5::read_string_attribute(g, "contact_model");
+  // A checkpoint older than bond models as types had the parallel bond, the default.
+  if (g.attrExists("bond_model")) m.bond_model = h5::read_string_attribute(g, "bond_model");
   for_each_material_param(m, [&](const ParamInfo& p, Real& v) {
     if (g.attrExists(p.name)) v = h5::read_attribute<Real>(g, p.name);
   });

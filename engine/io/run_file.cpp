@@ -9,6 +9,7 @@
 #include "engine/io/frame_geometry.hpp"
 #include "engine/io/h5_registry.hpp"
 #include "engine/io/output_file.hpp"
+#include "kernels/contact_view.hpp"
 
 namespace bpm {
 
@@ -215,9 +216,12 @@ void RunFile::write_bonds_and_cracks(const Simulation& sim) {
     if (!finite) h5::write_string_attribute(b, "omitted", "bond forces were not finite when the run failed");
     write_described(b, "id_a", ida, "", "first disc id");
     write_described(b, "id_b", idb, "", "second disc id");
-    // The parallel bond's own columns, as its model declares them.
+    // Every bonded law's own columns, as the laws declare them (kernels/law_list.hpp).
     ColumnTable<ContactView> bond_columns;
-    ParallelBond::declare_history(bond_columns);
+    BondModels::for_each([&](auto model) {
+      using States = typename decltype(model)::type::ContactState;
+      InheritAll<UniqueTypes<States>>::template declare_all<ContactView>(bond_columns);
+    });
     for (const ColumnInfo& c : sim.columns(Store::kContacts))
       if (bond_columns.find(c.name)) h5::write_column_data(b, c, sim.column_data(Store::kContacts, c.name), &bonded);
     H5::Group cr = impl_->file.createGroup("/cracks");

@@ -1,16 +1,14 @@
 // Compile-only check: every kernel header instantiated in __global__ functions for
-// every contact model, so the build breaks the day a kernel stops being device-clean.
-// Nothing here runs.
+// every law of kernels/law_list.hpp (each contact law with each bonded law), so the
+// build breaks the day a kernel or a law stops being device-clean. The bodies are the
+// host's own headers: the same source. Nothing here runs.
 #include "kernels/cell_sort.hpp"
 #include "kernels/clump_pass.hpp"
 #include "kernels/contact_pass.hpp"
 #include "kernels/energy.hpp"
 #include "kernels/features.hpp"
-#include "kernels/hertz_contact.hpp"
 #include "kernels/leapfrog.hpp"
-#include "kernels/linear_contact.hpp"
-#include "kernels/no_contact.hpp"
-#include "kernels/parallel_bond.hpp"
+#include "kernels/law_list.hpp"
 #include "kernels/rng.hpp"
 #include "kernels/segment_wall.hpp"
 #include "kernels/timestep.hpp"
@@ -18,17 +16,17 @@
 
 namespace bpm {
 
-template <class Model, class F, bool kPeriodic>
+template <class Model, class Bond, class F, bool kPeriodic>
 __global__ void contact_kernel(ContactView c, ParticleView p, PairTableView<typename Model::Pair> law,
-                               PairTableView<ParallelBond::Pair> bonds, Real dt, ContactPassResult* out) {
+                               PairTableView<typename Bond::Pair> bonds, Real dt, ContactPassResult* out) {
   const Index k = blockIdx.x * blockDim.x + threadIdx.x;
   if (k < c.n) {
     Real slip = 0;
     CellSums cell;
-    disc_contact_body<Model, F, false, kPeriodic>(c, p, law, bonds, dt, k, slip, cell, p.box);
+    disc_contact_body<Model, Bond, F, false, kPeriodic>(c, p, law, bonds, dt, k, slip, cell, p.box);
     out[k].slip_loss = slip;
     out[k].cell = cell;
-    out[k].breaks = (c.bond_state[k] & kBondJustBroken) != 0;
+    out[k].breaks = (c.bond_state[k] & kBondStepFlags) != 0;
   }
 }
 
@@ -51,19 +49,19 @@ __global__ void integrate_kernel(ParticleView p, ContactView c, WallContactView 
   }
 }
 
-template <class Model, bool kBonds>
+template <class Model, class Bond, bool kBonds>
 __global__ void timestep_kernel(ParticleView p, ContactView c, WallContactView wc, WallView w, GatherView g,
                                 PairTableView<typename Model::Pair> law, WallTableView<typename Model::Pair> wl,
-                                PairTableView<ParallelBond::Pair> bonds, StiffnessQuery query, Real* out) {
+                                PairTableView<typename Bond::Pair> bonds, StiffnessQuery query, Real* out) {
   const Index q = blockIdx.x * blockDim.x + threadIdx.x;
-  if (q < p.n) out[q] = critical_step2_body<Model, kBonds>(p, c, wc, w, g, law, wl, bonds, query, q);
+  if (q < p.n) out[q] = critical_step2_body<Model, Bond, kBonds>(p, c, wc, w, g, law, wl, bonds, query, q);
 }
 
-template <class Model>
+template <class Model, class Bond>
 __global__ void energy_kernel(ContactView c, ParticleView p, PairTableView<typename Model::Pair> law,
-                              PairTableView<ParallelBond::Pair> bonds, StrainEnergyTerms* out) {
+                              PairTableView<typename Bond::Pair> bonds, StrainEnergyTerms* out) {
   const Index k = blockIdx.x * blockDim.x + threadIdx.x;
-  if (k < c.n) out[k] = contact_strain_energy_body<Model>(c, p, law, bonds, k);
+  if (k < c.n) out[k] = contact_strain_energy_body<Model, Bond>(c, p, law, bonds, k);
 }
 
 template <class F>
@@ -90,30 +88,26 @@ using Plain = Features<false, false, false, false>;
 using Frictional = Features<true, false, true, true>;
 using Bonded = Features<true, true, true, true>;
 
-#define BPM_INSTANTIATE_MODEL(M)                                                                         \
-  template __global__ void contact_kernel<M, Plain, false>(ContactView, ParticleView, PairTableView<M::Pair>, \
-                                                           PairTableView<ParallelBond::Pair>, Real,      \
-                                                           ContactPassResult*);                          \
-  template __global__ void contact_kernel<M, Bonded, false>(ContactView, ParticleView, PairTableView<M::Pair>, \
-                                                            PairTableView<ParallelBond::Pair>, Real,     \
-                                                            ContactPassResult*);                         \
-  template __global__ void contact_kernel<M, Bonded, true>(ContactView, ParticleView, PairTableView<M::Pair>, \
-                                                           PairTableView<ParallelBond::Pair>, Real,      \
-                                                           ContactPassResult*);                          \
-  template __global__ void wall_kernel<M, Plain>(WallContactView, ParticleView, WallView,               \
-                                                 WallTableView<M::Pair>, Real, Real*);                   \
-  template __global__ void wall_kernel<M, Frictional>(WallContactView, ParticleView, WallView,          \
-                                                      WallTableView<M::Pair>, Real, Real*);              \
-  template __global__ void timestep_kernel<M, true>(ParticleView, ContactView, WallContactView, WallView, \
-                                                    GatherView, PairTableView<M::Pair>,                  \
-                                                    WallTableView<M::Pair>, PairTableView<ParallelBond::Pair>, \
-                                                    StiffnessQuery, Real*);                              \
-  template __global__ void energy_kernel<M>(ContactView, ParticleView, PairTableView<M::Pair>,          \
-                                            PairTableView<ParallelBond::Pair>, StrainEnergyTerms*);
+// Naming a kernel's specialisation in host code makes nvcc compile it for the device:
+// every pair of a contact law and a bonded law, from the one list of laws.
+template <class Model, class Bond>
+void instantiate_laws() {
+  (void)&contact_kernel<Model, Bond, Plain, false>;
+  (void)&contact_kernel<Model, Bond, Bonded, false>;
+  (void)&contact_kernel<Model, Bond, Bonded, true>;
+  (void)&wall_kernel<Model, Plain>;
+  (void)&wall_kernel<Model, Frictional>;
+  (void)&timestep_kernel<Model, Bond, true>;
+  (void)&energy_kernel<Model, Bond>;
+}
 
-BPM_INSTANTIATE_MODEL(LinearContact)
-BPM_INSTANTIATE_MODEL(HertzContact)
-BPM_INSTANTIATE_MODEL(NoContact)
+void instantiate_every_law() {
+  ContactModels::for_each([](auto contact) {
+    BondModels::for_each([](auto bond) {
+      instantiate_laws<typename decltype(contact)::type, typename decltype(bond)::type>();
+    });
+  });
+}
 
 template __global__ void integrate_kernel<Bonded>(ParticleView, ContactView, WallContactView, GatherView,
                                                   StepConstants, IntegrateResult*);

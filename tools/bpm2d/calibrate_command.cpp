@@ -43,12 +43,23 @@ struct CalibrateOptions {
   std::string material_file, out = "out/calibrate", executor = "local";
 };
 
-// The moves, as factors on the starting material.
+// The moves, as factors on the starting material: each scales the parameters whose
+// role (kernels/contact_model.hpp ParamRole, tagged on every law's Param list) it is.
 struct Factors {
-  double modulus = 1;  // contact_modulus and pb_modulus
-  double ratio = 1;    // kn_over_ks and pb_kn_over_ks
-  double tensile = 1;  // pb_tensile_mean and _std
-  double shear = 1;    // pb_shear_mean and _std
+  double modulus = 1;  // ParamRole::kStiffness (contact_modulus, pb_modulus, ...)
+  double ratio = 1;    // ParamRole::kStiffnessRatio (kn_over_ks, pb_kn_over_ks, ...)
+  double tensile = 1;  // ParamRole::kStrength (pb_tensile_mean and _std, ...)
+  double shear = 1;    // ParamRole::kShearStrength (pb_shear_mean and _std, ...)
+  double of(ParamRole role) const {
+    switch (role) {
+      case ParamRole::kStiffness: return modulus;
+      case ParamRole::kStiffnessRatio: return ratio;
+      case ParamRole::kStrength: return tensile;
+      case ParamRole::kShearStrength: return shear;
+      case ParamRole::kNone: break;
+    }
+    return 1;
+  }
 };
 
 // What an iteration measured: the mean over the seeds and its standard error.
@@ -63,24 +74,19 @@ bool asked(double v) { return std::isfinite(v); }
 Material apply(const Material& m0, const Factors& f) {
   Material m = m0;
   m.name = m0.name + "_calibrated";
-  m.contact_modulus *= f.modulus;
-  m.hertz_shear_modulus *= f.modulus;
-  m.pb_modulus *= f.modulus;
-  m.kn_over_ks *= f.ratio;
-  m.pb_kn_over_ks *= f.ratio;
-  m.pb_tensile_mean *= f.tensile;
-  m.pb_tensile_std *= f.tensile;
-  m.pb_shear_mean *= f.shear;
-  m.pb_shear_std *= f.shear;
+  for_each_material_param(m, [&](const ParamInfo& p, Real& v) {
+    if (p.role != ParamRole::kNone) v *= f.of(p.role);
+  });
   return m;
 }
 
 // The material as a [material] table of a scene (docs/scene-format.md), SI numbers.
 std::string material_toml(const Material& m, const std::string& comment) {
   std::ostringstream os;
-  os << comment << "[material]\nname = \"" << m.name << "\"\ncontact_model = \"" << m.contact_model << "\"\n";
+  os << comment << "[material]\nname = \"" << m.name << "\"\ncontact_model = \"" << m.contact_model
+     << "\"\nbond_model = \"" << m.bond_model << "\"\n";
   for_each_material_param(m, [&](const ParamInfo& p, const Real& v) {
-    if (*p.owner && std::string(p.owner) != "bond" && p.owner != m.contact_model) return;
+    if (!material_uses(m, p)) return;
     os << p.name << " = " << number(v) << (*p.unit && std::string(p.unit) != "1" ? "  # " + std::string(p.unit) : "")
        << "\n";
   });
@@ -336,15 +342,21 @@ Factors next_factors(const CalibrateOptions& o, const Material& m0, const Factor
     }
     const double want = (o.nu - m.nu) / s.nu_slope;
     n.ratio = f.ratio * det::exp(std::clamp(want, -kMaxLogRatioStep, kMaxLogRatioStep));
-    const double lo = std::max(kRatioLo / m0.kn_over_ks, kRatioLo / m0.pb_kn_over_ks);
-    const double hi = std::min(kRatioHi / m0.kn_over_ks, kRatioHi / m0.pb_kn_over_ks);
+    // Every stiffness ratio the material's laws read stays within [kRatioLo, kRatioHi].
+    double lo = 0, hi = HUGE_VAL;
+    std::string ratios;
+    for_each_material_param(m0, [&](const ParamInfo& p, const Real& v) {
+      if (p.role != ParamRole::kStiffnessRatio || !material_uses(m0, p)) return;
+      lo = std::max(lo, kRatioLo / v);
+      hi = std::min(hi, kRatioHi / v);
+      ratios += (ratios.empty() ? "" : ", ") + std::string(p.name) + " " + number(v * f.ratio);
+    });
     // Out of reach: already at a bound and asked past it, or asked more than 2x past one.
     const double needed = f.ratio * det::exp(want);
     if ((n.ratio < lo && f.ratio <= lo * 1.0001) || (n.ratio > hi && f.ratio >= hi * 0.9999) || needed < lo / 2 ||
         needed > 2 * hi)
       throw Error("--target-nu " + number(o.nu) + ": out of reach: nu = " + number(m.nu) +
-                  " with the stiffness ratios kn/ks at their bound (" + number(m0.kn_over_ks * f.ratio) + ", bonds " +
-                  number(m0.pb_kn_over_ks * f.ratio) + "; the model keeps them in [" + number(kRatioLo) + ", " +
+                  " with the stiffness ratios at their bound (" + ratios + "; the model keeps them in [" + number(kRatioLo) + ", " +
                   number(kRatioHi) + "]); ask a nu nearer " + number(m.nu));
     n.ratio = std::clamp(n.ratio, lo, hi);
   }

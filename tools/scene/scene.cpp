@@ -31,12 +31,15 @@ Kind kind_of_unit(const std::string& unit) {
 void read_material(TableReader t, Material& m) {
   m.name = t.text("name", m.name);
   m.contact_model = t.text("contact_model", m.contact_model, ContactModels::name_list());
+  m.bond_model = t.text("bond_model", m.bond_model, BondModels::name_list());
   for_each_material_param(m, [&](const ParamInfo& p, Real& v) {
-    const bool other_law = *p.owner && std::string(p.owner) != "bond" && p.owner != m.contact_model;
-    if (other_law && t.has(p.name))
-      t.fail(p.name, "...", std::string("is a parameter of contact_model \"") + p.owner + "\", and this material uses \"" +
-                                m.contact_model + "\"",
-             std::string("set contact_model = \"") + p.owner + "\", or remove the key");
+    if (!material_uses(m, p) && t.has(p.name)) {
+      const bool contact = p.owner_kind == ParamOwner::kContactLaw;
+      const std::string key = contact ? "contact_model" : "bond_model";
+      t.fail(p.name, "...", "is a parameter of " + key + " \"" + p.owner + "\", and this material uses \"" +
+                                (contact ? m.contact_model : m.bond_model) + "\"",
+             "set " + key + " = \"" + p.owner + "\", or remove the key");
+    }
     v = static_cast<Real>(t.quantity(p.name, kind_of_unit(p.unit), v, p.lo, p.hi, p.lo_open));
   });
   t.finish();

@@ -145,6 +145,7 @@ PYBIND11_MODULE(bpm2d, m) {
                    const std::string k = py::str(key);
                    if (k == "name") mat.name = value.cast<std::string>();
                    else if (k == "contact_model") mat.contact_model = value.cast<std::string>();
+                   else if (k == "bond_model") mat.bond_model = value.cast<std::string>();
                    else {
                      bool found = false;
                      for_each_material_param(mat, [&](const ParamInfo& p, Real& v) {
@@ -157,7 +158,8 @@ PYBIND11_MODULE(bpm2d, m) {
                }),
                "Table 1 concrete of the study, with any parameter given by name")
       .def_readwrite("name", &Material::name)
-      .def_readwrite("contact_model", &Material::contact_model);
+      .def_readwrite("contact_model", &Material::contact_model)
+      .def_readwrite("bond_model", &Material::bond_model);
   {
     Material probe;
     for_each_material_param(probe, [&](const ParamInfo& p, Real&) {

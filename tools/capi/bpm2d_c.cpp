@@ -1,6 +1,6 @@
-// The C API (engine/capi/bpm2d.h) over the Simulation facade: every call is guarded so
+// The C API (tools/capi/bpm2d.h) over the Simulation facade: every call is guarded so
 // that no C++ exception crosses into C; the message is kept per thread.
-#include "engine/capi/bpm2d.h"
+#include "tools/capi/bpm2d.h"
 
 #include <cstring>
 #include <exception>
