@@ -20,6 +20,10 @@ set(BPM_ENGINE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/neighbor_search.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/particle_store.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/simulation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/simulation_columns.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/simulation_walls.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bond_install.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/clump_build.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/stepper.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/stepper_periodic.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/periodic_cell.cpp

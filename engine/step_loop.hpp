@@ -11,6 +11,7 @@
 #include "engine/stepper.hpp"
 #include "engine/wall_motion.hpp"
 #include "kernels/clump_pass.hpp"
+#include "engine/contact_blocks_x86.hpp"
 #include "kernels/contact_pass.hpp"
 #include "kernels/features.hpp"
 #include "kernels/leapfrog.hpp"
@@ -47,7 +48,7 @@ std::int64_t step_loop(World& w, const ContactLaw<Model>& law_tables, const Bond
 
     const bool large = large_model_slots(cv.n);
     const ContactPassResult cres = be.ordered_blocks<ContactPassResult>(cv.n, [=](Index begin, Index end) BPM_LOOP_BODY {
-      return disc_contact_block<Model, Bond, F, kPeriodic>(cv, pv, law, bonds, dt_inc, begin, end, large);
+      return disc_contact_block<Model, Bond, F, kPeriodic, HostContactBlocks>(cv, pv, law, bonds, dt_inc, begin, end, large);
     });
     std::uint64_t t1 = clock_ticks();
     w.timers.forces += t1 - t0;

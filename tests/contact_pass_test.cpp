@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/aligned_vector.hpp"
+#include "engine/contact_blocks_x86.hpp"
 #include "kernels/contact_pass.hpp"
 #include "kernels/features.hpp"
 #include "kernels/linear_contact.hpp"
@@ -127,7 +128,7 @@ TEST_CASE("the contact pass over a chunk gives each contact the law's own bits",
     for (Index k = 0; k < c.n; ++k) disc_contact_body<LinearContact, ParallelBond, F, true>(c, p, law, bonds, dt, k, slip_one, unused);
   }
   const ContactPassResult r =
-      disc_contact_block<LinearContact, ParallelBond, F>(chunk.contacts(), chunk.particles(), law, bonds, dt, 0, chunk.contacts().n);
+      disc_contact_block<LinearContact, ParallelBond, F, false, HostContactBlocks>(chunk.contacts(), chunk.particles(), law, bonds, dt, 0, chunk.contacts().n);
 
   // Every slot and history column to the bit.
   auto same_contacts = [&](const Scene& a, const Scene& b) {
@@ -148,11 +149,18 @@ TEST_CASE("the contact pass over a chunk gives each contact the law's own bits",
 
   // As a large model runs it (slots streamed past the caches, rows prefetched): the same bits.
   Scene large = make_scene();
-  const ContactPassResult rl = disc_contact_block<LinearContact, ParallelBond, F>(large.contacts(), large.particles(), law, bonds,
+  const ContactPassResult rl = disc_contact_block<LinearContact, ParallelBond, F, false, HostContactBlocks>(large.contacts(), large.particles(), law, bonds,
                                                                     dt, 0, large.contacts().n, true);
   same_contacts(one, large);
   CHECK(rl.slip_loss == r.slip_loss);
   CHECK(rl.breaks == r.breaks);
+  // The portable loop a device runs (kernels/contact_pass.hpp GroupedContacts): the same bits.
+  Scene grouped = make_scene();
+  const ContactPassResult rg = disc_contact_block<LinearContact, ParallelBond, F, false, GroupedContacts>(
+      grouped.contacts(), grouped.particles(), law, bonds, dt, 0, grouped.contacts().n, true);
+  same_contacts(one, grouped);
+  CHECK(rg.slip_loss == r.slip_loss);
+  CHECK(rg.breaks == r.breaks);
 
   // Independent values, from the scene as made (contacts of disc 0: (0,1), (0,2), (0,5)).
   const Scene fresh = make_scene();
