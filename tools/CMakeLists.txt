@@ -2,6 +2,7 @@
 # the lab-test shortcuts, the helper scripts. The bpm2d command and the Python module
 # are both faces of it.
 add_library(bpm_scene STATIC
+  scene/finite_outputs.cpp
   scene/output_folder.cpp
   scene/progress.cpp
   scene/run_scene.cpp
@@ -10,7 +11,8 @@ add_library(bpm_scene STATIC
   scene/scripts.cpp
   scene/shortcuts.cpp
   scene/table_reader.cpp
-  scene/units.cpp)
+  scene/units.cpp
+  scene/keys_table.cpp)
 target_link_libraries(bpm_scene PUBLIC bpm_specimens bpm_io tomlplusplus::tomlplusplus PRIVATE bpm_options)
 target_compile_definitions(bpm_scene PRIVATE BPM_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/bpm2d")
 target_link_libraries(bpm_scene PRIVATE ${CMAKE_DL_LIBS})
@@ -33,6 +35,7 @@ if(BPM_BUILD_TOOLS)
     bpm2d/main.cpp
     bpm2d/biaxial_set.cpp
     bpm2d/calibrate_command.cpp
+    bpm2d/calibrate_search.cpp
     bpm2d/executor.cpp
     bpm2d/demo_command.cpp
     bpm2d/lab_commands.cpp

@@ -34,6 +34,12 @@ int main(void) {
   int mat = -1;
   check(bpm_add_material(sim, "linear", &mat) == BPM_OK && mat == 0, "add material");
   check(bpm_set_material(sim, mat, "pb_tensile_mean", 40e6) == BPM_OK, "set a bond strength by name");
+  check(strstr(bpm_contact_models(), "none") != NULL && strstr(bpm_contact_models(), "hertz") != NULL,
+        "the contact laws listed");
+  check(strcmp(bpm_bond_models(), "parallel") == 0, "the bonded laws listed");
+  check(bpm_set_material_law(sim, mat, "bond_model", "parallel") == BPM_OK, "set the bonded law by name");
+  check_error(bpm_set_material_law(sim, mat, "bond_model", "glue"), BPM_ERROR_INPUT, "bond_model",
+              "an unknown bonded law is refused, naming the key");
   check(bpm_build_rectangle(sim, 0.003, 0.006, 0.27e-3, 3) == BPM_OK, "build a 3 x 6 mm bonded specimen");
   size_t n = 0;
   check(bpm_count(sim, BPM_PARTICLES, &n) == BPM_OK && n > 20, "disc count");

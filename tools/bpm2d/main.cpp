@@ -3,17 +3,20 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 
 #include "engine/error.hpp"
 #include "engine/io/output_file.hpp"
 #include "engine/isa.hpp"
+#include "engine/material.hpp"
 #include "engine/simulation.hpp"
 #include "engine/version.hpp"
 #include "kernels/config.hpp"
 #include "calibrate_command.hpp"
 #include "demo_command.hpp"
 #include "lab_commands.hpp"
+#include "tools/scene/keys_table.hpp"
 #include "tools/scene/run_scene.hpp"
 #include "study_command.hpp"
 
@@ -26,10 +29,19 @@ int main(int argc, char** argv) {
   bpm::cli::add_scene_commands(app, exit_code);
   bpm::cli::add_study_command(app, exit_code);
   bpm::cli::add_calibrate_command(app, exit_code);
-  app.add_subcommand("info", "Version, build options and threads")->callback([] {
+  CLI::App* info = app.add_subcommand("info", "Version, build options and threads");
+  auto keys = std::make_shared<bool>(false);
+  info->add_flag("--keys", *keys, "print every [material] key of every law as a Markdown table (docs/scene-format.md)");
+  info->callback([keys] {
+    if (*keys) {
+      std::fputs(bpm::scene::material_keys_table().c_str(), stdout);
+      return;
+    }
     std::printf("bpm2d %s\nreal type: %s\nthreads available: %d\n", bpm::kVersion,
                 sizeof(bpm::Real) == 8 ? "double" : "float", bpm::available_cores());
     std::printf("step loop isa: %s (built for: %s)\n", bpm::kernel_isa(), bpm::kernel_isas_built().c_str());
+    std::printf("contact laws: %s\nbonded laws: %s\n", bpm::ContactModels::names().c_str(),
+                bpm::BondModels::names().c_str());
   });
   bpm::cli::install_interrupt_handler();
   try {

@@ -59,6 +59,10 @@ typedef struct {
 
 BPM_C_API const char* bpm_version(void);
 BPM_C_API const char* bpm_last_error(void);
+/* The laws this build has, as "linear, hertz, none": the names bpm_add_material and
+ * bpm_set_material_law take (generated from the engine's list of laws). */
+BPM_C_API const char* bpm_contact_models(void);
+BPM_C_API const char* bpm_bond_models(void);
 BPM_C_API bpm_settings bpm_settings_default(void);
 
 BPM_C_API bpm_status bpm_create(const bpm_settings* settings /* NULL: defaults */, bpm_sim** out);
@@ -66,8 +70,11 @@ BPM_C_API void bpm_destroy(bpm_sim* sim); /* NULL is ignored */
 
 /* Materials: Table 1 concrete of the study, then any parameter by its name (the scene
  * keys of docs/scene-format.md: "contact_modulus", "pb_tensile_mean", ...). */
-BPM_C_API bpm_status bpm_add_material(bpm_sim* sim, const char* contact_model /* "linear", "hertz" */,
+BPM_C_API bpm_status bpm_add_material(bpm_sim* sim, const char* contact_model /* one of bpm_contact_models() */,
                                       int* index);
+/* A material's law by its key: "contact_model" (bpm_contact_models()) or "bond_model"
+ * (bpm_bond_models()). */
+BPM_C_API bpm_status bpm_set_material_law(bpm_sim* sim, int material, const char* key, const char* name);
 BPM_C_API bpm_status bpm_set_material(bpm_sim* sim, int material, const char* parameter, double value);
 
 /* n discs at once; material may be NULL (all 0); ids (n) receives their ids, may be NULL. */

@@ -73,6 +73,25 @@ bpm_type type_of(bpm::ColumnType t) { return static_cast<bpm_type>(static_cast<i
 extern "C" {
 
 const char* bpm_version(void) { return bpm::kVersion; }
+
+namespace {
+// "linear, hertz, none": a list's names without the quotes Models::names() puts round them.
+std::string plain_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+}  // namespace
+
+const char* bpm_contact_models(void) {
+  static const std::string names = plain_names(bpm::ContactModels::name_list());
+  return names.c_str();
+}
+
+const char* bpm_bond_models(void) {
+  static const std::string names = plain_names(bpm::BondModels::name_list());
+  return names.c_str();
+}
 const char* bpm_last_error(void) { return g_last_error.c_str(); }
 
 bpm_settings bpm_settings_default(void) {
@@ -103,6 +122,23 @@ bpm_status bpm_add_material(bpm_sim* sim, const char* contact_model, int* index)
     if (contact_model) m.contact_model = contact_model;
     const bpm::Index k = sim->sim.add_material(m);
     if (index) *index = k;
+    return BPM_OK;
+  });
+}
+
+bpm_status bpm_set_material_law(bpm_sim* sim, int material, const char* key, const char* name) {
+  if (!sim) return null_argument("bpm_set_material_law", "sim");
+  if (!key) return null_argument("bpm_set_material_law", "key");
+  if (!name) return null_argument("bpm_set_material_law", "name");
+  return guarded("bpm_set_material_law", [&] {
+    if (material < 0 || material >= static_cast<int>(sim->sim.materials().size()))
+      bpm::fail_value("material", material, "names no material", "use an index bpm_add_material gave");
+    bpm::Material m = sim->sim.materials()[material];
+    const std::string k = key;
+    if (k == "contact_model") m.contact_model = name;
+    else if (k == "bond_model") m.bond_model = name;
+    else bpm::fail_value("key", "\"" + k + "\"", "is not a law key", "give \"contact_model\" or \"bond_model\"");
+    sim->sim.set_material(material, m);
     return BPM_OK;
   });
 }

@@ -25,6 +25,7 @@
 #include "specimens/history_columns.hpp"
 #include "specimens/measure.hpp"
 #include "specimens/periodic_biaxial.hpp"
+#include "tools/scene/finite_outputs.hpp"
 #include "tools/scene/output_folder.hpp"
 #include "tools/scene/progress.hpp"
 #include "tools/scene/run_checkpoint.hpp"
@@ -102,50 +103,6 @@ void run_pictures(const std::string& dir, bool quiet) {
   const int rc = run_program({tool_python(), script, dir}, quiet);
   if (rc == 3) throw WriteFailure(dir + "/*.png.tmp", "plot_run.py could not write the pictures");
   if (rc != 0) std::fprintf(stderr, "bpm2d: warning: pictures were not made (%s failed)\n", script.c_str());
-}
-
-// The first particle column written to frames that holds a non-finite value, or "".
-std::string non_finite_particle_column(const Simulation& sim) {
-  for (const ColumnInfo& c : sim.columns(Store::kParticles)) {
-    if (!(c.flags & kColumnFramed) || c.type != column_type_of<Real>()) continue;
-    for (Real v : sim.column<Real>(Store::kParticles, c.name))
-      if (!std::isfinite(v)) return c.name;
-  }
-  return "";
-}
-
-// The rows of H that OUT does not hold yet, copied into it while they are finite
-// everywhere; stops at the first row holding a non-finite value and returns that
-// column's name ("" if none).
-std::string copy_finite_rows(const History& h, History& out) {
-  if (out.names() != h.names()) out = History(h.names());
-  while (out.rows() < h.rows()) {
-    std::vector<double> row;
-    for (std::size_t c = 0; c < h.columns().size(); ++c) {
-      const double v = h.columns()[c][out.rows()];
-      if (!std::isfinite(v)) return h.names()[c];
-      row.push_back(v);
-    }
-    out.add(row);
-  }
-  return "";
-}
-
-// The history's columns as run.h5 describes them (specimens/history_columns.cpp).
-std::vector<SeriesInfo> history_series(const History& h) {
-  std::vector<SeriesInfo> out;
-  for (const std::string& name : h.names()) {
-    const HistoryColumnInfo info = history_column_info(name);
-    out.push_back({name, info.unit, info.description, info.integer});
-  }
-  return out;
-}
-
-bool cracks_finite(const Simulation& sim) {
-  for (const Crack& c : sim.cracks())
-    for (double v : {c.x, c.y, c.angle, c.length, c.time, c.energy})
-      if (!std::isfinite(v)) return false;
-  return true;
 }
 
 std::int64_t saturating_add(std::int64_t a, std::int64_t b) {
