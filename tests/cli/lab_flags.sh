@@ -77,5 +77,12 @@ PY
 printf '[specimen]\nshape = "periodic_cell"\nwidth = "6 mm"\nheight = "6 mm"\n[test]\nkind = "ucs"\n' > periodic_ucs.toml
 msg=$("$bin" run periodic_ucs.toml --out x 2>&1); rc=$?
 [[ $rc -eq 2 && ! -e x ]] && grep -q 'takes \[test\] kind = "biaxial"' <<<"$msg" || { echo "FAIL periodic ucs: $rc $msg"; fails=$((fails + 1)); }
+# A --material file whose name holds a newline and TOML (issue #33): the name goes into a
+# comment of the generated scene and must not become a table of it (a second [run] there
+# made the scene unreadable: exit 2).
+evil=$'mat\n[run]\nthreads = 999\n#.toml'
+printf '[material]\npb_tensile_mean = "40 MPa"\n' > "$evil"
+msg=$("$bin" ucs --width 3 --height 6 --material "$evil" --no-pictures --quiet --out inj --overwrite 2>&1); rc=$?
+[[ $rc -eq 0 ]] || { echo "FAIL --material name injection: $rc $msg"; fails=$((fails + 1)); }
 echo "$fails failed"
 [[ $fails -eq 0 ]]

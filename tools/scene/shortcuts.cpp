@@ -29,8 +29,13 @@ std::string material_table(const std::string& path) {
   if (!m || root.size() != 1)
     throw Error("--material = " + path + ": must hold one [material] table and nothing else (keys as in a scene, "
                 "docs/scene-format.md)");
+  // The path goes into a comment line: a newline or other control character in it would
+  // end the comment and inject TOML into the scene, so they are written as '?'.
+  std::string shown = path;
+  for (char& ch : shown)
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = '?';
   std::ostringstream os;
-  os << "# from --material " << path << "\n" << toml::table{{"material", *m}} << "\n";
+  os << "# from --material " << shown << "\n" << toml::table{{"material", *m}} << "\n";
   return os.str();
 }
 
