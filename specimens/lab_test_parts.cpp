@@ -69,8 +69,7 @@ bool reached_stop(LabResult& r, const StopChecks& c, const char* drop_reason, co
 }
 
 void validate_platen(const PlatenTestSpec& s) {
-  if (!(s.platen_velocity > 0))
-    fail_value("platen_velocity", s.platen_velocity, "must be positive", "give m/s, e.g. 0.016");
+  check_platen_velocity(s.platen_velocity);
   if (!(s.stop_fraction > 0 && s.stop_fraction < 1))
     fail_value("stop_fraction", s.stop_fraction, "must be in (0, 1)", "use 0.8");
   if (!(s.strain_limit > 0))

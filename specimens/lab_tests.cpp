@@ -11,6 +11,12 @@
 
 namespace bpm {
 
+void check_platen_velocity(double v, const std::string& field) {
+  if (!(v > 0 && v <= kMaxPlatenVelocity))
+    fail_value(field, v, "must be above 0 and at most 100 m/s", "give m/s, e.g. 0.016 (the paper's)");
+}
+
+
 double kinetic_energy(const Simulation& sim) {
   auto col = [&](const char* name) { return sim.column<Real>(Store::kParticles, name); };
   const auto vx = col("vx"), vy = col("vy"), omega = col("omega"), inv_mass = col("inv_mass");
@@ -257,8 +263,7 @@ LabResult run_brazilian(Simulation& sim, const PlatenTestSpec& spec, const Sampl
 }
 
 LabResult run_direct_shear(Simulation& sim, const ShearTestSpec& s, const SampleObserver& observe) {
-  if (!(s.platen_velocity > 0))
-    fail_value("platen_velocity", s.platen_velocity, "must be positive", "give m/s, e.g. 0.016");
+  check_platen_velocity(s.platen_velocity);
   if (!(s.normal_stress > 0))
     fail_value("normal_stress", s.normal_stress, "must be positive", "give Pa, e.g. 8e6");
   if (!(s.ligament_length > 0))

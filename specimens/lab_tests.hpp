@@ -2,6 +2,7 @@
 // on a specimen already built in the simulation (see genesis.hpp).
 #pragma once
 #include <cstdint>
+#include <string>
 
 #include "engine/simulation.hpp"
 #include "lab_result.hpp"
@@ -9,6 +10,13 @@
 #include "test_state.hpp"
 
 namespace bpm {
+
+// The platens' speed every face accepts, m/s: above 0 and at most this. One rule, checked
+// where a value enters: a scene key (tools/scene/scene.cpp reads it in this range), a
+// command-line flag (tools/bpm2d/flags.hpp) or a program's spec (the lab tests below).
+inline constexpr double kMaxPlatenVelocity = 100;
+// Throws bpm::Error naming `field` when v is not in (0, kMaxPlatenVelocity].
+void check_platen_velocity(double v, const std::string& field = "platen_velocity");
 
 struct PlatenTestSpec {
   Real platen_velocity = 0.016;      // m/s, each platen (paper)

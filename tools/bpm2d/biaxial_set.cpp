@@ -1,5 +1,7 @@
 #include "biaxial_set.hpp"
 
+#include "tools/scene/units.hpp"
+
 
 #include <algorithm>
 #include <cmath>
@@ -32,16 +34,16 @@ int run_biaxial_set(const ShortcutOptions& o, const RunOptions& r, const std::ve
   for (double s3 : confining_mpa) {
     const std::string sub = dir + "/confining_" + number(s3) + "MPa";
     fs::create_directories(sub, ec);
-    std::vector<std::string> a = {self, "biaxial", "--confining-stress", number(s3),
-                                  "--width", number(o.width_mm), "--height", number(o.height_mm),
-                                  "--particle-size", number(o.particle_size_mm), "--size-meaning", o.size_meaning,
-                                  "--velocity", number(o.velocity), "--seed", std::to_string(o.seed),
-                                  "--timestep-factor", number(o.timestep_factor), "--loading", o.constant_rate ? "constant" : o.loading,
+    std::vector<std::string> a = {self, "biaxial", "--confining-stress", scene::exact_number(s3),
+                                  "--width", scene::exact_number(o.width_mm), "--height", scene::exact_number(o.height_mm),
+                                  "--particle-size", scene::exact_number(o.particle_size_mm), "--size-meaning", o.size_meaning,
+                                  "--velocity", scene::exact_number(o.velocity), "--seed", std::to_string(o.seed),
+                                  "--timestep-factor", scene::exact_number(o.timestep_factor), "--loading", o.constant_rate ? "constant" : o.loading,
                                   "--threads", std::to_string(o.threads), "--out", sub, "--quiet"};
     if (!o.material_file.empty()) a.insert(a.end(), {"--material", o.material_file});
     if (o.periodic) a.push_back("--periodic");
-    if (o.stop_fraction >= 0) a.insert(a.end(), {"--stop-fraction", number(o.stop_fraction)});
-    if (o.strain_limit >= 0) a.insert(a.end(), {"--strain-limit", number(o.strain_limit)});
+    if (o.stop_fraction >= 0) a.insert(a.end(), {"--stop-fraction", scene::exact_number(o.stop_fraction)});
+    if (o.strain_limit >= 0) a.insert(a.end(), {"--strain-limit", scene::exact_number(o.strain_limit)});
     if (o.history_every >= 0) a.insert(a.end(), {"--history-every", std::to_string(o.history_every)});
     if (o.frames >= 0) a.insert(a.end(), {"--frames", std::to_string(o.frames)});
     if (r.overwrite) a.push_back("--overwrite");

@@ -20,10 +20,12 @@
 #include "engine/simulation.hpp"
 #include "calibrate_search.hpp"
 #include "executor.hpp"
+#include "flags.hpp"
 #include "run_results.hpp"
 #include "tools/scene/scene.hpp"
 #include "tools/scene/scripts.hpp"
 #include "tools/scene/shortcuts.hpp"
+#include "tools/scene/units.hpp"
 #include "kernels/det_math.hpp"
 
 namespace bpm::cli {
@@ -38,7 +40,7 @@ std::string material_toml(const Material& m, const std::string& comment) {
      << "\"\nbond_model = \"" << m.bond_model << "\"\n";
   for_each_material_param(m, [&](const ParamInfo& p, const Real& v) {
     if (!material_uses(m, p)) return;
-    os << p.name << " = " << number(v) << (*p.unit && std::string(p.unit) != "1" ? "  # " + std::string(p.unit) : "")
+    os << p.name << " = " << scene::exact_number(v) << (*p.unit && std::string(p.unit) != "1" ? "  # " + std::string(p.unit) : "")
        << "\n";
   });
   return os.str();
@@ -46,9 +48,7 @@ std::string material_toml(const Material& m, const std::string& comment) {
 
 Material start_material(const CalibrateOptions& o) {
   if (o.material_file.empty()) return table1_concrete();
-  ShortcutOptions s;
-  s.material_file = o.material_file;
-  return scene::parse_scene(shortcut_scene(s, "ucs"), "<--material " + o.material_file + ">").material;
+  return scene::load_material_file(o.material_file);
 }
 
 void mean_se(const std::vector<double>& v, double& mean, double& se) {
@@ -98,11 +98,11 @@ std::string run_table(const CalibrateOptions& o, int seed, const std::string& mo
 std::string packing_scene(const CalibrateOptions& o, const Specimen& sp, const std::string& material) {
   std::ostringstream os;
   os << material << "\n[specimen]\n";
-  if (sp.test == "ucs") os << "shape = \"rectangle\"\nwidth = \"" << number(o.width) << " mm\"\nheight = \"" << number(o.height) << " mm\"\n";
-  else os << "shape = \"disc\"\ndiameter = \"" << number(o.diameter) << " mm\"\n";
-  os << "particle_size = \"" << number(o.particle_size) << " mm\"\n";
+  if (sp.test == "ucs") os << "shape = \"rectangle\"\nwidth = \"" << scene::exact_number(o.width) << " mm\"\nheight = \"" << scene::exact_number(o.height) << " mm\"\n";
+  else os << "shape = \"disc\"\ndiameter = \"" << scene::exact_number(o.diameter) << " mm\"\n";
+  os << "particle_size = \"" << scene::exact_number(o.particle_size) << " mm\"\n";
   // The clumps travel with the packing: frame 0's "clump" column (engine/io/packing_file.hpp).
-  if (o.clump_fraction > 0) os << "clump_fraction = " << number(o.clump_fraction) << "\n";
+  if (o.clump_fraction > 0) os << "clump_fraction = " << scene::exact_number(o.clump_fraction) << "\n";
   os << "\n[test]\nkind = \"none\"\n"
      << run_table(o, sp.seed, "steps = 1\n");
   return os.str();
@@ -114,7 +114,7 @@ std::string test_scene(const CalibrateOptions& o, const Specimen& sp, const std:
   std::ostringstream os;
   os << material << "\n[specimen]\nshape = \"file\"\npacking_file = \"" << packing_dir << "/run.h5\"\npacking_group = "
      << "\"/frames/000000\"\n\n[bonds]\nmode = \"file\"\nfile = \"" << packing_dir << "/bonds.csv\"\n\n[test]\nkind = \""
-     << sp.test << "\"\nplaten_velocity = \"" << number(o.velocity) << " m/s\"\n" << run_table(o, sp.seed);
+     << sp.test << "\"\nplaten_velocity = \"" << scene::exact_number(o.velocity) << " m/s\"\n" << run_table(o, sp.seed);
   return os.str();
 }
 
@@ -388,7 +388,7 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--height", o->height, "UCS specimen height, mm (24)")->check(CLI::PositiveNumber);
   cmd->add_option("--diameter", o->diameter, "Brazilian disc diameter, mm (20)")->check(CLI::PositiveNumber);
   cmd->add_option("--particle-size", o->particle_size, "Rmin, mm (0.27)")->check(CLI::PositiveNumber);
-  cmd->add_option("--velocity", o->velocity, "platen speed, m/s (0.016)")->check(CLI::PositiveNumber);
+  cmd->add_option("--velocity", o->velocity, "platen speed, m/s (0.016)")->check(platen_velocity_flag());
   cmd->add_option("--clump-fraction", o->clump_fraction,
                   "fraction of the specimens' discs made clumps of two (0; the paper's Brazilian disc: 0.3)")
       ->check(CLI::Range(0.0, 1.0));

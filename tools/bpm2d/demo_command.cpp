@@ -1,4 +1,5 @@
 #include "demo_command.hpp"
+#include "flags.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -68,7 +69,7 @@ void add_demo_command(CLI::App& app) {
   cmd->add_option("--width", opt->width_mm, "box width, mm")->check(CLI::PositiveNumber);
   cmd->add_option("--height", opt->height_mm, "box height, mm")->check(CLI::PositiveNumber);
   cmd->add_option("--rmin", opt->rmin_mm, "smallest radius, mm")->check(CLI::PositiveNumber);
-  cmd->add_option("--velocity", opt->velocity, "platen speed, m/s")->check(CLI::PositiveNumber);
+  cmd->add_option("--velocity", opt->velocity, "platen speed, m/s")->check(platen_velocity_flag());
   cmd->add_option("--steps", opt->steps, "compression steps")->check(CLI::PositiveNumber);
   cmd->add_option("--threads", opt->threads, "threads (0: all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", opt->seed, "random seed");

@@ -1,4 +1,5 @@
 #include "lab_commands.hpp"
+#include "flags.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -54,7 +55,7 @@ CLI::App* add_shortcut(CLI::App& app, const std::string& name, const std::string
       ->check(CLI::PositiveNumber);
   cmd->add_option("--size-meaning", o->size_meaning, "rmin or mean-diameter")
       ->check(CLI::IsMember({"rmin", "mean-diameter"}));
-  cmd->add_option("--velocity", o->velocity, "platen speed, m/s")->check(CLI::PositiveNumber);
+  cmd->add_option("--velocity", o->velocity, "platen speed, m/s")->check(platen_velocity_flag());
   cmd->add_option("--seed", o->seed, "random seed, 0 to 18446744073709551615")->check(kSeedRange);
   cmd->add_option("--timestep-factor", o->timestep_factor, "safety factor on the stable step (0.8)")
       ->check(CLI::Range(scene::kMinTimestepFactor, 1.0));

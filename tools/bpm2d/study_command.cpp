@@ -21,6 +21,8 @@
 #include "tools/scene/scene.hpp"
 #include "tools/scene/scripts.hpp"
 #include "executor.hpp"
+#include "flags.hpp"
+#include "tools/scene/units.hpp"
 #include "run_results.hpp"
 
 namespace bpm::cli {
@@ -54,11 +56,9 @@ struct Case {
   std::vector<std::string> args;
 };
 
-std::string mm(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+// A number on a case's command line, exactly (six digits, the stream's default, moved
+// a 0.123456789 mm particle size to another specimen).
+std::string mm(double v) { return scene::exact_number(v); }
 
 Case make_case(const StudyOptions& o, const std::string& group, const std::string& test, double w, double h,
                double d, double size, int seed) {
@@ -245,7 +245,7 @@ void add_study_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--jobs", o->jobs, "cases run at once (0: one per core)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--threads-per-job", o->threads_per_job, "threads of each case (1)")->check(CLI::Range(1, 256));
   cmd->add_flag("--quick", o->quick, "smaller specimens, for CI (under 3 minutes on 2 cores)");
-  cmd->add_option("--velocity", o->velocity, "platen speed, m/s (the paper's 0.016)")->check(CLI::PositiveNumber);
+  cmd->add_option("--velocity", o->velocity, "platen speed, m/s (the paper's 0.016)")->check(platen_velocity_flag());
   cmd->add_option("--timestep-factor", o->timestep_factor, "safety factor on the stable step (0.8)")
       ->check(CLI::Range(scene::kMinTimestepFactor, 1.0));
   cmd->add_flag("--no-report", o->no_report, "run the cases only");

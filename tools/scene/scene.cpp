@@ -139,7 +139,7 @@ void read_test(TableReader t, Scene& s) {
   }
   if (s.test == "ucs" || s.test == "brazilian" || s.test == "biaxial") {
     PlatenTestSpec& p = s.platen;
-    p.platen_velocity = t.quantity("platen_velocity", Kind::kVelocity, p.platen_velocity, 0, 100, true);
+    p.platen_velocity = t.quantity("platen_velocity", Kind::kVelocity, p.platen_velocity, 0, kMaxPlatenVelocity, true);
     p.stop_fraction = t.quantity("stop_fraction", Kind::kNone, p.stop_fraction, 0, 1, true);
     p.strain_limit = t.quantity("strain_limit", Kind::kNone, p.strain_limit, 0, 1, true);
     p.modulus_from = t.quantity("modulus_from", Kind::kNone, p.modulus_from, 0, 1, true);
@@ -151,7 +151,7 @@ void read_test(TableReader t, Scene& s) {
     read_loading(t, p.loading);
   } else if (s.test == "direct_shear") {
     ShearTestSpec& h = s.shear;
-    h.platen_velocity = t.quantity("platen_velocity", Kind::kVelocity, h.platen_velocity, 0, 100, true);
+    h.platen_velocity = t.quantity("platen_velocity", Kind::kVelocity, h.platen_velocity, 0, kMaxPlatenVelocity, true);
     h.normal_stress = t.quantity("normal_stress", Kind::kStress, h.normal_stress, 0, 1e12, true);
     h.ligament_length = t.quantity("ligament_length", Kind::kLength, s.height - 2 * s.notch_depth, 0, 100, true);
     h.servo_max_speed = t.quantity("servo_max_speed", Kind::kVelocity, h.servo_max_speed, 0, 100, true);
@@ -319,6 +319,30 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   validate_material(s.material);
   validate_settings(s.settings);
   return s;
+}
+
+Material load_material_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error("--material = " + path + ": is not a file; give a TOML file with a [material] table");
+  if (std::filesystem::file_size(path, ec) > kMaxSceneBytes)
+    throw Error("--material = " + path + ": is larger than 16 MiB; a material file is one short [material] table");
+  const std::string name = "--material = " + path;
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << name << ":" << e.source().begin.line << ": " << e.description() << "; fix the TOML syntax at that line";
+    throw Error(os.str());
+  }
+  const toml::table* m = root["material"].as_table();
+  if (!m || root.size() != 1)
+    throw Error(name + ": must hold one [material] table and nothing else (keys as in a scene, docs/scene-format.md)");
+  Material out = table1_concrete();
+  read_material(TableReader(m, "material", name), out);
+  validate_material(out);
+  return out;
 }
 
 Scene load_scene(const std::string& path) {

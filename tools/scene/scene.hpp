@@ -65,6 +65,10 @@ struct Scene {
 };
 
 Scene load_scene(const std::string& path);  // throws bpm::Error naming file, line and key
+// A material file (--material: a TOML file holding one [material] table, keys as in a
+// scene), read and validated by the scene's own material reader; throws bpm::Error
+// naming "--material = PATH", the line and the key.
+Material load_material_file(const std::string& path);
 Scene parse_scene(const std::string& text, const std::string& name);
 
 

@@ -1,6 +1,7 @@
 #include "units.hpp"
 
 #include <cctype>
+#include <charconv>
 #include <cerrno>
 #include <cstdlib>
 #include <map>
@@ -87,6 +88,12 @@ std::optional<std::uint64_t> parse_uint64(const std::string& text, std::string& 
     return std::nullopt;
   }
   return static_cast<std::uint64_t>(n);
+}
+
+std::string exact_number(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 }  // namespace bpm::scene

@@ -20,4 +20,9 @@ std::optional<double> parse_quantity(const std::string& text, Kind kind, std::st
 // wraps -1 and clamps 2^64); empty with `why` set when the text is not one.
 std::optional<std::uint64_t> parse_uint64(const std::string& text, std::string& why);
 
+// The shortest decimal text that reads back as exactly v (std::to_chars): how a value
+// crosses a text boundary inside bpm2d (a shortcut's scene, a study's command lines, a
+// calibrated material), so that no digit is lost on the way (25 -> "25", 0.27 -> "0.27").
+std::string exact_number(double v);
+
 }  // namespace bpm::scene
