@@ -4,50 +4,13 @@
 
 namespace bpm {
 
-ParticleStore::ParticleStore() {
-  constexpr std::uint32_t kKept = kColumnState | kColumnFramed;
-  ColumnTable<ParticleView>& t = table_;
-  t.declare<std::int64_t>({"id", "", "stable particle id (never reused)", kKept}, &ParticleView::id);
-  t.declare<Real>({"x", "m", "centre x", kKept}, &ParticleView::x);
-  t.declare<Real>({"y", "m", "centre y", kKept}, &ParticleView::y);
-  t.declare<Real>({"vx", "m/s", "velocity x at the last half step", kKept}, &ParticleView::vx);
-  t.declare<Real>({"vy", "m/s", "velocity y at the last half step", kKept}, &ParticleView::vy);
-  t.declare<Real>({"theta", "rad", "rotation", kKept}, &ParticleView::theta);
-  t.declare<Real>({"omega", "rad/s", "angular velocity at the last half step", kKept}, &ParticleView::omega);
-  t.declare<Real32>({"fx", "N", "unbalanced force x of the last step", kKept}, &ParticleView::fx);
-  t.declare<Real32>({"fy", "N", "unbalanced force y of the last step", kKept}, &ParticleView::fy);
-  t.declare<Real32>({"torque", "N m", "unbalanced torque of the last step", kColumnState}, &ParticleView::torque);
-  t.declare<Real>({"radius", "m", "disc radius", kKept}, &ParticleView::radius);
-  t.declare<Real>({"inv_mass", "1/kg", "1 / mass (density scaling may change it)", kColumnState},
-                  &ParticleView::inv_mass);
-  t.declare<Real>({"inv_inertia", "1/(kg m2)", "1 / moment of inertia", kColumnState}, &ParticleView::inv_inertia);
-  t.declare<Real32>({"x_ref", "m", "x at the last neighbour rebuild (single precision)", kColumnState},
-                    &ParticleView::x_ref);
-  t.declare<Real32>({"y_ref", "m", "y at the last neighbour rebuild (single precision)", kColumnState},
-                    &ParticleView::y_ref);
-  // The neighbour search's allowance for a disc far from everything (NeighborSearch::
-  // find_free_gaps); kept by a checkpoint so that a restart takes the same rebuilds.
-  t.declare<Real32>({"free_gap", "m",
-                     "lower bound, at the last rebuild, on the gap to every disc and wall not in the disc's "
-                     "contact lists (0: not known, the skin applies)",
-                     kColumnState | kColumnZeroDefault},
-                    &ParticleView::free_gap);
-  t.declare<Index>({"material", "", "material index", kColumnState}, &ParticleView::material);
-  t.declare<std::uint8_t>({"flags", "", "bit 0: fixed (velocity prescribed)", kColumnState}, &ParticleView::flags);
-}
+// The columns every run has, then on first use those some runs need
+// (kernels/particle_views.hpp lists them all).
+ParticleStore::ParticleStore() { ParticleColumns::declare<ParticleView>(table_); }
 
-void ParticleStore::enable_external_forces() {
-  constexpr std::uint32_t kExternal = kColumnState | kColumnWritable;
-  table_.declare<Real>({"fx_ext", "N", "external force x added every step", kExternal}, &ParticleView::fx_ext);
-  table_.declare<Real>({"fy_ext", "N", "external force y added every step", kExternal}, &ParticleView::fy_ext);
-  table_.declare<Real>({"torque_ext", "N m", "external torque added every step", kExternal},
-                       &ParticleView::torque_ext);
-}
+void ParticleStore::enable_external_forces() { ParticleExternalColumns::declare<ParticleView>(table_); }
 
-void ParticleStore::enable_clumps() {
-  table_.declare<Index>({"clump", "", "1 + the index of its clump (0: none)", kColumnState | kColumnFramed},
-                        &ParticleView::clump);
-}
+void ParticleStore::enable_clumps() { ParticleClumpColumns::declare<ParticleView>(table_); }
 
 std::int64_t ParticleStore::add(const ParticleInit& p, Real density, Real thickness) {
   const std::int64_t id = next_id_++;

@@ -7,6 +7,7 @@
 #pragma once
 #include "config.hpp"
 #include "periodic_box.hpp"
+#include "state_columns.hpp"
 
 namespace bpm {
 
@@ -15,37 +16,66 @@ enum ParticleFlag : std::uint8_t {
   kFlagClump = 1u << 1,  // member of a clump: moved by its clump (kernels/clump_pass.hpp)
 };
 
-struct ParticleView {
+// The discs' columns, each written once (kernels/state_columns.hpp): the list makes both
+// the view's members and the store's declarations (engine/particle_store.cpp).
+//   id: stable ids (strength draws, user references); vx, vy, omega: mid-step velocities
+//   v(t - dt/2) (leapfrog); fx, fy, torque: the unbalanced (pre-damping) force of the last
+//   step; inv_mass in double: masses set the time step and the energy exactly; x_ref,
+//   y_ref: positions at the last neighbour rebuild, rounded (the rebuild adds the largest
+//   rounding to the displacement it checks); free_gap: a lower bound on the gap, at the
+//   last rebuild, to every disc and wall not in the disc's contact lists (0: not known) -
+//   a disc far from everything may move that far (halved: two such discs may close on
+//   each other) before a rebuild is due, kept by a checkpoint so that a restart takes the
+//   same rebuilds (NeighborSearch::find_free_gaps).
+#define BPM_PARTICLE_COLUMNS(COLUMN, BLOCK)                                                                      \
+  COLUMN(std::int64_t, id, "", "stable particle id (never reused)", kColumnState | kColumnFramed)              \
+  COLUMN(Real, x, "m", "centre x", kColumnState | kColumnFramed)                                               \
+  COLUMN(Real, y, "m", "centre y", kColumnState | kColumnFramed)                                               \
+  COLUMN(Real, vx, "m/s", "velocity x at the last half step", kColumnState | kColumnFramed)                    \
+  COLUMN(Real, vy, "m/s", "velocity y at the last half step", kColumnState | kColumnFramed)                    \
+  COLUMN(Real, theta, "rad", "rotation", kColumnState | kColumnFramed)                                         \
+  COLUMN(Real, omega, "rad/s", "angular velocity at the last half step", kColumnState | kColumnFramed)         \
+  COLUMN(Real32, fx, "N", "unbalanced force x of the last step", kColumnState | kColumnFramed)                 \
+  COLUMN(Real32, fy, "N", "unbalanced force y of the last step", kColumnState | kColumnFramed)                 \
+  COLUMN(Real32, torque, "N m", "unbalanced torque of the last step", kColumnState)                            \
+  COLUMN(Real, radius, "m", "disc radius", kColumnState | kColumnFramed)                                       \
+  COLUMN(Real, inv_mass, "1/kg", "1 / mass (density scaling may change it)", kColumnState)                     \
+  COLUMN(Real, inv_inertia, "1/(kg m2)", "1 / moment of inertia", kColumnState)                                \
+  COLUMN(Real32, x_ref, "m", "x at the last neighbour rebuild (single precision)", kColumnState)               \
+  COLUMN(Real32, y_ref, "m", "y at the last neighbour rebuild (single precision)", kColumnState)               \
+  COLUMN(Real32, free_gap, "m",                                                                                \
+         "lower bound, at the last rebuild, on the gap to every disc and wall not in the disc's contact lists " \
+         "(0: not known, the skin applies)",                                                                    \
+         kColumnState | kColumnZeroDefault)                                                                     \
+  COLUMN(Index, material, "", "material index", kColumnState)                                                  \
+  COLUMN(std::uint8_t, flags, "", "bit 0: fixed (velocity prescribed)", kColumnState)
+struct ParticleColumns {
+  BPM_STATE_MEMBERS(BPM_PARTICLE_COLUMNS)
+  BPM_STATE_DECLARE(ParticleColumns, BPM_PARTICLE_COLUMNS)
+};
+
+// External force and torque added every step (coupling to another solver); null unless
+// a program set one (engine/particle_store.hpp enable_external_forces).
+#define BPM_PARTICLE_EXTERNAL_COLUMNS(COLUMN, BLOCK)                                               \
+  COLUMN(Real, fx_ext, "N", "external force x added every step", kColumnState | kColumnWritable)  \
+  COLUMN(Real, fy_ext, "N", "external force y added every step", kColumnState | kColumnWritable)  \
+  COLUMN(Real, torque_ext, "N m", "external torque added every step", kColumnState | kColumnWritable)
+struct ParticleExternalColumns {
+  BPM_STATE_MEMBERS(BPM_PARTICLE_EXTERNAL_COLUMNS)
+  BPM_STATE_DECLARE(ParticleExternalColumns, BPM_PARTICLE_EXTERNAL_COLUMNS)
+};
+
+// 1 + the index of the clump a disc belongs to (0: none, as rows start zeroed); null
+// unless the run has clumps (engine/particle_store.hpp enable_clumps).
+#define BPM_PARTICLE_CLUMP_COLUMNS(COLUMN, BLOCK) \
+  COLUMN(Index, clump, "", "1 + the index of its clump (0: none)", kColumnState | kColumnFramed)
+struct ParticleClumpColumns {
+  BPM_STATE_MEMBERS(BPM_PARTICLE_CLUMP_COLUMNS)
+  BPM_STATE_DECLARE(ParticleClumpColumns, BPM_PARTICLE_CLUMP_COLUMNS)
+};
+
+struct ParticleView : ParticleColumns, ParticleExternalColumns, ParticleClumpColumns {
   Index n = 0;
-  std::int64_t* id = nullptr;  // stable ids (strength draws, user references)
-  Real* x = nullptr;
-  Real* y = nullptr;
-  Real* vx = nullptr;  // mid-step velocities v(t - dt/2) (leapfrog)
-  Real* vy = nullptr;
-  Real* theta = nullptr;
-  Real* omega = nullptr;
-  Real32* fx = nullptr;  // unbalanced (pre-damping) force of the last step
-  Real32* fy = nullptr;
-  Real32* torque = nullptr;
-  Real* radius = nullptr;
-  Real* inv_mass = nullptr;  // double: masses set the time step and the energy exactly
-  Real* inv_inertia = nullptr;
-  Real32* x_ref = nullptr;  // position at the last neighbour rebuild, rounded (the rebuild
-  Real32* y_ref = nullptr;  // adds the largest rounding to the displacement it checks)
-  // A lower bound on the gap, at the last rebuild, to every disc and wall not in the
-  // disc's contact lists; 0 when not known. A disc far from everything may move that
-  // far (halved: two such discs may close on each other) before a rebuild is due.
-  Real32* free_gap = nullptr;
-  Index* material = nullptr;
-  std::uint8_t* flags = nullptr;
-  // External force and torque added every step (coupling to another solver); null
-  // unless a program set one (engine/particle_store.hpp enable_external_forces).
-  Real* fx_ext = nullptr;
-  Real* fy_ext = nullptr;
-  Real* torque_ext = nullptr;
-  // 1 + the index of the clump a disc belongs to (0: none, as rows start zeroed); null
-  // unless the run has clumps (engine/particle_store.hpp enable_clumps).
-  Index* clump = nullptr;
   // The periodic cell (all zero without one): not a column, kept across rebinds.
   PeriodicBox box;
 };
