@@ -7,24 +7,8 @@ namespace bpm {
 
 ClumpStore::ClumpStore() {
   ColumnTable<ClumpView>& t = table_;
-  t.declare<Real>({"x", "m", "centre of mass x", kColumnState}, &ClumpView::x);
-  t.declare<Real>({"y", "m", "centre of mass y", kColumnState}, &ClumpView::y);
-  t.declare<Real>({"theta", "rad", "rotation from the pose it was made in", kColumnState}, &ClumpView::theta);
-  t.declare<Real>({"vx", "m/s", "velocity x at the last half step", kColumnState}, &ClumpView::vx);
-  t.declare<Real>({"vy", "m/s", "velocity y at the last half step", kColumnState}, &ClumpView::vy);
-  t.declare<Real>({"omega", "rad/s", "angular velocity at the last half step", kColumnState}, &ClumpView::omega);
-  t.declare<Real>({"inv_mass", "1/kg", "1 / mass of the union of its discs", kColumnState}, &ClumpView::inv_mass);
-  t.declare<Real>({"inv_inertia", "1/(kg m2)", "1 / moment of inertia about the centre of mass", kColumnState},
-                  &ClumpView::inv_inertia);
-  t.declare<Index>({"first", "", "first row of its members", kColumnState}, &ClumpView::first);
-  t.declare<Index>({"count", "", "number of members", kColumnState}, &ClumpView::count);
-  ColumnTable<ClumpMemberView>& m = members_;
-  m.declare<std::int64_t>({"id", "", "member disc id", kColumnState}, &ClumpMemberView::id);
-  m.declare<Index>({"particle", "", "member store index (derived at each rebuild)", 0}, &ClumpMemberView::particle);
-  m.declare<Real>({"dx", "m", "member centre from the centre of mass, body frame x", kColumnState},
-                  &ClumpMemberView::dx);
-  m.declare<Real>({"dy", "m", "member centre from the centre of mass, body frame y", kColumnState},
-                  &ClumpMemberView::dy);
+  ClumpColumns::declare<ClumpView>(t);
+  ClumpMemberColumns::declare<ClumpMemberView>(members_);
 }
 
 Index ClumpStore::add(Real x, Real y, Real vx, Real vy, Real omega, Real mass, Real inertia,

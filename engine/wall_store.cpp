@@ -9,34 +9,9 @@
 namespace bpm {
 
 WallStore::WallStore() {
-  using C = WallColumns;
-  ColumnTable<WallColumns>& t = table_;
-  t.declare<std::string>({"name", "", "wall name", kColumnState}, &C::name);
-  t.declare<Real>({"x0", "m", "first end x (the specimen lies to the left of x0 -> x1)", kColumnState}, &C::x0);
-  t.declare<Real>({"y0", "m", "first end y", kColumnState}, &C::y0);
-  t.declare<Real>({"x1", "m", "second end x", kColumnState}, &C::x1);
-  t.declare<Real>({"y1", "m", "second end y", kColumnState}, &C::y1);
-  t.declare<Real>({"vx", "m/s", "velocity x", kColumnState}, &C::vx);
-  t.declare<Real>({"vy", "m/s", "velocity y", kColumnState}, &C::vy);
-  t.declare<Real>({"kn", "N/m", "normal stiffness (0: the ball's)", kColumnState}, &C::kn);
-  t.declare<Real>({"kn_over_ks", "1", "stiffness ratio (0: the ball's)", kColumnState}, &C::kn_over_ks);
-  t.declare<Real>({"friction", "1", "friction coefficient", kColumnState}, &C::friction);
-  t.declare<std::uint8_t>({"servo_enabled", "", "1: servo-controlled to servo_target_stress", kColumnState},
-                          &C::servo_enabled);
-  t.declare<Real>({"servo_target_stress", "Pa", "servo target, compression positive", kColumnState},
-                  &C::servo_target_stress);
-  t.declare<Real>({"servo_length", "m", "length the servo stress acts on (0: the wall's)", kColumnState},
-                  &C::servo_length);
-  t.declare<Real>({"servo_gain_factor", "1", "alpha_s", kColumnState}, &C::servo_gain_factor);
-  t.declare<Real>({"servo_max_speed", "m/s", "servo speed cap", kColumnState}, &C::servo_max_speed);
-  t.declare<Real>({"force_x", "N", "force of the discs on the wall this step, x", kColumnState}, &C::force_x);
-  t.declare<Real>({"force_y", "N", "force of the discs on the wall this step, y", kColumnState}, &C::force_y);
-  t.declare<Real>({"stiffness", "N/m", "sum of the touching contacts' kn", kColumnState}, &C::stiffness);
-  t.declare<Index>({"n_contacts", "", "touching contacts", kColumnState}, &C::n_contacts);
-  t.declare<Real>({"disp_since_build", "m", "travel since the last neighbour rebuild", kColumnState},
-                  &C::disp_since_build);
-  t.declare<Real>({"servo_floor", "N/m", "K_c when nothing touches: one contact's stiffness (derived)", 0},
-                  &C::servo_floor);
+  WallNameColumns::declare<WallColumns>(table_);
+  WallKernelColumns::declare<WallColumns>(table_);
+  WallEngineColumns::declare<WallColumns>(table_);
 }
 
 Index WallStore::add(const WallInit& w) {

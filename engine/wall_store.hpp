@@ -14,24 +14,35 @@ namespace bpm {
 
 
 
-// Every column of the wall store: the kernels' view and what only the engine reads.
-struct WallColumns : WallView {
-  std::string* name = nullptr;
-  Real* kn = nullptr;
-  Real* kn_over_ks = nullptr;
-  Real* friction = nullptr;
-  std::uint8_t* servo_enabled = nullptr;
-  Real* servo_target_stress = nullptr;
-  Real* servo_length = nullptr;
-  Real* servo_gain_factor = nullptr;
-  Real* servo_max_speed = nullptr;
-  Real* force_x = nullptr;    // force of the discs on the wall, refreshed every step
-  Real* force_y = nullptr;
-  Real* stiffness = nullptr;  // K_c: sum of the touching contacts' kn
-  Index* n_contacts = nullptr;
-  Real* disp_since_build = nullptr;  // travel since the last neighbour rebuild
-  Real* servo_floor = nullptr;  // K_c with no contact: one contact's stiffness (derived per run)
+// What only the engine reads of a wall (its name first, then the kernels' columns, then
+// these: the order checkpoints list them in).
+#define BPM_WALL_NAME_COLUMNS(COLUMN, BLOCK) COLUMN(std::string, name, "", "wall name", kColumnState)
+struct WallNameColumns {
+  BPM_STATE_MEMBERS(BPM_WALL_NAME_COLUMNS)
+  BPM_STATE_DECLARE(WallNameColumns, BPM_WALL_NAME_COLUMNS)
 };
+#define BPM_WALL_ENGINE_COLUMNS(COLUMN, BLOCK)                                                                    \
+  COLUMN(Real, kn, "N/m", "normal stiffness (0: the ball's)", kColumnState)                                     \
+  COLUMN(Real, kn_over_ks, "1", "stiffness ratio (0: the ball's)", kColumnState)                                \
+  COLUMN(Real, friction, "1", "friction coefficient", kColumnState)                                             \
+  COLUMN(std::uint8_t, servo_enabled, "", "1: servo-controlled to servo_target_stress", kColumnState)           \
+  COLUMN(Real, servo_target_stress, "Pa", "servo target, compression positive", kColumnState)                   \
+  COLUMN(Real, servo_length, "m", "length the servo stress acts on (0: the wall's)", kColumnState)              \
+  COLUMN(Real, servo_gain_factor, "1", "alpha_s", kColumnState)                                                 \
+  COLUMN(Real, servo_max_speed, "m/s", "servo speed cap", kColumnState)                                         \
+  COLUMN(Real, force_x, "N", "force of the discs on the wall this step, x", kColumnState)                       \
+  COLUMN(Real, force_y, "N", "force of the discs on the wall this step, y", kColumnState)                       \
+  COLUMN(Real, stiffness, "N/m", "sum of the touching contacts' kn", kColumnState)                              \
+  COLUMN(Index, n_contacts, "", "touching contacts", kColumnState)                                              \
+  COLUMN(Real, disp_since_build, "m", "travel since the last neighbour rebuild", kColumnState)                   \
+  COLUMN(Real, servo_floor, "N/m", "K_c when nothing touches: one contact's stiffness (derived)", 0)
+struct WallEngineColumns {
+  BPM_STATE_MEMBERS(BPM_WALL_ENGINE_COLUMNS)
+  BPM_STATE_DECLARE(WallEngineColumns, BPM_WALL_ENGINE_COLUMNS)
+};
+
+// Every column of the wall store: the kernels' view and what only the engine reads.
+struct WallColumns : WallView, WallNameColumns, WallEngineColumns {};
 
 class WallStore {
  public:

@@ -82,36 +82,54 @@ struct ParticleView : ParticleColumns, ParticleExternalColumns, ParticleClumpCol
 
 // Rigid clumps of discs (docs/physics.md "Clumps"): the body's pose and motion; its
 // members are rows [first, first + count) of ClumpMemberView.
-struct ClumpView {
+#define BPM_CLUMP_COLUMNS(COLUMN, BLOCK)                                                                   \
+  COLUMN(Real, x, "m", "centre of mass x", kColumnState)                                                   \
+  COLUMN(Real, y, "m", "centre of mass y", kColumnState)                                                   \
+  COLUMN(Real, theta, "rad", "rotation from the pose it was made in", kColumnState)                        \
+  COLUMN(Real, vx, "m/s", "velocity x at the last half step", kColumnState)                                \
+  COLUMN(Real, vy, "m/s", "velocity y at the last half step", kColumnState)                                \
+  COLUMN(Real, omega, "rad/s", "angular velocity at the last half step", kColumnState)                     \
+  COLUMN(Real, inv_mass, "1/kg", "1 / mass of the union of its discs", kColumnState)                       \
+  COLUMN(Real, inv_inertia, "1/(kg m2)", "1 / moment of inertia about the centre of mass", kColumnState)   \
+  COLUMN(Index, first, "", "first row of its members", kColumnState)                                       \
+  COLUMN(Index, count, "", "number of members", kColumnState)
+struct ClumpColumns {
+  BPM_STATE_MEMBERS(BPM_CLUMP_COLUMNS)
+  BPM_STATE_DECLARE(ClumpColumns, BPM_CLUMP_COLUMNS)
+};
+struct ClumpView : ClumpColumns {
   Index n = 0;
-  Real* x = nullptr;  // centre of mass
-  Real* y = nullptr;
-  Real* theta = nullptr;
-  Real* vx = nullptr;  // mid-step velocities, as the discs'
-  Real* vy = nullptr;
-  Real* omega = nullptr;
-  Real* inv_mass = nullptr;
-  Real* inv_inertia = nullptr;  // about the centre of mass
-  Index* first = nullptr;
-  Index* count = nullptr;
 };
 
-struct ClumpMemberView {
+// A member's id, its store index (refreshed at every neighbour rebuild) and its centre
+// relative to the centre of mass in the body frame (theta = 0).
+#define BPM_CLUMP_MEMBER_COLUMNS(COLUMN, BLOCK)                                                      \
+  COLUMN(std::int64_t, id, "", "member disc id", kColumnState)                                     \
+  COLUMN(Index, particle, "", "member store index (derived at each rebuild)", 0)                   \
+  COLUMN(Real, dx, "m", "member centre from the centre of mass, body frame x", kColumnState)       \
+  COLUMN(Real, dy, "m", "member centre from the centre of mass, body frame y", kColumnState)
+struct ClumpMemberColumns {
+  BPM_STATE_MEMBERS(BPM_CLUMP_MEMBER_COLUMNS)
+  BPM_STATE_DECLARE(ClumpMemberColumns, BPM_CLUMP_MEMBER_COLUMNS)
+};
+struct ClumpMemberView : ClumpMemberColumns {
   Index n = 0;
-  std::int64_t* id = nullptr;  // the member disc's id
-  Index* particle = nullptr;   // its store index (refreshed at every neighbour rebuild)
-  Real* dx = nullptr;          // its centre relative to the centre of mass, body frame (theta = 0)
-  Real* dy = nullptr;
 };
 
-struct WallView {
+// A wall segment x0 -> x1 (the specimen to its left) and its velocity: what kernels read.
+#define BPM_WALL_COLUMNS(COLUMN, BLOCK)                                                                 \
+  COLUMN(Real, x0, "m", "first end x (the specimen lies to the left of x0 -> x1)", kColumnState)      \
+  COLUMN(Real, y0, "m", "first end y", kColumnState)                                                  \
+  COLUMN(Real, x1, "m", "second end x", kColumnState)                                                 \
+  COLUMN(Real, y1, "m", "second end y", kColumnState)                                                 \
+  COLUMN(Real, vx, "m/s", "velocity x", kColumnState)                                                 \
+  COLUMN(Real, vy, "m/s", "velocity y", kColumnState)
+struct WallKernelColumns {
+  BPM_STATE_MEMBERS(BPM_WALL_COLUMNS)
+  BPM_STATE_DECLARE(WallKernelColumns, BPM_WALL_COLUMNS)
+};
+struct WallView : WallKernelColumns {
   Index n = 0;
-  Real* x0 = nullptr;
-  Real* y0 = nullptr;
-  Real* x1 = nullptr;
-  Real* y1 = nullptr;
-  Real* vx = nullptr;
-  Real* vy = nullptr;
 };
 
 // CSR index of a particle's force slots. Contacts are sorted by (i, j), so the
