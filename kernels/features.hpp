@@ -11,7 +11,7 @@ struct Features {
   // Shear forces anywhere (a friction above 0, or bonds): shear springs, torques and
   // rotation. Without it they are identically zero and skipped.
   static constexpr bool kShear = Shear;
-  static constexpr bool kBonds = Bonds;      // intact parallel bonds in the scene
+  static constexpr bool kBonds = Bonds;      // intact bonds (of the run's bonded law) in the scene
   static constexpr bool kDamping = Damping;  // local damping alpha > 0
   static constexpr bool kEnergy = Energy;    // energy terms accumulated every step
 };
