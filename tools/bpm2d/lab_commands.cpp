@@ -85,7 +85,7 @@ CLI::App* add_shortcut(CLI::App& app, const std::string& name, const std::string
   add_output_flags(cmd, *r);
   cmd->callback([o, r, test, &exit_code] {
     if (r->threads >= 0) o->threads = r->threads;
-    const scene::Scene s = scene::parse_scene(shortcut_scene(*o, test), "<" + test + " flags>");
+    const scene::Scene s = shortcut(*o, test);
     exit_code = run_scene(s, *r);
   });
   return cmd;
@@ -175,7 +175,7 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
     if (bx_run->threads >= 0) bx->threads = bx_run->threads;
     if (bx_list->size() == 1) {
       bx->confining_stress_mpa = bx_list->front();
-      const scene::Scene s = scene::parse_scene(shortcut_scene(*bx, "biaxial"), "<biaxial flags>");
+      const scene::Scene s = shortcut(*bx, "biaxial");
       exit_code = run_scene(s, *bx_run);
       return;
     }

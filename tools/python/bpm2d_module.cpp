@@ -452,7 +452,7 @@ PYBIND11_MODULE(bpm2d, m) {
       o.normal_stress_mpa = normal_stress;
       o.confining_stress_mpa = confining_stress;
       const std::string name = test == "direct_shear" ? "shear" : test;
-      const scene::Scene s = scene::parse_scene(cli::shortcut_scene(o, test), "<" + test + " flags>");
+      const scene::Scene s = cli::shortcut(o, test);
       return run_scene_dict(s, out.empty() ? "out/" + name : out, threads, pictures, true, overwrite);
     };
   };

@@ -269,9 +269,6 @@ void refuse_absurd_size(const Scene& s, double area) {
 }
 
 Scene parse_scene(const std::string& text, const std::string& name) {
-  Scene s;
-  s.file = name;
-  s.text = text;
   toml::table root;
   try {
     root = toml::parse(text, name);
@@ -281,6 +278,13 @@ Scene parse_scene(const std::string& text, const std::string& name) {
        << "; fix the TOML syntax at that line";
     throw Error(os.str());
   }
+  return read_scene(root, name, text);
+}
+
+Scene read_scene(const toml::table& root, const std::string& name, const std::string& text) {
+  Scene s;
+  s.file = name;
+  s.text = text;
   TableReader top(&root, "scene", name);
   read_material(TableReader(top.subtable("material"), "material", name), s.material);
   read_specimen(TableReader(top.subtable("specimen"), "specimen", name), s);
@@ -321,7 +325,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   return s;
 }
 
-Material load_material_file(const std::string& path) {
+toml::table material_file_table(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw Error("--material = " + path + ": is not a file; give a TOML file with a [material] table");
@@ -339,6 +343,13 @@ Material load_material_file(const std::string& path) {
   const toml::table* m = root["material"].as_table();
   if (!m || root.size() != 1)
     throw Error(name + ": must hold one [material] table and nothing else (keys as in a scene, docs/scene-format.md)");
+  return *m;
+}
+
+Material load_material_file(const std::string& path) {
+  const toml::table table = material_file_table(path);
+  const toml::table* m = &table;
+  const std::string name = "--material = " + path;
   Material out = table1_concrete();
   read_material(TableReader(m, "material", name), out);
   validate_material(out);

@@ -3,6 +3,7 @@
 // with a unit suffix ("25 mm", "8 MPa").
 #pragma once
 #include <Eigen/Core>
+#include <toml++/toml.h>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -70,6 +71,12 @@ Scene load_scene(const std::string& path);  // throws bpm::Error naming file, li
 // naming "--material = PATH", the line and the key.
 Material load_material_file(const std::string& path);
 Scene parse_scene(const std::string& text, const std::string& name);
+// A scene from a TOML table already in memory (a lab shortcut builds one from its flags,
+// tools/scene/shortcuts.hpp), read and checked by the reader a file goes through; `text`
+// is its record (run.h5, checkpoints), which must read back to the same scene.
+Scene read_scene(const toml::table& root, const std::string& name, const std::string& text);
+// A material file's one [material] table (--material: the file checks), not yet read.
+toml::table material_file_table(const std::string& path);
 
 
 

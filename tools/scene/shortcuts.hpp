@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "tools/scene/scene.hpp"
+
 namespace bpm::cli {
 
 struct ShortcutOptions {
@@ -32,5 +34,10 @@ struct ShortcutOptions {
 // test: "ucs", "brazilian", "biaxial" or "direct_shear". Throws bpm::Error naming
 // --material when its file is not one [material] table.
 std::string shortcut_scene(const ShortcutOptions& o, const std::string& test);
+
+// The shortcut's scene itself: built from the options as typed values (no text between
+// the flags and the scene) and read by the scene reader's one set of rules; its `text`
+// is shortcut_scene's record, which reads back to the same scene.
+scene::Scene shortcut(const ShortcutOptions& o, const std::string& test);
 
 }  // namespace bpm::cli
