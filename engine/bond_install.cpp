@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "engine/error.hpp"
+#include "engine/facade_checks.hpp"
 #include "engine/stepper.hpp"
 #include "kernels/det_math.hpp"
 #include "kernels/pair_kinematics.hpp"
@@ -16,8 +17,7 @@
 namespace bpm {
 
 Index install_bonds(World& w, const BondInstallOptions& opt) {
-  if (!(std::isfinite(opt.max_gap) && opt.max_gap >= 0))
-    fail_value("bond max_gap", opt.max_gap, "must be finite and not negative", "give metres, or 0 for touching pairs");
+  facade::require_non_negative("bond max_gap", opt.max_gap, "give metres, or 0 for touching pairs");
   if (!w.prepared) prepare(w);
   // The candidate list must reach every pair to bond: the skin is widened for this one
   // search and then put back, since an intact bond stays a contact at any gap (the

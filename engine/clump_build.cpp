@@ -6,11 +6,11 @@
 #include <vector>
 
 #include "engine/error.hpp"
+#include "engine/facade_checks.hpp"
 
 namespace bpm {
-namespace {
-bool finite(Real v) { return std::isfinite(v); }
-}  // namespace
+using facade::finite;
+using facade::require_positive;
 
 Index build_clump(World& world, const ClumpInit& c, const std::function<std::int64_t(const ParticleInit&)>& add_particle) {
   if (c.members.empty()) fail_value("clump members", 0, "are none", "give the discs of the clump (two or more)");
@@ -24,8 +24,7 @@ Index build_clump(World& world, const ClumpInit& c, const std::function<std::int
   for (const ParticleInit& p : c.members) {
     if (!finite(p.x) || !finite(p.y))
       fail_value("clump member position", p.x, "is not finite", "give finite coordinates in m");
-    if (!(finite(p.radius) && p.radius > 0))
-      fail_value("clump member radius", p.radius, "must be a positive finite number", "give the radius in m, e.g. 0.0003");
+    require_positive("clump member radius", p.radius, "give the radius in m, e.g. 0.0003");
     if (p.fixed) fail_value("clump member fixed", "true", "a clump moves as one free body", "leave fixed false");
   }
   // Mass and inertia of the union, overlaps counted once.

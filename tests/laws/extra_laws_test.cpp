@@ -21,14 +21,18 @@ TEST_CASE("the test-only laws are in the lists", "[laws][extra]") {
 }
 
 TEST_CASE("the test-only laws pass the law table", "[laws][extra]") {
-  CHECK(check_contact_law<StiffeningContact>().empty());
-  for (const std::string& f : check_contact_law<StiffeningContact>()) INFO(f);
-  CHECK(check_bond_law<ElementBond>().empty());
-  for (const std::string& f : check_bond_law<ElementBond>()) INFO(f);
+  // The findings joined, so a failure prints what the law got wrong.
+  auto joined = [](const Findings& f) {
+    std::string s;
+    for (const std::string& line : f) s += line + "\n";
+    return s;
+  };
+  CHECK(joined(check_contact_law<StiffeningContact>()) == "");
+  CHECK(joined(check_bond_law<ElementBond>()) == "");
   for (const char* contact : {"linear", "test_stiffening"})
     for (const char* bond : {"parallel", "test_elements"}) {
       INFO(contact << " + " << bond);
-      CHECK(state_round_trip(contact, bond).empty());
+      CHECK(joined(state_round_trip(contact, bond)) == "");
     }
 }
 

@@ -24,7 +24,6 @@
 #include "run_results.hpp"
 #include "tools/scene/scene.hpp"
 #include "tools/scene/scripts.hpp"
-#include "tools/scene/shortcuts.hpp"
 #include "tools/scene/units.hpp"
 #include "kernels/det_math.hpp"
 
