@@ -383,14 +383,18 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--target-bts", o->bts_mpa, "Brazilian tensile strength, MPa")->check(CLI::PositiveNumber);
   cmd->add_option("--tolerance", o->tolerance, "relative tolerance of E, UCS and BTS (0.05)")->check(CLI::Range(1e-4, 0.5));
   cmd->add_option("--nu-tolerance", o->nu_tolerance, "absolute tolerance of nu (0.02)")->check(CLI::Range(1e-4, 0.5));
-  cmd->add_option("--width", o->width, "UCS specimen width, mm (12)")->check(CLI::PositiveNumber);
-  cmd->add_option("--height", o->height, "UCS specimen height, mm (24)")->check(CLI::PositiveNumber);
-  cmd->add_option("--diameter", o->diameter, "Brazilian disc diameter, mm (20)")->check(CLI::PositiveNumber);
-  cmd->add_option("--particle-size", o->particle_size, "Rmin, mm (0.27)")->check(CLI::PositiveNumber);
+  cmd->add_option("--width", o->width, "UCS specimen width, mm (12)")
+      ->check(rule_flag("--width", scene::rules::kWidth, 1e-3, "mm"));
+  cmd->add_option("--height", o->height, "UCS specimen height, mm (24)")
+      ->check(rule_flag("--height", scene::rules::kHeight, 1e-3, "mm"));
+  cmd->add_option("--diameter", o->diameter, "Brazilian disc diameter, mm (20)")
+      ->check(rule_flag("--diameter", scene::rules::kDiameter, 1e-3, "mm"));
+  cmd->add_option("--particle-size", o->particle_size, "Rmin, mm (0.27)")
+      ->check(rule_flag("--particle-size", scene::rules::kParticleSize, 1e-3, "mm"));
   cmd->add_option("--velocity", o->velocity, "platen speed, m/s (0.016)")->check(platen_velocity_flag());
   cmd->add_option("--clump-fraction", o->clump_fraction,
                   "fraction of the specimens' discs made clumps of two (0; the paper's Brazilian disc: 0.3)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(rule_flag("--clump-fraction", scene::rules::kClumpFraction));
   cmd->add_option("--seeds", o->seeds, "seeds averaged per point (3)")->check(CLI::Range(1, 100));
   cmd->add_option("--max-iterations", o->max_iterations, "iterations before giving up (10)")->check(CLI::Range(1, 100));
   cmd->add_option("--material", o->material_file, "starting material: a TOML file with a [material] table (Table 1)")

@@ -66,12 +66,13 @@ void run_demo(const DemoOptions& o) {
 void add_demo_command(CLI::App& app) {
   auto opt = std::make_shared<DemoOptions>();
   CLI::App* cmd = app.add_subcommand("demo", "Pack discs in a box and compress them (contacts only)");
-  cmd->add_option("--width", opt->width_mm, "box width, mm")->check(CLI::PositiveNumber);
-  cmd->add_option("--height", opt->height_mm, "box height, mm")->check(CLI::PositiveNumber);
-  cmd->add_option("--rmin", opt->rmin_mm, "smallest radius, mm")->check(CLI::PositiveNumber);
+  cmd->add_option("--width", opt->width_mm, "box width, mm")->check(rule_flag("--width", scene::rules::kWidth, 1e-3, "mm"));
+  cmd->add_option("--height", opt->height_mm, "box height, mm")->check(rule_flag("--height", scene::rules::kHeight, 1e-3, "mm"));
+  cmd->add_option("--rmin", opt->rmin_mm, "smallest radius, mm")
+      ->check(rule_flag("--rmin", scene::rules::kParticleSize, 1e-3, "mm"));
   cmd->add_option("--velocity", opt->velocity, "platen speed, m/s")->check(platen_velocity_flag());
   cmd->add_option("--steps", opt->steps, "compression steps")->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", opt->threads, "threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", opt->threads, "threads (0: all cores)")->check(rule_flag("--threads", scene::rules::kThreads));
   cmd->add_option("--seed", opt->seed, "random seed");
   cmd->callback([opt] { run_demo(*opt); });
 }

@@ -30,12 +30,15 @@ const CLI::Validator kSeedRange(
     },
     "0..2^64-1");
 
+CLI::Validator width_flag() { return rule_flag("--width", scene::rules::kWidth, 1e-3, "mm"); }
+CLI::Validator height_flag() { return rule_flag("--height", scene::rules::kHeight, 1e-3, "mm"); }
+
 void add_output_flags(CLI::App* cmd, RunOptions& o) {
   cmd->add_option("--out", o.out_dir, "output folder (default out/<test>)");
   cmd->add_flag("--overwrite", o.overwrite, "replace a previous run's outputs in --out (else refused)");
   cmd->add_flag("--quiet", o.quiet, "no progress display or summary line");
   cmd->add_option("--threads", o.threads, "threads (0: all cores; default: the scene's)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(rule_flag("--threads", scene::rules::kThreads));
   cmd->add_flag("--vtp", o.vtp, "also write a VTP/PVD series for ParaView (binary appended arrays)");
   cmd->add_flag("--vtp-ascii", o.vtp_ascii, "the VTP series with its arrays as text (implies --vtp)");
   cmd->add_flag("--vdb", o.vdb, "also write run.vdb (OpenVDB points and crack density)");
@@ -52,13 +55,13 @@ CLI::App* add_shortcut(CLI::App& app, const std::string& name, const std::string
                        std::shared_ptr<RunOptions> r, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(name, help);
   cmd->add_option("--particle-size", o->particle_size_mm, "particle size, mm (Rmin unless --size-meaning)")
-      ->check(CLI::PositiveNumber);
+      ->check(rule_flag("--particle-size", scene::rules::kParticleSize, 1e-3, "mm"));
   cmd->add_option("--size-meaning", o->size_meaning, "rmin or mean-diameter")
       ->check(CLI::IsMember({"rmin", "mean-diameter"}));
   cmd->add_option("--velocity", o->velocity, "platen speed, m/s")->check(platen_velocity_flag());
   cmd->add_option("--seed", o->seed, "random seed, 0 to 18446744073709551615")->check(kSeedRange);
   cmd->add_option("--timestep-factor", o->timestep_factor, "safety factor on the stable step (0.8)")
-      ->check(CLI::Range(scene::kMinTimestepFactor, 1.0));
+      ->check(rule_flag("--timestep-factor", scene::rules::kTimestepFactor));
   cmd->add_flag("--constant-rate", o->constant_rate,
                 "platens at --velocity from the first step, as the paper (same as --loading constant)");
   cmd->add_option("--loading", o->loading,
@@ -69,19 +72,21 @@ CLI::App* add_shortcut(CLI::App& app, const std::string& name, const std::string
   cmd->add_option("--material", o->material_file, "TOML file with a [material] table (default: Table 1)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--stop-fraction", o->stop_fraction, "stop below this fraction of the peak after it (0.8)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(rule_flag("--stop-fraction", scene::rules::kStopFraction));
   if (test == "direct_shear")
     cmd->add_option("--displacement-limit", o->displacement_limit_mm, "stop at this shear displacement, mm (4)")
-        ->check(CLI::PositiveNumber);
+        ->check(rule_flag("--displacement-limit", scene::rules::kDisplacementLimit, 1e-3, "mm"));
   else
-    cmd->add_option("--strain-limit", o->strain_limit, "stop at this axial strain (0.05)")->check(CLI::Range(0.0, 1.0));
+    cmd->add_option("--strain-limit", o->strain_limit, "stop at this axial strain (0.05)")
+        ->check(rule_flag("--strain-limit", scene::rules::kStrainLimit));
   cmd->add_option("--history-every", o->history_every, "steps between history samples (100)")
-      ->check(CLI::Range(1, 1000000000));
-  cmd->add_option("--frames", o->frames, "frames over the test (40)")->check(CLI::Range(0, 100000));
+      ->check(rule_flag("--history-every", scene::rules::kHistoryEvery));
+  cmd->add_option("--frames", o->frames, "frames over the test (40)")
+      ->check(rule_flag("--frames", scene::rules::kFrames));
   if (test != "direct_shear")
     cmd->add_option("--clump-fraction", o->clump_fraction,
                     "fraction of the discs genesis replaces by clumps of two (0; the paper's Brazilian disc had clumps)")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(rule_flag("--clump-fraction", scene::rules::kClumpFraction));
   add_output_flags(cmd, *r);
   cmd->callback([o, r, test, &exit_code] {
     if (r->threads >= 0) o->threads = r->threads;
@@ -143,12 +148,13 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
   auto ucs = std::make_shared<ShortcutOptions>();
   CLI::App* u = add_shortcut(app, "ucs", "ucs", "UCS test of a Table-1 rectangle", ucs,
                              std::make_shared<RunOptions>(), exit_code);
-  u->add_option("--width", ucs->width_mm, "specimen width, mm")->check(CLI::PositiveNumber);
-  u->add_option("--height", ucs->height_mm, "specimen height, mm")->check(CLI::PositiveNumber);
+  u->add_option("--width", ucs->width_mm, "specimen width, mm")->check(width_flag());
+  u->add_option("--height", ucs->height_mm, "specimen height, mm")->check(height_flag());
   auto bz = std::make_shared<ShortcutOptions>();
   CLI::App* b = add_shortcut(app, "brazilian", "brazilian", "Brazilian test of a Table-1 disc", bz,
                              std::make_shared<RunOptions>(), exit_code);
-  b->add_option("--diameter", bz->diameter_mm, "disc diameter, mm")->check(CLI::PositiveNumber);
+  b->add_option("--diameter", bz->diameter_mm, "disc diameter, mm")
+      ->check(rule_flag("--diameter", scene::rules::kDiameter, 1e-3, "mm"));
   // The biaxial test: one confining stress in this process, or a set as separate
   // processes with the Mohr-Coulomb envelope of their peaks (biaxial_set.hpp).
   auto bx = std::make_shared<ShortcutOptions>();
@@ -157,12 +163,12 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
   auto bx_jobs = std::make_shared<int>(0);
   CLI::App* x = add_shortcut(app, "biaxial", "biaxial", "Biaxial (confined compression) test of a Table-1 rectangle",
                              bx, bx_run, exit_code);
-  x->add_option("--width", bx->width_mm, "specimen width, mm")->check(CLI::PositiveNumber);
-  x->add_option("--height", bx->height_mm, "specimen height, mm")->check(CLI::PositiveNumber);
+  x->add_option("--width", bx->width_mm, "specimen width, mm")->check(width_flag());
+  x->add_option("--height", bx->height_mm, "specimen height, mm")->check(height_flag());
   x->add_option("--confining-stress", *bx_list,
                 "confining stress, MPa (0); a list (0,2,5,10) runs the set and fits a Mohr-Coulomb envelope")
       ->delimiter(',')
-      ->check(CLI::Range(0.0, 1e4));
+      ->check(rule_flag("--confining-stress", scene::rules::kConfiningStress, 1e6, "MPa"));
   x->add_flag("--periodic", bx->periodic,
               "in a periodic cell of --width x --height (no platens, no side walls; genesis in the cell)");
   auto bx_executor = std::make_shared<std::string>("local");
@@ -191,10 +197,10 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
   sh->height_mm = 100;
   CLI::App* s = add_shortcut(app, "shear", "direct_shear", "Direct shear of the notched 75 x 100 mm box",
                              sh, std::make_shared<RunOptions>(), exit_code);
-  s->add_option("--normal-stress", sh->normal_stress_mpa, "normal stress, MPa")->check(CLI::PositiveNumber);
-  s->add_option("--width", sh->width_mm, "box width, mm (75; notches width/2 by 0.2 height)")
-      ->check(CLI::PositiveNumber);
-  s->add_option("--height", sh->height_mm, "box height, mm (100)")->check(CLI::PositiveNumber);
+  s->add_option("--normal-stress", sh->normal_stress_mpa, "normal stress, MPa")
+      ->check(rule_flag("--normal-stress", scene::rules::kNormalStress, 1e6, "MPa"));
+  s->add_option("--width", sh->width_mm, "box width, mm (75; notches width/2 by 0.2 height)")->check(width_flag());
+  s->add_option("--height", sh->height_mm, "box height, mm (100)")->check(height_flag());
 }
 
 }  // namespace bpm::cli

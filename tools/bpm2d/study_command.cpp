@@ -247,13 +247,13 @@ void add_study_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--quick", o->quick, "smaller specimens, for CI (under 3 minutes on 2 cores)");
   cmd->add_option("--velocity", o->velocity, "platen speed, m/s (the paper's 0.016)")->check(platen_velocity_flag());
   cmd->add_option("--timestep-factor", o->timestep_factor, "safety factor on the stable step (0.8)")
-      ->check(CLI::Range(scene::kMinTimestepFactor, 1.0));
+      ->check(rule_flag("--timestep-factor", scene::rules::kTimestepFactor));
   cmd->add_flag("--no-report", o->no_report, "run the cases only");
   cmd->add_option("--material", o->material_file, "TOML file with a [material] table for every case (Table 1)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--clump-fraction", o->clump_fraction,
                   "fraction of the Brazilian disc's discs made clumps of two (0; the paper's disc: 0.3)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(rule_flag("--clump-fraction", scene::rules::kClumpFraction));
   cmd->add_option("--executor", o->executor,
                   "local (processes on this machine, --jobs at a time) or mpi (under mpirun -n K: rank 0 hands the "
                   "cases to the other ranks, longest first)")

@@ -52,13 +52,13 @@ void read_specimen(TableReader t, Scene& s) {
   GenesisSpec& g = s.genesis;
   g.periodic = s.shape == "periodic_cell";
   if (s.shape == "rectangle" || s.shape == "periodic_cell") {
-    s.width = t.required_quantity("width", Kind::kLength, 0, 100, true);
-    s.height = t.required_quantity("height", Kind::kLength, 0, 100, true);
+    s.width = t.required_quantity(rules::kWidth);
+    s.height = t.required_quantity(rules::kHeight);
   } else if (s.shape == "disc") {
-    s.diameter = t.required_quantity("diameter", Kind::kLength, 0, 100, true);
+    s.diameter = t.required_quantity(rules::kDiameter);
   } else if (s.shape == "notched_shear_box") {
-    s.width = t.quantity("width", Kind::kLength, 0.075, 0, 100, true);
-    s.height = t.quantity("height", Kind::kLength, 0.1, 0, 100, true);
+    s.width = t.quantity(rules::kWidth, 0.075);
+    s.height = t.quantity(rules::kHeight, 0.1);
     s.notch_width = t.quantity("notch_width", Kind::kLength, s.width / 2, 0, s.width, true);
     s.notch_depth = t.quantity("notch_depth", Kind::kLength, 0.2 * s.height, 0, s.height / 2, true);
   } else if (s.shape == "polygon") {
@@ -83,7 +83,7 @@ void read_specimen(TableReader t, Scene& s) {
     s.fixed_vy = t.quantity("fixed_vy", Kind::kVelocity, 0, -100, 100);
   }
   if (s.shape != "file") {
-    s.particle_size = t.quantity("particle_size", Kind::kLength, s.particle_size, 0, 1, true);
+    s.particle_size = t.quantity(rules::kParticleSize, s.particle_size);
     const std::string meaning = t.text("size_meaning", "rmin", {"rmin", "mean_diameter"});
     s.size_meaning = meaning == "rmin" ? ParticleSizeMeaning::kMinimumRadius : ParticleSizeMeaning::kMeanDiameter;
     g.size_ratio = t.quantity("size_ratio", Kind::kNone, g.size_ratio, 1, 100);
@@ -92,7 +92,7 @@ void read_specimen(TableReader t, Scene& s) {
     g.stress_tolerance = t.quantity("stress_tolerance", Kind::kNone, g.stress_tolerance, 0, 1, true);
     g.min_contacts = static_cast<int>(t.integer("min_contacts", g.min_contacts, 0, 10));
     g.ufr_tolerance = t.quantity("ufr_tolerance", Kind::kNone, g.ufr_tolerance, 0, 1, true);
-    g.clump_fraction = t.quantity("clump_fraction", Kind::kNone, g.clump_fraction, 0, 1);
+    g.clump_fraction = t.quantity(rules::kClumpFraction, g.clump_fraction);
     if (g.periodic) {
       g.cell_strain_per_step =
           t.quantity("cell_strain_per_step", Kind::kNone, g.cell_strain_per_step, 0, 0.01, true);
@@ -132,32 +132,32 @@ void read_test(TableReader t, Scene& s) {
   s.test = t.text("kind", s.test, {"ucs", "brazilian", "biaxial", "direct_shear", "none"});
   if (s.test == "biaxial") {
     BiaxialTestSpec& b = s.biaxial;
-    b.confining_stress = t.quantity("confining_stress", Kind::kStress, b.confining_stress, 0, 1e10);
+    b.confining_stress = t.quantity(rules::kConfiningStress, b.confining_stress);
     b.servo_max_speed = t.quantity("servo_max_speed", Kind::kVelocity, b.servo_max_speed, 0, 100, true);
     b.servo_tolerance = t.quantity("servo_tolerance", Kind::kNone, b.servo_tolerance, 0, 1, true);
     b.max_consolidation_steps = t.integer("max_consolidation_steps", b.max_consolidation_steps, 1, kMaxTestSteps);
   }
   if (s.test == "ucs" || s.test == "brazilian" || s.test == "biaxial") {
     PlatenTestSpec& p = s.platen;
-    p.platen_velocity = t.quantity("platen_velocity", Kind::kVelocity, p.platen_velocity, 0, kMaxPlatenVelocity, true);
-    p.stop_fraction = t.quantity("stop_fraction", Kind::kNone, p.stop_fraction, 0, 1, true);
-    p.strain_limit = t.quantity("strain_limit", Kind::kNone, p.strain_limit, 0, 1, true);
+    p.platen_velocity = t.quantity(rules::kPlatenVelocity, p.platen_velocity);
+    p.stop_fraction = t.quantity(rules::kStopFraction, p.stop_fraction);
+    p.strain_limit = t.quantity(rules::kStrainLimit, p.strain_limit);
     p.modulus_from = t.quantity("modulus_from", Kind::kNone, p.modulus_from, 0, 1, true);
     p.modulus_to = t.quantity("modulus_to", Kind::kNone, p.modulus_to, p.modulus_from, 1, true);
-    p.history_interval = t.integer("history_every", p.history_interval, 1, 1000000000);
+    p.history_interval = t.integer(rules::kHistoryEvery, p.history_interval);
     p.max_steps = t.integer("max_steps", p.max_steps, 1, INT64_MAX);
     p.platen_kn = t.quantity("platen_kn", Kind::kNone, p.platen_kn, 0, 1e15);
     p.hold_steps = t.integer("hold_steps", p.hold_steps, 0, kMaxTestSteps);
     read_loading(t, p.loading);
   } else if (s.test == "direct_shear") {
     ShearTestSpec& h = s.shear;
-    h.platen_velocity = t.quantity("platen_velocity", Kind::kVelocity, h.platen_velocity, 0, kMaxPlatenVelocity, true);
-    h.normal_stress = t.quantity("normal_stress", Kind::kStress, h.normal_stress, 0, 1e12, true);
+    h.platen_velocity = t.quantity(rules::kPlatenVelocity, h.platen_velocity);
+    h.normal_stress = t.quantity(rules::kNormalStress, h.normal_stress);
     h.ligament_length = t.quantity("ligament_length", Kind::kLength, s.height - 2 * s.notch_depth, 0, 100, true);
     h.servo_max_speed = t.quantity("servo_max_speed", Kind::kVelocity, h.servo_max_speed, 0, 100, true);
-    h.stop_fraction = t.quantity("stop_fraction", Kind::kNone, h.stop_fraction, 0, 1, true);
-    h.displacement_limit = t.quantity("displacement_limit", Kind::kLength, h.displacement_limit, 0, 100, true);
-    h.history_interval = t.integer("history_every", h.history_interval, 1, 1000000000);
+    h.stop_fraction = t.quantity(rules::kStopFraction, h.stop_fraction);
+    h.displacement_limit = t.quantity(rules::kDisplacementLimit, h.displacement_limit);
+    h.history_interval = t.integer(rules::kHistoryEvery, h.history_interval);
     h.max_steps = t.integer("max_steps", h.max_steps, 1, INT64_MAX);
     read_loading(t, h.loading);
   }
@@ -210,14 +210,14 @@ std::uint64_t read_seed(TableReader& t) {
 
 void read_run(TableReader t, Scene& s) {
   Settings& st = s.settings;
-  st.threads = static_cast<int>(t.integer("threads", st.threads, 0, 1024));
+  st.threads = static_cast<int>(t.integer(rules::kThreads, st.threads));
   st.seed = read_seed(t);
   st.skin = t.quantity("skin", Kind::kLength, st.skin, 0, 1);
   // check_timestep = false admits steps past the stable estimate (stability studies);
   // the run is then watched by the instability checks.
   st.check_fixed_timestep = t.boolean("check_timestep", st.check_fixed_timestep);
-  st.timestep_factor = t.quantity("timestep_factor", Kind::kNone, st.timestep_factor, kMinTimestepFactor,
-                                  st.check_fixed_timestep ? 1 : 10);
+  st.timestep_factor = t.quantity(st.check_fixed_timestep ? rules::kTimestepFactor : rules::kTimestepFactorUnchecked,
+                                  st.timestep_factor);
   st.fixed_timestep = t.quantity("fixed_timestep", Kind::kTime, 0, 0, 1);
   st.damping = t.quantity("damping", Kind::kNone, st.damping, 0, 0.999);
   st.thickness = t.quantity("thickness", Kind::kLength, st.thickness, 1e-6, 1e3);
@@ -232,7 +232,7 @@ void read_run(TableReader t, Scene& s) {
 
 void read_output(TableReader t, Scene& s) {
   OutputSpec& o = s.output;
-  o.frames = t.integer("frames", o.frames, 0, 100000);
+  o.frames = t.integer(rules::kFrames, o.frames);
   o.frames_every = t.integer("frames_every", o.frames_every, 0, INT64_MAX);
   o.vtp = t.boolean("vtp", o.vtp);
   o.vtp_ascii = t.text("vtp_format", o.vtp_ascii ? "ascii" : "binary", {"binary", "ascii"}) == "ascii";

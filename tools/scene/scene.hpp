@@ -12,14 +12,11 @@
 #include "specimens/biaxial_test.hpp"
 #include "specimens/genesis.hpp"
 #include "specimens/lab_tests.hpp"
+#include "value_rules.hpp"
 
 namespace bpm::scene {
 
-// Bounds shared by scene files and the command's flags (issue #16 items 8 and 9), so
-// both faces accept the same runs: a smaller safety factor or a longer run than this
-// is refused before it starts, naming what it implies.
-constexpr double kMinTimestepFactor = 1e-3;
-constexpr std::int64_t kMaxTestSteps = 1'000'000'000;  // ~1000x the 108 mm UCS
+// A scene file past this is refused unread (a packing belongs in a packing_file).
 constexpr std::uintmax_t kMaxSceneBytes = 16u << 20;
 
 

@@ -79,9 +79,8 @@ double TableReader::quantity(const std::string& key, Kind kind, double fallback,
          std::string("give ") + kind_name(kind) +
              (kind == Kind::kNone ? "" : std::string(", a number in SI or a string with ") + kind_units(kind)));
   }
-  std::ostringstream range;
-  range << "give a value in " << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
-  if (!(lo_open ? v > lo : v >= lo) || !(v <= hi)) fail(key, show(*n), "is out of range", range.str());
+  const QuantityRule rule{key.c_str(), kind, lo, hi, lo_open};
+  if (!rule.admits(v)) fail(key, show(*n), "is out of range", rule.fix());
   return v;
 }
 
@@ -97,9 +96,8 @@ std::int64_t TableReader::integer(const std::string& key, std::int64_t fallback,
   if (!n) return fallback;
   if (!n->is_integer()) fail(key, show(*n), "has the wrong type", "give an integer");
   const std::int64_t v = n->value<std::int64_t>().value();
-  if (v < lo || v > hi)
-    fail(key, show(*n), "is out of range",
-         "give an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  const IntegerRule rule{key.c_str(), lo, hi};
+  if (!rule.admits(v)) fail(key, show(*n), "is out of range", rule.fix());
   return v;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "units.hpp"
+#include "value_rules.hpp"
 
 namespace bpm::scene {
 
@@ -28,6 +29,10 @@ class TableReader {
                            double hi = 1e300, bool lo_open = false);
   std::int64_t integer(const std::string& key, std::int64_t fallback, std::int64_t lo,
                        std::int64_t hi);
+  // The same, with a rule shared with a command-line flag (value_rules.hpp).
+  double quantity(const QuantityRule& r, double fallback) { return quantity(r.key, r.kind, fallback, r.lo, r.hi, r.lo_open); }
+  double required_quantity(const QuantityRule& r) { return required_quantity(r.key, r.kind, r.lo, r.hi, r.lo_open); }
+  std::int64_t integer(const IntegerRule& r, std::int64_t fallback) { return integer(r.key, fallback, r.lo, r.hi); }
   bool boolean(const std::string& key, bool fallback);
   std::string text(const std::string& key, const std::string& fallback,
                    const std::vector<std::string>& allowed = {});
