@@ -4,6 +4,8 @@
 set(BPM_SPECIMENS_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/biaxial_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/periodic_biaxial.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/curve_analysis.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gauge_report.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/genesis.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/lab_result.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/lab_test_parts.cpp
@@ -13,6 +15,7 @@ set(BPM_SPECIMENS_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/loading_control.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/measure.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/shape.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/strain_gauge.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/vessel_packing.cpp
 )
 set(BPM_SPECIMENS_SOURCES ${BPM_SPECIMENS_SOURCES} PARENT_SCOPE)

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "engine/error.hpp"
+#include "gauge_report.hpp"
 #include "lab_test_parts.hpp"
 #include "measure.hpp"
 #include "kernels/det_math.hpp"
@@ -115,10 +116,14 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
 
   LabResult r;
   r.test = "biaxial";
-  r.history = History({"step", "time", "axial_strain", "lateral_strain", "volumetric_strain", "axial_stress",
-                       "confining_stress", "deviatoric_stress", "force_top", "force_bottom", "force_left",
-                       "force_right", "kinetic_energy", "intact_bonds", "cracks_tensile", "cracks_shear",
-                       "platen_velocity"});
+  std::vector<std::string> names = {"step", "time", "axial_strain", "lateral_strain", "volumetric_strain",
+                                    "axial_stress", "confining_stress", "deviatoric_stress", "force_top",
+                                    "force_bottom", "force_left", "force_right", "kinetic_energy", "intact_bonds",
+                                    "cracks_tensile", "cracks_shear", "platen_velocity"};
+  names.insert(names.end(), kGaugeColumns.begin(), kGaugeColumns.end());
+  r.history = History(names);
+  StrainGauge gauge;
+  gauge.start(sim, disc_extent(sim), p.gauge);
   start_energy(sim, p.track_energy, r.history);
   const Index bonds0 = sim.intact_bonds();
   const std::int64_t step0 = sim.step_count();
@@ -130,6 +135,7 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
                                (b.sep_x * b.sep_y) / (w0 * h0) - 1, b.sigma_1, b.sigma_3, b.sigma_1 - b.sigma_3,
                                b.f_top, b.f_bottom, b.f_left, b.f_right, kinetic_energy(sim),
                                double(sim.intact_bonds()), cracks.tensile, cracks.shear, control.velocity()};
+    append_gauge(sim, gauge, row);
     append_energy(sim, p.track_energy, row);
     r.history.add(row);
   };
@@ -184,8 +190,9 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
       break;
   }
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  r.summary = biaxial_summary(r.history, p, s3, s3_sum / std::max<std::int64_t>(samples, 1),
+  r.summary = biaxial_summary(s3, s3_sum / std::max<std::int64_t>(samples, 1),
                               {peak, sigma1_at_peak, peak_strain, peak_row}, consolidation_steps);
+  add_gauge_summary(r, "deviatoric_stress", peak_row, peak, p, gauge.discs());
   // The side stress's largest departure from the target up to the peak (0 unconfined).
   if (s3 > 0) {
     r.summary.push_back({"confining_stress_max_deviation_to_peak", s3_dev_to_peak});
@@ -196,18 +203,12 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
   return r;
 }
 
-std::vector<std::pair<std::string, double>> biaxial_summary(const History& h, const PlatenTestSpec& p,
-                                                            double s3, double s3_mean, const BiaxialPeak& peak,
+std::vector<std::pair<std::string, double>> biaxial_summary(double s3, double s3_mean, const BiaxialPeak& peak,
                                                             std::int64_t consolidation_steps) {
-  const SecantModuli m = secant_moduli(h.column("axial_strain"), h.column("deviatoric_stress"),
-                                       h.column("lateral_strain"), peak.row, peak.q, p.modulus_from, p.modulus_to);
   return {{"peak_stress_pa", peak.sigma_1},
           {"peak_deviatoric_stress_pa", peak.q},
           {"confining_stress_pa", s3},
           {"confining_stress_mean_pa", s3_mean},
-          {"strain_at_peak", peak.strain},
-          {"youngs_modulus_pa", m.youngs_modulus},
-          {"poisson_ratio", m.poisson_ratio},
           {"consolidation_steps", double(consolidation_steps)}};
 }
 

@@ -33,14 +33,13 @@ struct BiaxialTestSpec {
 LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& spec, const SampleObserver& observe = {});
 
 // The summary both biaxial tests (walled and periodic) begin with: the peak of q and
-// sigma_1 there, the confinement asked and measured, the secant E and nu of the history's
-// pre-peak q curve, the consolidation steps.
+// sigma_1 there, the confinement asked and measured, the consolidation steps (the moduli
+// follow from the gauge columns: specimens/gauge_report.hpp).
 struct BiaxialPeak {
   double q = -1e300, sigma_1 = 0, strain = 0;
   std::size_t row = 0;
 };
-std::vector<std::pair<std::string, double>> biaxial_summary(const History& h, const PlatenTestSpec& p,
-                                                            double confining_stress, double confining_mean,
+std::vector<std::pair<std::string, double>> biaxial_summary(double confining_stress, double confining_mean,
                                                             const BiaxialPeak& peak, std::int64_t consolidation_steps);
 
 // Mohr-Coulomb envelope of 2D biaxial peaks: sigma_1 = sigma_c + q * sigma_3 with

@@ -31,6 +31,9 @@ struct LabResult {
   std::vector<std::pair<std::string, double>> summary;
   bool completed = false;    // stopped by its own criterion (post-peak drop or limit)
   std::string stop_reason;
+  // What a reviewer should know before trusting the figures (a modulus a method could
+  // not give, a Poisson's ratio outside (0, 1), ...): summary.json "warnings".
+  std::vector<std::string> warnings;
   double value(const std::string& key) const;  // throws when missing
 };
 

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "engine/error.hpp"
+#include "gauge_report.hpp"
 #include "lab_test_parts.hpp"
 #include "measure.hpp"
 
@@ -53,6 +54,7 @@ struct PlatenLoop {
   std::int64_t step0 = 0;
   double time0 = 0;
   CrackCounter cracks;
+  StrainGauge gauge;  // UCS only
   LoadingControl::State control;
   Index loading_mode = 0;
   double peak = 0, peak_strain = 0;
@@ -93,6 +95,7 @@ TestState PlatenLoop::save(const char* test, const History& h) const {
   put_fields(st, "", *this);
   put_fields(st, "cracks.", cracks);
   put_fields(st, "control.", control);
+  gauge.save(st, "gauge.");
   return st;
 }
 
@@ -102,6 +105,7 @@ void PlatenLoop::restore(const TestState& st) {
   get_fields(st, "control.", control);
   left = st.list("left");
   right = st.list("right");
+  gauge.restore(st, "gauge.");
 }
 
 LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind kind,
@@ -153,9 +157,14 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
       if (px[k] + pr[k] > e.xmax - 2 * rmax) L.right.push_back(pid[k]);
     }
     L.lateral0 = mean_x(L.right) - mean_x(L.left);
-    r.history = History({"step", "time", "axial_strain", "lateral_strain", "stress", "force_top",
-                         "force_bottom", "kinetic_energy", "intact_bonds", "cracks_tensile",
-                         "cracks_shear", "platen_velocity"});
+    std::vector<std::string> names = {"step", "time", "axial_strain", "lateral_strain", "stress", "force_top",
+                                      "force_bottom", "kinetic_energy", "intact_bonds", "cracks_tensile",
+                                      "cracks_shear", "platen_velocity"};
+    if (kind == PlatenKind::kUcs) {
+      L.gauge.start(sim, e, s.gauge);
+      names.insert(names.end(), kGaugeColumns.begin(), kGaugeColumns.end());
+    }
+    r.history = History(names);
     start_energy(sim, s.track_energy, r.history);
     L.bonds0 = sim.intact_bonds();
     L.cracks.start(sim);
@@ -175,6 +184,7 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
   if (!from) {
     std::vector<double> row = {double(step0), time0, 0, 0, 0, 0, 0, kinetic_energy(sim), double(bonds0), 0, 0,
                                s.platen_velocity};
+    if (kind == PlatenKind::kUcs) append_gauge(sim, L.gauge, row);
     append_energy(sim, s.track_energy, row);
     r.history.add(row);
   }
@@ -191,6 +201,7 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
     std::vector<double> row = {double(sim.step_count()), sim.time(), strain, lateral, stress, ft, fb,
                                kinetic, double(sim.intact_bonds()), L.cracks.tensile, L.cracks.shear,
                                control.velocity()};
+    if (kind == PlatenKind::kUcs) append_gauge(sim, L.gauge, row);
     append_energy(sim, s.track_energy, row);
     r.history.add(row);
     // Loading control: the platen speed for the next samples.
@@ -226,16 +237,9 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
   const std::size_t peak_row = L.peak_row;
   const CrackCounter& cracks = L.cracks;
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  const auto& strain = r.history.column("axial_strain");
-  const auto& stress = r.history.column("stress");
   if (kind == PlatenKind::kUcs) {
-    const SecantModuli m = secant_moduli(strain, stress, r.history.column("lateral_strain"), peak_row, peak,
-                                         s.modulus_from, s.modulus_to);
-    r.summary = {{"peak_stress_pa", peak},
-                 {"ucs_pa", peak},
-                 {"strain_at_peak", peak_strain},
-                 {"youngs_modulus_pa", m.youngs_modulus},
-                 {"poisson_ratio", m.poisson_ratio}};
+    r.summary = {{"peak_stress_pa", peak}, {"ucs_pa", peak}};
+    add_gauge_summary(r, "stress", peak_row, peak, s, L.gauge.discs());
   } else {
     r.summary = {{"peak_stress_pa", peak},
                  {"tensile_strength_pa", peak},

@@ -7,6 +7,7 @@
 #include "engine/simulation.hpp"
 #include "lab_result.hpp"
 #include "loading_control.hpp"
+#include "strain_gauge.hpp"
 #include "test_state.hpp"
 
 namespace bpm {
@@ -30,11 +31,13 @@ struct PlatenTestSpec {
   LoadingSpec loading;       // quasi-static control (loading_control.hpp); mode kConstant: v throughout
   Real platen_kn = 0;        // N/m, the platens' own normal stiffness (0: the discs'; contact_model "none" needs it)
   std::int64_t hold_steps = 0;  // steps the platens are held still against the specimen before loading
+  GaugeRegion gauge;            // the strain gauge's region (UCS, biaxial; specimens/strain_gauge.hpp)
 };
 
 // UCS: frictionless platens wider than the specimen close at v each;
 // sigma_a = (|F_top| + |F_bottom|) / 2 / (W t); axial strain from the platen
-// separation; lateral strain from the discs along the two sides.
+// separation; lateral strain from the discs along the two sides; the gauge strains and
+// the moduli and crack thresholds read off them (specimens/gauge_report.hpp).
 // checkpoints: a resume state and when to save one (specimens/test_state.hpp).
 LabResult run_ucs(Simulation& sim, const PlatenTestSpec& spec, const SampleObserver& observe = {},
                   const TestCheckpoints* checkpoints = nullptr);

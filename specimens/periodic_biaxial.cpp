@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/error.hpp"
+#include "gauge_report.hpp"
 #include "lab_test_parts.hpp"
 #include "measure.hpp"
 
@@ -76,9 +77,16 @@ LabResult run_periodic_biaxial(Simulation& sim, const BiaxialTestSpec& s, const 
 
   LabResult r;
   r.test = "biaxial";
-  r.history = History({"step", "time", "axial_strain", "lateral_strain", "volumetric_strain", "axial_stress",
-                       "confining_stress", "deviatoric_stress", "cell_shear_stress", "kinetic_energy",
-                       "intact_bonds", "cracks_tensile", "cracks_shear", "axial_strain_rate"});
+  std::vector<std::string> names = {"step", "time", "axial_strain", "lateral_strain", "volumetric_strain",
+                                    "axial_stress", "confining_stress", "deviatoric_stress", "cell_shear_stress",
+                                    "kinetic_energy", "intact_bonds", "cracks_tensile", "cracks_shear",
+                                    "axial_strain_rate"};
+  names.insert(names.end(), kGaugeColumns.begin(), kGaugeColumns.end());
+  r.history = History(names);
+  // The gauge in a cell: its region of the cell [0, lx) x [0, ly) (the same fit as a
+  // walled specimen's, so that the two compare by one method).
+  StrainGauge gauge;
+  gauge.start(sim, Extent{0, w0, 0, h0}, p.gauge);
   start_energy(sim, p.track_energy, r.history);
   const Index bonds0 = sim.intact_bonds();
   const std::int64_t step0 = sim.step_count();
@@ -98,6 +106,7 @@ LabResult run_periodic_biaxial(Simulation& sim, const BiaxialTestSpec& s, const 
                                c.lx * c.ly / (w0 * h0) - 1, m.sigma_1, m.sigma_3, m.sigma_1 - m.sigma_3,
                                c.stress_xy, kinetic_energy(sim), double(sim.intact_bonds()), cracks.tensile,
                                cracks.shear, -c.y.strain_rate};
+    append_gauge(sim, gauge, row);
     append_energy(sim, p.track_energy, row);
     r.history.add(row);
   };
@@ -136,8 +145,9 @@ LabResult run_periodic_biaxial(Simulation& sim, const BiaxialTestSpec& s, const 
   // The cell at rest again: a program that goes on stepping finds it as it was left.
   sim.set_cell_control(1, rate_axis(0));
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  r.summary = biaxial_summary(r.history, p, s3, s3_sum / std::max<std::int64_t>(samples, 1),
+  r.summary = biaxial_summary(s3, s3_sum / std::max<std::int64_t>(samples, 1),
                               {peak, sigma1_at_peak, peak_strain, peak_row}, consolidation_steps);
+  add_gauge_summary(r, "deviatoric_stress", peak_row, peak, p, gauge.discs());
   r.summary.insert(r.summary.end(), {{"periodic", 1.0}, {"cell_width_m", w0}, {"cell_height_m", h0}});
   if (s3 > 0) r.summary.push_back({"confining_stress_max_deviation_to_peak", s3_dev_to_peak});
   add_common_summary(r, sim, bonds0, sim.step_count() - step0, sim.time() - time0, wall_s, cracks);

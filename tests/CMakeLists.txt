@@ -21,6 +21,7 @@ add_executable(bpm_tests
   loading_control_test.cpp
   parallel_bond_test.cpp
   periodic_test.cpp
+  strain_gauge_test.cpp
   strength_draw_test.cpp
   timestep_test.cpp)
 target_link_libraries(bpm_tests PRIVATE bpm::specimens bpm::io hdf5::hdf5_cpp hdf5::hdf5 Catch2::Catch2 bpm_options)

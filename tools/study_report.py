@@ -1,13 +1,18 @@
 #!/usr/bin/env python3
 """The report of `bpm2d study paper` (Debian's /usr/bin/python3: numpy, h5py, matplotlib).
 
-    study_report.py DIR
+    study_report.py DIR [--include-flagged]
 
 Reads DIR/study.json and every DIR/cases/<case>/{summary.json,run.h5}; writes
 DIR/report.md, DIR/tables/*.csv and DIR/figures/*.png: the counterparts of the paper's
 Figs. 8-10 with error bars (mean +- one standard deviation over seeds), failure-pattern
 panels like Figs. 2-7 (tensile cracks black, shear red), tensile against shear crack
 counts, and a measured verdict on each of the paper's claims (a)-(f).
+
+A case whose summary.json carries warnings (docs/physics.md "Moduli and crack
+thresholds": energy closure, no failure, nu outside (0, 1), a specimen under 10 particles
+across, ...) is flagged: listed with its warnings and left out of every fit and verdict,
+unless --include-flagged.
 """
 import csv
 import json
@@ -39,6 +44,15 @@ def t95(df):
     return T95[keys[-1]] if df <= 30 else 1.96
 
 
+# The summary fields a case row carries (those before 0.3 lack the gauge's: left empty).
+MEASURED = ("status", "peak_stress_pa", "cracks_tensile", "cracks_shear", "n_particles", "youngs_modulus_pa",
+            "poisson_ratio", "wall_time_s", "steps", "energy_closure_max", "stop_reason",
+            "youngs_modulus_secant_pa", "poisson_ratio_secant", "youngs_modulus_boundary_secant_pa",
+            "poisson_ratio_boundary_secant", "modulus_stress_from_pa", "modulus_stress_to_pa",
+            "strain_at_peak", "platen_strain_at_peak", "crack_initiation_stress_cracks_pa",
+            "crack_initiation_stress_lateral_pa", "crack_damage_stress_pa", "cracks_at_peak")
+
+
 def load(folder):
     with open(os.path.join(folder, "study.json")) as f:
         study = json.load(f)
@@ -50,9 +64,8 @@ def load(folder):
         try:
             with open(os.path.join(d, "summary.json")) as f:
                 s = json.load(f)
-            row.update({k: s.get(k) for k in ("status", "peak_stress_pa", "cracks_tensile", "cracks_shear",
-                                              "n_particles", "youngs_modulus_pa", "poisson_ratio", "wall_time_s", "steps",
-                                              "energy_closure_max", "stop_reason")})
+            row.update({k: s.get(k) for k in MEASURED})
+            row["warnings"] = s.get("warnings") or []
             row["ok"] = s.get("status") == "completed" and s.get("peak_stress_pa") is not None
             row["case_wall_s"] = s.get("wall_time_s") or 0
             with h5py.File(os.path.join(d, "run.h5"), "r") as h5:
@@ -197,14 +210,18 @@ def fmt(v, scale=1.0, digits=2):
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit("usage: study_report.py DIR")
-    folder = sys.argv[1]
+    args = sys.argv[1:]
+    include_flagged = "--include-flagged" in args
+    args = [a for a in args if a != "--include-flagged"]
+    if len(args) != 1:
+        sys.exit("usage: study_report.py DIR [--include-flagged]")
+    folder = args[0]
     study, rows = load(folder)
     seeds = study["seeds"]
     os.makedirs(os.path.join(folder, "tables"), exist_ok=True)
     os.makedirs(os.path.join(folder, "figures"), exist_ok=True)
-    ok = [r for r in rows if r["ok"]]
+    flagged = [r for r in rows if r["ok"] and r.get("warnings")]
+    ok = [r for r in rows if r["ok"] and (include_flagged or not r.get("warnings"))]
     failed = [r for r in rows if not r["ok"]]
     for r in ok:
         r["pattern"] = pattern_metrics(r) if r["test"] == "ucs" else None
@@ -214,14 +231,25 @@ def main():
     write_csv(os.path.join(folder, "tables", "all_cases.csv"),
               ["case", "group", "test", "width_mm", "height_mm", "diameter_mm", "particle_size_mm", "seed",
                "status", "n_particles", "peak_mpa", "youngs_gpa", "cracks_tensile", "cracks_shear",
-               "end_fraction", "diagonality", "energy_closure_max", "wall_s", "poisson_ratio"],
+               "end_fraction", "diagonality", "energy_closure_max", "wall_s", "poisson_ratio",
+               "youngs_secant_gpa", "poisson_ratio_secant", "youngs_boundary_secant_gpa",
+               "poisson_ratio_boundary_secant", "modulus_window_from_mpa", "modulus_window_to_mpa",
+               "strain_at_peak", "platen_strain_at_peak", "sigma_ci_cracks_mpa", "sigma_ci_lateral_mpa",
+               "sigma_cd_mpa", "cracks_at_peak", "warnings"],
               [[r["name"], r["group"], r["test"], r["width_mm"], r["height_mm"], r["diameter_mm"],
                 r["particle_size_mm"], r["seed"], r.get("status", "missing"), r.get("n_particles"),
                 fmt(r.get("peak_stress_pa"), 1e6, 4), fmt(r.get("youngs_modulus_pa"), 1e9, 3),
                 r.get("cracks_tensile"), r.get("cracks_shear"),
                 fmt((r.get("pattern") or {}).get("end_fraction"), 1, 3),
                 fmt((r.get("pattern") or {}).get("diagonality"), 1, 3), r.get("energy_closure_max"),
-                fmt(r.get("case_wall_s"), 1, 1), fmt(r.get("poisson_ratio"), 1, 4)] for r in rows])
+                fmt(r.get("case_wall_s"), 1, 1), fmt(r.get("poisson_ratio"), 1, 4),
+                fmt(r.get("youngs_modulus_secant_pa"), 1e9, 3), fmt(r.get("poisson_ratio_secant"), 1, 4),
+                fmt(r.get("youngs_modulus_boundary_secant_pa"), 1e9, 3),
+                fmt(r.get("poisson_ratio_boundary_secant"), 1, 4), fmt(r.get("modulus_stress_from_pa"), 1e6, 3),
+                fmt(r.get("modulus_stress_to_pa"), 1e6, 3), fmt(r.get("strain_at_peak"), 1, 6),
+                fmt(r.get("platen_strain_at_peak"), 1, 6), fmt(r.get("crack_initiation_stress_cracks_pa"), 1e6, 3),
+                fmt(r.get("crack_initiation_stress_lateral_pa"), 1e6, 3), fmt(r.get("crack_damage_stress_pa"), 1e6, 3),
+                r.get("cracks_at_peak"), "; ".join(r.get("warnings") or [])] for r in rows])
 
     material = study.get("material", "")
     clumps = study.get("brazilian_clump_fraction", 0) or 0
@@ -241,8 +269,11 @@ def main():
         "the cases' own test times add up to %.1f s%s." % (
             study["wall_time_s"], study["jobs"], study["threads_per_job"], total_case_s,
             " (some cases were finished by an earlier invocation and skipped)" if any(r["skipped"] for r in rows) else ""),
-        "- **Cases**: %d finished, %d failed%s." % (len(ok), len(failed),
-                                                  (": " + ", ".join(r["name"] for r in failed)) if failed else ""),
+        "- **Cases**: %d finished, %d failed%s; %d flagged (summary.json warnings), %s." % (
+            len([r for r in rows if r["ok"]]), len(failed),
+            (": " + ", ".join(r["name"] for r in failed)) if failed else "", len(flagged),
+            "kept in the fits (--include-flagged)" if include_flagged else
+            "left out of every fit and verdict (section \"Flagged cases\")"),
         "- **Parameters**: %s, platens at %.3g m/s "
         "each, time-step safety factor %.2g, seeds 1..%d." % (material_words, study["velocity_m_s"],
                                                              study["timestep_factor"], seeds),
@@ -422,6 +453,10 @@ def main():
     md_v.append("")
     idx = md.index("## Readings of the paper")
     md = md[:idx] + md_v + md[idx:]
+    if flagged:
+        md += ["## Flagged cases", "", "%s; their warnings:" % (
+            "Kept in the fits above" if include_flagged else "Left out of the fits and verdicts above"), ""]
+        md += ["- %s: %s" % (r["name"], "; ".join(r["warnings"])) for r in flagged] + [""]
     if failed:
         md += ["## Failed cases", ""] + ["- %s: %s" % (r["name"], r.get("stop_reason") or r.get("error") or
                                                      "exit %s" % r["exit_code"]) for r in failed] + [""]

@@ -14,6 +14,7 @@ struct SummaryFields {
   std::vector<std::pair<std::string, double>> numbers;      // non-finite are left out
   std::vector<std::pair<std::string, std::uint64_t>> counts; // integers: seeds, steps, counts
   std::vector<std::pair<std::string, bool>> flags;           // true / false
+  std::vector<std::string> warnings;  // "warnings": a list of texts (empty: none), always written
 };
 
 // The number called KEY, from numbers or counts; NaN when absent.

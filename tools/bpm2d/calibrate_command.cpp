@@ -206,10 +206,20 @@ Measured measure(const IterationRuns& it) {
       ++m.failed;
       continue;
     }
+    // A run whose summary carries warnings (docs/physics.md "Moduli and crack
+    // thresholds") is no measurement to fit to: left out, counted and said.
+    if (s.contains("warnings") && s["warnings"].is_array() && !s["warnings"].empty()) {
+      ++m.flagged;
+      std::fprintf(stderr, "bpm2d calibrate: %s left out of the fit: %s\n", it.dirs[k].c_str(),
+                   s["warnings"][0].get<std::string>().c_str());
+      continue;
+    }
     if (it.tests[k] == "ucs") {
       const double ek = figure(s, "youngs_modulus_pa") / 1e9, nk = figure(s, "poisson_ratio");
-      // A secant E and nu out of the physical range (a curve whose 25-50% band holds an
-      // early crack burst) is no measurement: left out, counted.
+      // An E or nu (the gauge tangents at 50% of the peak) out of the physical range is no
+      // measurement: left out, counted.
+
+
       if (ek > 0 && nk > 0 && nk < 1) {
         e.push_back(ek);
         nu.push_back(nk);
@@ -309,6 +319,7 @@ int run_calibration(const CalibrateOptions& o) {
                                  {"ucs_mpa", got.ucs}, {"ucs_se", got.ucs_se},
                                  {"bts_mpa", got.bts}, {"bts_se", got.bts_se},
                                  {"failed_runs", got.failed}, {"unmeasured_runs", got.unmeasured},
+                                 {"flagged_runs", got.flagged},
                                  {"contact_modulus_pa", m.contact_modulus}, {"pb_modulus_pa", m.pb_modulus},
                                  {"kn_over_ks", m.kn_over_ks}, {"pb_kn_over_ks", m.pb_kn_over_ks},
                                  {"pb_tensile_mean_pa", m.pb_tensile_mean}, {"pb_shear_mean_pa", m.pb_shear_mean},
@@ -318,7 +329,7 @@ int run_calibration(const CalibrateOptions& o) {
       why = got.failed > 0 ? std::to_string(got.failed) + " run(s) of iteration " + std::to_string(iter) +
                                  " did not complete (see " + dir + "/*/log.txt)"
                            : "no UCS run of iteration " + std::to_string(iter) +
-                                 " gave a secant E and nu in range; use a larger specimen or more seeds";
+                                 " gave an E and nu in range; use a larger specimen or more seeds";
       break;
     }
     if (worst <= 1) {

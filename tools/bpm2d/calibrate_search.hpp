@@ -44,7 +44,8 @@ struct Factors {
 struct Measured {
   double e = NAN, e_se = NAN, nu = NAN, nu_se = NAN, ucs = NAN, ucs_se = NAN, bts = NAN, bts_se = NAN;
   int failed = 0;
-  int unmeasured = 0;  // UCS runs whose secant E or nu was out of range (left out of the means)
+  int unmeasured = 0;  // UCS runs whose E or nu was out of range (left out of the means)
+  int flagged = 0;     // runs whose summary.json carries warnings (left out of the means)
 };
 
 inline bool asked(double v) { return std::isfinite(v); }

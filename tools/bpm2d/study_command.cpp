@@ -40,6 +40,7 @@ struct StudyOptions {
   double velocity = 0.016;  // m/s, the paper's
   double timestep_factor = 0.8;
   bool no_report = false;
+  bool include_flagged = false;  // keep cases with summary.json warnings in the fits
   bool constant_rate = false;  // every case without quasi-static loading control
   std::string executor = "local";  // local | mpi (tools/bpm2d/executor.hpp)
   std::string material_file;       // "": Table 1 as printed (the engine's default)
@@ -223,7 +224,9 @@ int run_study(StudyOptions o) {
   }
   if (!o.no_report) {
     const std::string script = find_tool_script("study_report.py");
-    if (script.empty() || run_program({tool_python(), script, o.out}, false) != 0) {
+    std::vector<std::string> args = {tool_python(), script, o.out};
+    if (o.include_flagged) args.push_back("--include-flagged");
+    if (script.empty() || run_program(args, false) != 0) {
       std::fprintf(stderr, "bpm2d study: the report was not made (study_report.py %s)\n",
                    script.empty() ? "not found; set BPM2D_DATA_DIR" : "failed");
       return 1;
@@ -249,6 +252,8 @@ void add_study_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--timestep-factor", o->timestep_factor, "safety factor on the stable step (0.8)")
       ->check(rule_flag("--timestep-factor", scene::rules::kTimestepFactor));
   cmd->add_flag("--no-report", o->no_report, "run the cases only");
+  cmd->add_flag("--include-flagged", o->include_flagged,
+                "keep cases with summary.json warnings in the fits and verdicts (default: listed and left out)");
   cmd->add_option("--material", o->material_file, "TOML file with a [material] table for every case (Table 1)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--clump-fraction", o->clump_fraction,

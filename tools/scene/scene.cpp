@@ -128,6 +128,21 @@ void read_loading(TableReader& t, LoadingSpec& l) {
   l.auto_min_discs = t.integer("auto_min_discs", l.auto_min_discs, 0, 1000000000);
 }
 
+// [from, to], fractions of the specimen's extent with 0 <= from < to <= 1 (the strain
+// gauge's region, specimens/strain_gauge.hpp).
+void read_fraction_range(TableReader& t, const char* key, double& from, double& to) {
+  const toml::array* a = t.array(key);
+  if (!a) return;
+  const std::string shown = "[...]";
+  if (a->size() != 2 || !(*a)[0].is_number() || !(*a)[1].is_number())
+    t.fail(key, shown, "is not a pair of numbers", "give [from, to], fractions of the specimen, e.g. [0.25, 0.75]");
+  const double f = toml_number((*a)[0]), g = toml_number((*a)[1]);
+  if (!(f >= 0 && f < g && g <= 1))
+    t.fail(key, "[" + exact_number(f) + ", " + exact_number(g) + "]", "is not a range within the specimen",
+           "give [from, to] with 0 <= from < to <= 1, e.g. [0.25, 0.75]");
+  from = f, to = g;
+}
+
 void read_test(TableReader t, Scene& s) {
   s.test = t.text("kind", s.test, {"ucs", "brazilian", "biaxial", "direct_shear", "none"});
   if (s.test == "biaxial") {
@@ -148,6 +163,10 @@ void read_test(TableReader t, Scene& s) {
     p.max_steps = t.integer("max_steps", p.max_steps, 1, INT64_MAX);
     p.platen_kn = t.quantity("platen_kn", Kind::kNone, p.platen_kn, 0, 1e15);
     p.hold_steps = t.integer("hold_steps", p.hold_steps, 0, kMaxTestSteps);
+    if (s.test != "brazilian") {
+      read_fraction_range(t, "gauge_x", p.gauge.x_from, p.gauge.x_to);
+      read_fraction_range(t, "gauge_y", p.gauge.y_from, p.gauge.y_to);
+    }
     read_loading(t, p.loading);
   } else if (s.test == "direct_shear") {
     ShearTestSpec& h = s.shear;

@@ -1,0 +1,81 @@
+#include "curve_analysis.hpp"
+
+#include <algorithm>
+
+namespace bpm {
+
+namespace {
+
+// Slope of y against x by least squares over the rows listed.
+double slope(const std::vector<double>& x, const std::vector<double>& y, const std::vector<std::size_t>& rows) {
+  double n = 0, mx = 0, my = 0;
+  for (std::size_t k : rows) n += 1, mx += x[k], my += y[k];
+  mx /= n, my /= n;
+  double sxx = 0, sxy = 0;
+  for (std::size_t k : rows) sxx += (x[k] - mx) * (x[k] - mx), sxy += (x[k] - mx) * (y[k] - my);
+  return sxx > 0 ? sxy / sxx : NAN;
+}
+
+// Pre-peak rows whose stress lies in [lo, hi].
+std::vector<std::size_t> rows_between(const std::vector<double>& stress, std::size_t peak_row, double lo, double hi) {
+  std::vector<std::size_t> rows;
+  for (std::size_t k = 0; k <= peak_row && k < stress.size(); ++k)
+    if (stress[k] >= lo && stress[k] <= hi) rows.push_back(k);
+  return rows;
+}
+
+}  // namespace
+
+TangentModuli tangent_moduli(const std::vector<double>& axial, const std::vector<double>& lateral,
+                             const std::vector<double>& stress, std::size_t peak_row, double peak, double level,
+                             double half_window) {
+  TangentModuli t;
+  t.stress_from = (level - half_window) * peak;
+  t.stress_to = (level + half_window) * peak;
+  const std::vector<std::size_t> rows = rows_between(stress, peak_row, t.stress_from, t.stress_to);
+  t.samples = rows.size();
+  if (rows.size() < 3) return t;
+  t.youngs_modulus = slope(axial, stress, rows);
+  t.poisson_ratio = slope(axial, lateral, rows);
+  return t;
+}
+
+CrackThresholds crack_thresholds(const std::vector<double>& axial, const std::vector<double>& lateral,
+                                 const std::vector<double>& stress, const std::vector<double>& cracks,
+                                 std::size_t peak_row, double peak) {
+  CrackThresholds c;
+  if (stress.empty() || peak_row >= stress.size() || !(peak > 0)) return c;
+  c.cracks_at_peak = cracks[peak_row] - cracks[0];
+  const double onset = std::max(2.0, kInitiationCrackFraction * c.cracks_at_peak);
+  for (std::size_t k = 0; k <= peak_row; ++k)
+    if (cracks[k] - cracks[0] >= onset) {
+      c.initiation_cracks = stress[k];
+      break;
+    }
+  // Lateral strain against stress: linear over the reference window, then the lowest
+  // stress above it from which the strain stays kLateralDeparture above that line.
+  const std::vector<std::size_t> ref = rows_between(stress, peak_row, kLinearFrom * peak, kLinearTo * peak);
+  if (ref.size() >= 3) {
+    const double b = slope(stress, lateral, ref);
+    double ms = 0, ml = 0;
+    for (std::size_t k : ref) ms += stress[k], ml += lateral[k];
+    ms /= double(ref.size()), ml /= double(ref.size());
+    auto departs = [&](std::size_t k) {
+      const double trend = ml + b * (stress[k] - ms);
+      return trend > 0 && lateral[k] > (1 + kLateralDeparture) * trend;
+    };
+    if (b > 0 && departs(peak_row)) {
+      std::size_t k = peak_row;
+      while (k > 0 && stress[k - 1] > kLinearTo * peak && departs(k - 1)) --k;
+      c.initiation_lateral = stress[k];
+    }
+  }
+  // Volumetric strain's reversal: its largest value before the peak, if not at the peak.
+  std::size_t top = 0;
+  for (std::size_t k = 0; k <= peak_row; ++k)
+    if (axial[k] - lateral[k] > axial[top] - lateral[top]) top = k;
+  if (top < peak_row && top > 0) c.damage_volumetric = stress[top];
+  return c;
+}
+
+}  // namespace bpm

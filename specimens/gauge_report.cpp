@@ -1,0 +1,80 @@
+#include "gauge_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "curve_analysis.hpp"
+#include "lab_test_parts.hpp"
+
+namespace bpm::lab_parts {
+
+const std::vector<std::string> kGaugeColumns = {"gauge_axial_strain", "gauge_lateral_strain",
+                                                "gauge_volumetric_strain", "gauge_discs"};
+
+void append_gauge(const Simulation& sim, const StrainGauge& gauge, std::vector<double>& row) {
+  const AffineStrain e = gauge.read(sim);
+  const double axial = e.ok ? -e.eyy : 0, lateral = e.ok ? e.exx : 0;
+  row.insert(row.end(), {axial, lateral, axial - lateral, double(e.points)});
+}
+
+namespace {
+
+// A finite field, or a warning saying why it is absent.
+void put(LabResult& r, const char* key, double v, const std::string& why_absent) {
+  if (std::isfinite(v)) r.summary.push_back({key, v});
+  else r.warnings.push_back(std::string(key) + " not measured: " + why_absent);
+}
+
+std::string fmt(const char* f, double a, double b = 0) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, f, a, b);
+  return buf;
+}
+
+}  // namespace
+
+void add_gauge_summary(LabResult& r, const std::string& stress_column, std::size_t peak_row, double peak,
+                       const PlatenTestSpec& s, std::size_t gauge_discs) {
+  const History& h = r.history;
+  const auto& stress = h.column(stress_column);
+  const auto& axial = h.column("gauge_axial_strain");
+  const auto& lateral = h.column("gauge_lateral_strain");
+  const auto& platen = h.column("axial_strain");
+  std::vector<double> cracks(stress.size());
+  for (std::size_t k = 0; k < stress.size(); ++k) cracks[k] = h.column("cracks_tensile")[k] + h.column("cracks_shear")[k];
+
+  const TangentModuli t = tangent_moduli(axial, lateral, stress, peak_row, peak);
+  const std::string few = fmt("fewer than 3 samples between %.3g and %.3g Pa before the peak", t.stress_from, t.stress_to);
+  put(r, "youngs_modulus_pa", t.youngs_modulus, few);
+  put(r, "poisson_ratio", t.poisson_ratio, few);
+  r.summary.push_back({"modulus_stress_from_pa", t.stress_from});
+  r.summary.push_back({"modulus_stress_to_pa", t.stress_to});
+  const SecantModuli g = secant_moduli(axial, stress, lateral, peak_row, peak, s.modulus_from, s.modulus_to);
+  const SecantModuli b = secant_moduli(platen, stress, h.column("lateral_strain"), peak_row, peak, s.modulus_from,
+                                       s.modulus_to);
+  const std::string no_secant = "the pre-peak curve does not cross both ends of the secant";
+  put(r, "youngs_modulus_secant_pa", g.youngs_modulus, no_secant);
+  put(r, "poisson_ratio_secant", g.poisson_ratio, no_secant);
+  put(r, "youngs_modulus_boundary_secant_pa", b.youngs_modulus, no_secant);
+  put(r, "poisson_ratio_boundary_secant", b.poisson_ratio, no_secant);
+  r.summary.push_back({"secant_stress_from_pa", s.modulus_from * peak});
+  r.summary.push_back({"secant_stress_to_pa", s.modulus_to * peak});
+  r.summary.push_back({"strain_at_peak", axial[peak_row]});
+  r.summary.push_back({"platen_strain_at_peak", platen[peak_row]});
+  r.summary.push_back({"gauge_discs", double(gauge_discs)});
+
+  const CrackThresholds c = crack_thresholds(axial, lateral, stress, cracks, peak_row, peak);
+  put(r, "crack_initiation_stress_cracks_pa", c.initiation_cracks,
+      "the crack count did not reach 1% of its count at the peak (at least 2) before it");
+  put(r, "crack_initiation_stress_lateral_pa", c.initiation_lateral,
+      "the lateral gauge strain did not stay 5% above its 10-30% trend up to the peak");
+  put(r, "crack_damage_stress_pa", c.damage_volumetric,
+      "the gauge volumetric strain still grew at the peak (no reversal)");
+  r.summary.push_back({"cracks_at_peak", c.cracks_at_peak});
+  if (std::isfinite(t.poisson_ratio) && !(t.poisson_ratio > 0 && t.poisson_ratio < 1))
+    r.warnings.push_back(fmt("poisson_ratio %.4g is outside (0, 1), impossible for an isotropic 2D solid", t.poisson_ratio));
+  if (gauge_discs < 30)
+    r.warnings.push_back(fmt("the strain gauge holds %.0f discs (under 30): its strains are coarse", double(gauge_discs)));
+}
+
+}  // namespace bpm::lab_parts
