@@ -34,9 +34,28 @@ TangentModuli tangent_moduli(const std::vector<double>& axial, const std::vector
   t.stress_to = (level + half_window) * peak;
   const std::vector<std::size_t> rows = rows_between(stress, peak_row, t.stress_from, t.stress_to);
   t.samples = rows.size();
-  if (rows.size() < 3) return t;
-  t.youngs_modulus = slope(axial, stress, rows);
-  t.poisson_ratio = slope(axial, lateral, rows);
+  if (rows.size() >= 3) {
+    t.youngs_modulus = slope(axial, stress, rows);
+    t.poisson_ratio = slope(axial, lateral, rows);
+    return t;
+  }
+  // A coarse history (fewer than 3 samples in the window): the chord across the window,
+  // each end interpolated on the first pre-peak crossing of its stress.
+  auto at = [&](double level, double& a, double& l) {
+    for (std::size_t k = 1; k <= peak_row && k < stress.size(); ++k)
+      if (stress[k] >= level && stress[k - 1] < level) {
+        const double f = (level - stress[k - 1]) / (stress[k] - stress[k - 1]);
+        a = axial[k - 1] + f * (axial[k] - axial[k - 1]);
+        l = lateral[k - 1] + f * (lateral[k] - lateral[k - 1]);
+        return true;
+      }
+    return false;
+  };
+  double a0 = 0, l0 = 0, a1 = 0, l1 = 0;
+  if (at(t.stress_from, a0, l0) && at(t.stress_to, a1, l1) && a1 != a0) {
+    t.youngs_modulus = (t.stress_to - t.stress_from) / (a1 - a0);
+    t.poisson_ratio = (l1 - l0) / (a1 - a0);
+  }
   return t;
 }
 

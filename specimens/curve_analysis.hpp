@@ -11,8 +11,9 @@ namespace bpm {
 
 // Least-squares slopes over the pre-peak samples whose stress lies in
 // [level - half_window, level + half_window] of the peak: E = d stress / d axial,
-// nu = d lateral / d axial (lateral extension positive). NaN when fewer than 3 samples
-// fall in the window.
+// nu = d lateral / d axial (lateral extension positive). With fewer than 3 samples in
+// the window, the chord across it (its ends interpolated); NaN when the curve does not
+// cross both ends before the peak.
 struct TangentModuli {
   double youngs_modulus = NAN, poisson_ratio = NAN;
   double stress_from = 0, stress_to = 0;  // the window, Pa

@@ -19,10 +19,10 @@ void append_gauge(const Simulation& sim, const StrainGauge& gauge, std::vector<d
 
 namespace {
 
-// A finite field, or a warning saying why it is absent.
+// A finite field, or a note saying why it is absent.
 void put(LabResult& r, const char* key, double v, const std::string& why_absent) {
   if (std::isfinite(v)) r.summary.push_back({key, v});
-  else r.warnings.push_back(std::string(key) + " not measured: " + why_absent);
+  else r.not_measured.push_back(std::string(key) + ": " + why_absent);
 }
 
 std::string fmt(const char* f, double a, double b = 0) {
@@ -44,7 +44,7 @@ void add_gauge_summary(LabResult& r, const std::string& stress_column, std::size
   for (std::size_t k = 0; k < stress.size(); ++k) cracks[k] = h.column("cracks_tensile")[k] + h.column("cracks_shear")[k];
 
   const TangentModuli t = tangent_moduli(axial, lateral, stress, peak_row, peak);
-  const std::string few = fmt("fewer than 3 samples between %.3g and %.3g Pa before the peak", t.stress_from, t.stress_to);
+  const std::string few = fmt("the pre-peak curve does not cross %.3g and %.3g Pa", t.stress_from, t.stress_to);
   put(r, "youngs_modulus_pa", t.youngs_modulus, few);
   put(r, "poisson_ratio", t.poisson_ratio, few);
   r.summary.push_back({"modulus_stress_from_pa", t.stress_from});

@@ -22,7 +22,8 @@ void append_gauge(const Simulation& sim, const StrainGauge& gauge, std::vector<d
 // youngs_modulus_pa and poisson_ratio (tangent at 50% of the peak, gauge), the 25-50%
 // secants of the gauge and of the platen / side-band strains under their own names,
 // strain_at_peak (gauge) and platen_strain_at_peak, the crack thresholds and
-// cracks_at_peak. Fields a method cannot give are left out, with a warning.
+// cracks_at_peak. Fields a method cannot give are left out, noted in r.not_measured; a
+// nu outside (0, 1) and a gauge of under 30 discs are r.warnings.
 void add_gauge_summary(LabResult& r, const std::string& stress_column, std::size_t peak_row, double peak,
                        const PlatenTestSpec& s, std::size_t gauge_discs);
 

@@ -31,9 +31,13 @@ struct LabResult {
   std::vector<std::pair<std::string, double>> summary;
   bool completed = false;    // stopped by its own criterion (post-peak drop or limit)
   std::string stop_reason;
-  // What a reviewer should know before trusting the figures (a modulus a method could
-  // not give, a Poisson's ratio outside (0, 1), ...): summary.json "warnings".
+  // Quality flags, what a reviewer should know before trusting the figures (a Poisson's
+  // ratio outside (0, 1), a gauge of few discs, ...): summary.json "warnings". The study
+  // and calibrate leave a flagged run out of their fits.
   std::vector<std::string> warnings;
+  // The fields a method could not give, each with why (summary.json "not_measured"):
+  // not a flag, the run's other figures stand.
+  std::vector<std::string> not_measured;
   double value(const std::string& key) const;  // throws when missing
 };
 

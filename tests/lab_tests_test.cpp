@@ -44,8 +44,14 @@ TEST_CASE("UCS on a 3 x 6 mm specimen: finite, signed results", "[lab]") {
   check_common(r, sim);
   CHECK(r.value("youngs_modulus_pa") > 0);
   CHECK(r.value("strain_at_peak") > 0);
-  CHECK(r.value("poisson_ratio") > -1);
-  CHECK(r.value("poisson_ratio") < 1);
+  // Four particles across: the gauge's few discs may read a nu outside (0, 1), and then
+  // the result says so.
+  const double nu = r.value("poisson_ratio");
+  bool flagged = false;
+  for (const std::string& w : r.warnings) flagged = flagged || w.find("poisson_ratio") != std::string::npos;
+  INFO("nu " << nu);
+  CHECK(((nu > 0 && nu < 1) || flagged));
+  CHECK(r.value("poisson_ratio_boundary_secant") > 0);
 }
 
 TEST_CASE("Brazilian test on a 10 mm disc: sigma_t = 2F/(pi D t)", "[lab]") {

@@ -127,8 +127,8 @@ TEST_CASE("quasi-static UCS: the constant-rate peak in fewer steps, crossed at t
   // The platens were back at the test's rate before the peak.
   const double end = quasi.value("fast_phase_end_strain");
   CHECK(end > 0);
-  CHECK(end < quasi.value("strain_at_peak"));
-  check_platen_speeds(quasi, "axial_strain", quasi.value("strain_at_peak"), 0.016);
+  CHECK(end < quasi.value("platen_strain_at_peak"));
+  check_platen_speeds(quasi, "axial_strain", quasi.value("platen_strain_at_peak"), 0.016);
 }
 
 TEST_CASE("quasi-static direct shear: the constant-rate strength in fewer steps, the peak at the test's rate",

@@ -135,6 +135,13 @@ TEST_CASE("Tangent moduli at 50% of the peak and crack thresholds from curves of
   CHECK(t.samples == 11);  // 45..55
   CHECK(t.youngs_modulus == Approx(1.0).epsilon(1e-12));
   CHECK(t.poisson_ratio == Approx(nu).epsilon(1e-12));
+  // A coarse history, every seventh sample: the chord across 45-55% (interpolated ends).
+  std::vector<double> cs, ca, cl;
+  for (int k = 0; k <= 100; k += 7) cs.push_back(stress[k]), ca.push_back(axial[k]), cl.push_back(lateral[k]);
+  const TangentModuli chord = tangent_moduli(ca, cl, cs, cs.size() - 1, 98, 0.5, 0.05);
+  CHECK(chord.samples < 3);
+  CHECK(chord.youngs_modulus == Approx(1.0).epsilon(1e-12));
+  CHECK(chord.poisson_ratio == Approx(nu).epsilon(1e-12));
   const CrackThresholds th = crack_thresholds(axial, lateral, stress, cracks, 100, 100);
   CHECK(th.cracks_at_peak == 60);
   // 1% of 60 is under 2: the second crack, at k = 42.

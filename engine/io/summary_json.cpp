@@ -60,6 +60,7 @@ void write_summary_json(const std::string& path, const SummaryFields& f) {
   for (const auto& [k, v] : f.numbers)
     if (std::isfinite(v)) j[k] = v;
   j["warnings"] = f.warnings;
+  j["not_measured"] = f.not_measured;
   AtomicTextFile file(path);
   // Invalid UTF-8 in a scene name or message is replaced, never a throw mid-write.
   file.stream() << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";

@@ -14,7 +14,8 @@ struct SummaryFields {
   std::vector<std::pair<std::string, double>> numbers;      // non-finite are left out
   std::vector<std::pair<std::string, std::uint64_t>> counts; // integers: seeds, steps, counts
   std::vector<std::pair<std::string, bool>> flags;           // true / false
-  std::vector<std::string> warnings;  // "warnings": a list of texts (empty: none), always written
+  std::vector<std::string> warnings;      // "warnings": quality flags (empty: none), always written
+  std::vector<std::string> not_measured;  // "not_measured": fields a method could not give, with why
 };
 
 // The number called KEY, from numbers or counts; NaN when absent.

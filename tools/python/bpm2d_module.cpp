@@ -74,6 +74,8 @@ py::dict summary_dict(const SummaryFields& f) {
   for (const auto& [k, v] : f.flags) d[py::str(k)] = py::bool_(v);
   for (const auto& [k, v] : f.numbers)
     if (std::isfinite(v)) d[py::str(k)] = v;
+  d["warnings"] = f.warnings;
+  d["not_measured"] = f.not_measured;
   return d;
 }
 
@@ -83,6 +85,8 @@ py::dict lab_result_dict(const LabResult& r) {
   d["completed"] = r.completed;
   d["stop_reason"] = r.stop_reason;
   for (const auto& [k, v] : r.summary) d[py::str(k)] = v;
+  d["warnings"] = r.warnings;
+  d["not_measured"] = r.not_measured;
   py::dict history;
   for (std::size_t k = 0; k < r.history.names().size(); ++k) {
     const std::vector<double>& col = r.history.columns()[k];

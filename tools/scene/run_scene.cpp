@@ -484,7 +484,7 @@ int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, con
   out.numbers.push_back({"genesis_locked_in_stress_pa", g.locked_in_stress});
   out.numbers.push_back({"genesis_isotropic_stress_pa", g.isotropic_stress});
   out.numbers.push_back({"timestep_s", dt});
-  if (measured) out.warnings = result.warnings;
+  if (measured) out.warnings = result.warnings, out.not_measured = result.not_measured;
   add_quality_warnings(out, s, g);
   write_summary_json(dir + "/summary.json", out);
   if (opt.summary) *opt.summary = out;
