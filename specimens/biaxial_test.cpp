@@ -122,7 +122,7 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
                                     "cracks_tensile", "cracks_shear", "platen_velocity"};
   names.insert(names.end(), kGaugeColumns.begin(), kGaugeColumns.end());
   r.history = History(names);
-  StrainGauge gauge;
+  CompressionGauges gauge;
   gauge.start(sim, disc_extent(sim), p.gauge);
   start_energy(sim, p.track_energy, r.history);
   const Index bonds0 = sim.intact_bonds();
@@ -192,7 +192,7 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   r.summary = biaxial_summary(s3, s3_sum / std::max<std::int64_t>(samples, 1),
                               {peak, sigma1_at_peak, peak_strain, peak_row}, consolidation_steps);
-  add_gauge_summary(r, "deviatoric_stress", peak_row, peak, p, gauge.discs());
+  add_gauge_summary(r, "deviatoric_stress", peak_row, peak, p, gauge.interior.discs());
   // The side stress's largest departure from the target up to the peak (0 unconfined).
   if (s3 > 0) {
     r.summary.push_back({"confining_stress_max_deviation_to_peak", s3_dev_to_peak});

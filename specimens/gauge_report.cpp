@@ -9,12 +9,13 @@
 namespace bpm::lab_parts {
 
 const std::vector<std::string> kGaugeColumns = {"gauge_axial_strain", "gauge_lateral_strain",
-                                                "gauge_volumetric_strain", "gauge_discs"};
+                                                "gauge_volumetric_strain", "gauge_discs",
+                                                "specimen_volumetric_strain"};
 
-void append_gauge(const Simulation& sim, const StrainGauge& gauge, std::vector<double>& row) {
-  const AffineStrain e = gauge.read(sim);
+void append_gauge(const Simulation& sim, const CompressionGauges& gauges, std::vector<double>& row) {
+  const AffineStrain e = gauges.interior.read(sim), w = gauges.specimen.read(sim);
   const double axial = e.ok ? -e.eyy : 0, lateral = e.ok ? e.exx : 0;
-  row.insert(row.end(), {axial, lateral, axial - lateral, double(e.points)});
+  row.insert(row.end(), {axial, lateral, axial - lateral, double(e.points), w.ok ? -(w.exx + w.eyy) : 0});
 }
 
 namespace {
@@ -64,6 +65,14 @@ void add_gauge_summary(LabResult& r, const std::string& stress_column, std::size
   r.summary.push_back({"gauge_discs", double(gauge_discs)});
 
   const CrackThresholds c = crack_thresholds(axial, lateral, stress, cracks, peak_row, peak);
+  // The damage stress of the whole specimen's area strain (cracks outside the gauge
+  // region dilate it too): crack_thresholds reads axial - lateral, so the column goes in
+  // as the axial and zeros as the lateral.
+  const std::vector<double> zeros(stress.size(), 0.0);
+  const CrackThresholds whole =
+      crack_thresholds(h.column("specimen_volumetric_strain"), zeros, stress, cracks, peak_row, peak);
+  put(r, "crack_damage_stress_specimen_pa", whole.damage_volumetric,
+      "the specimen's volumetric strain still grew at the peak (no reversal)");
   put(r, "crack_initiation_stress_cracks_pa", c.initiation_cracks,
       "the crack count did not reach 1% of its count at the peak (at least 2) before it");
   put(r, "crack_initiation_stress_lateral_pa", c.initiation_lateral,

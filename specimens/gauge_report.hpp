@@ -12,11 +12,25 @@
 
 namespace bpm::lab_parts {
 
+// A compression test's two gauges: the interior one (the gauge region: the strains and
+// moduli) and one over the whole specimen, whose area strain turns from compaction to
+// dilation where the cracks anywhere in the specimen open (the crack damage stress).
+struct CompressionGauges {
+  StrainGauge interior, specimen;
+  void start(const Simulation& sim, const Extent& e, const GaugeRegion& region) {
+    interior.start(sim, e, region);
+    specimen.start(sim, e, GaugeRegion{0, 1, 0, 1});
+  }
+  void save(TestState& st) const { interior.save(st, "gauge."), specimen.save(st, "specimen_gauge."); }
+  void restore(const TestState& st) { interior.restore(st, "gauge."), specimen.restore(st, "specimen_gauge."); }
+};
+
 // gauge_axial_strain (compression positive), gauge_lateral_strain (extension positive),
-// gauge_volumetric_strain (their difference, compression positive), gauge_discs.
+// gauge_volumetric_strain (their difference, compression positive), gauge_discs, and
+// specimen_volumetric_strain (the whole specimen's fit, compression positive).
 extern const std::vector<std::string> kGaugeColumns;
-// The gauge's reading appended to a history row (zeros at the start).
-void append_gauge(const Simulation& sim, const StrainGauge& gauge, std::vector<double>& row);
+// The gauges' reading appended to a history row (zeros at the start).
+void append_gauge(const Simulation& sim, const CompressionGauges& gauges, std::vector<double>& row);
 
 // The summary's gauge fields of a test whose `stress` column peaked at row peak_row:
 // youngs_modulus_pa and poisson_ratio (tangent at 50% of the peak, gauge), the 25-50%

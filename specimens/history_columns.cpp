@@ -15,6 +15,7 @@ HistoryColumnInfo history_column_info(const std::string& name) {
       {"gauge_lateral_strain", {"1", "the strain gauge's lateral strain: eps_xx of the same fit, extension positive", false}},
       {"gauge_volumetric_strain", {"1", "gauge_axial_strain - gauge_lateral_strain (area strain, compression positive)", false}},
       {"gauge_discs", {"", "discs in the gauge's fit (those that lost every bond are left out)", true}},
+      {"specimen_volumetric_strain", {"1", "-(eps_xx + eps_yy) of the affine fit over all the specimen's discs (loose ones left out), compression positive", false}},
       {"stress", {"Pa", "UCS: mean platen force over width x thickness; Brazilian: 2F / (pi D t)", false}},
       {"axial_stress", {"Pa", "mean platen force over the specimen width x thickness", false}},
       {"confining_stress", {"Pa", "mean side-wall force over the specimen height x thickness (as measured)", false}},

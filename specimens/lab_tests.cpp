@@ -54,7 +54,7 @@ struct PlatenLoop {
   std::int64_t step0 = 0;
   double time0 = 0;
   CrackCounter cracks;
-  StrainGauge gauge;  // UCS only
+  CompressionGauges gauge;  // UCS only
   LoadingControl::State control;
   Index loading_mode = 0;
   double peak = 0, peak_strain = 0;
@@ -95,7 +95,7 @@ TestState PlatenLoop::save(const char* test, const History& h) const {
   put_fields(st, "", *this);
   put_fields(st, "cracks.", cracks);
   put_fields(st, "control.", control);
-  gauge.save(st, "gauge.");
+  gauge.save(st);
   return st;
 }
 
@@ -105,7 +105,7 @@ void PlatenLoop::restore(const TestState& st) {
   get_fields(st, "control.", control);
   left = st.list("left");
   right = st.list("right");
-  gauge.restore(st, "gauge.");
+  gauge.restore(st);
 }
 
 LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind kind,
@@ -239,7 +239,7 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   if (kind == PlatenKind::kUcs) {
     r.summary = {{"peak_stress_pa", peak}, {"ucs_pa", peak}};
-    add_gauge_summary(r, "stress", peak_row, peak, s, L.gauge.discs());
+    add_gauge_summary(r, "stress", peak_row, peak, s, L.gauge.interior.discs());
   } else {
     r.summary = {{"peak_stress_pa", peak},
                  {"tensile_strength_pa", peak},

@@ -85,7 +85,7 @@ LabResult run_periodic_biaxial(Simulation& sim, const BiaxialTestSpec& s, const 
   r.history = History(names);
   // The gauge in a cell: its region of the cell [0, lx) x [0, ly) (the same fit as a
   // walled specimen's, so that the two compare by one method).
-  StrainGauge gauge;
+  CompressionGauges gauge;
   gauge.start(sim, Extent{0, w0, 0, h0}, p.gauge);
   start_energy(sim, p.track_energy, r.history);
   const Index bonds0 = sim.intact_bonds();
@@ -147,7 +147,7 @@ LabResult run_periodic_biaxial(Simulation& sim, const BiaxialTestSpec& s, const 
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   r.summary = biaxial_summary(s3, s3_sum / std::max<std::int64_t>(samples, 1),
                               {peak, sigma1_at_peak, peak_strain, peak_row}, consolidation_steps);
-  add_gauge_summary(r, "deviatoric_stress", peak_row, peak, p, gauge.discs());
+  add_gauge_summary(r, "deviatoric_stress", peak_row, peak, p, gauge.interior.discs());
   r.summary.insert(r.summary.end(), {{"periodic", 1.0}, {"cell_width_m", w0}, {"cell_height_m", h0}});
   if (s3 > 0) r.summary.push_back({"confining_stress_max_deviation_to_peak", s3_dev_to_peak});
   add_common_summary(r, sim, bonds0, sim.step_count() - step0, sim.time() - time0, wall_s, cracks);

@@ -50,7 +50,8 @@ MEASURED = ("status", "peak_stress_pa", "cracks_tensile", "cracks_shear", "n_par
             "youngs_modulus_secant_pa", "poisson_ratio_secant", "youngs_modulus_boundary_secant_pa",
             "poisson_ratio_boundary_secant", "modulus_stress_from_pa", "modulus_stress_to_pa",
             "strain_at_peak", "platen_strain_at_peak", "crack_initiation_stress_cracks_pa",
-            "crack_initiation_stress_lateral_pa", "crack_damage_stress_pa", "cracks_at_peak")
+            "crack_initiation_stress_lateral_pa", "crack_damage_stress_pa", "crack_damage_stress_specimen_pa",
+            "cracks_at_peak")
 
 
 def load(folder):
@@ -235,7 +236,7 @@ def main():
                "youngs_secant_gpa", "poisson_ratio_secant", "youngs_boundary_secant_gpa",
                "poisson_ratio_boundary_secant", "modulus_window_from_mpa", "modulus_window_to_mpa",
                "strain_at_peak", "platen_strain_at_peak", "sigma_ci_cracks_mpa", "sigma_ci_lateral_mpa",
-               "sigma_cd_mpa", "cracks_at_peak", "warnings"],
+               "sigma_cd_mpa", "sigma_cd_specimen_mpa", "cracks_at_peak", "warnings"],
               [[r["name"], r["group"], r["test"], r["width_mm"], r["height_mm"], r["diameter_mm"],
                 r["particle_size_mm"], r["seed"], r.get("status", "missing"), r.get("n_particles"),
                 fmt(r.get("peak_stress_pa"), 1e6, 4), fmt(r.get("youngs_modulus_pa"), 1e9, 3),
@@ -249,7 +250,7 @@ def main():
                 fmt(r.get("modulus_stress_to_pa"), 1e6, 3), fmt(r.get("strain_at_peak"), 1, 6),
                 fmt(r.get("platen_strain_at_peak"), 1, 6), fmt(r.get("crack_initiation_stress_cracks_pa"), 1e6, 3),
                 fmt(r.get("crack_initiation_stress_lateral_pa"), 1e6, 3), fmt(r.get("crack_damage_stress_pa"), 1e6, 3),
-                r.get("cracks_at_peak"), "; ".join(r.get("warnings") or [])] for r in rows])
+                fmt(r.get("crack_damage_stress_specimen_pa"), 1e6, 3), r.get("cracks_at_peak"), "; ".join(r.get("warnings") or [])] for r in rows])
 
     material = study.get("material", "")
     clumps = study.get("brazilian_clump_fraction", 0) or 0

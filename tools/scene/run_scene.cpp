@@ -118,7 +118,8 @@ bool is_measurement(const std::string& key) {
                                       "youngs_modulus_secant_pa", "poisson_ratio_secant",
                                       "youngs_modulus_boundary_secant_pa", "poisson_ratio_boundary_secant",
                                       "platen_strain_at_peak", "crack_initiation_stress_cracks_pa",
-                                      "crack_initiation_stress_lateral_pa", "crack_damage_stress_pa", "cracks_at_peak",
+                                      "crack_initiation_stress_lateral_pa", "crack_damage_stress_pa",
+                                      "crack_damage_stress_specimen_pa", "cracks_at_peak",
                                       "modulus_stress_from_pa", "modulus_stress_to_pa", "secant_stress_from_pa",
                                       "secant_stress_to_pa"};
   for (const char* k : kKeys)
