@@ -227,7 +227,24 @@ Real install_isotropic_stress(Simulation& sim, const Vessel& v, const IsotropicS
     log_scale += det::log1p(strain);
     const Real next = relax();
     const Real secant = (next - sigma) / strain;
-    if (secant > 0 && std::isfinite(secant)) slope = secant;
+    const Real band = spec.tolerance * spec.target;
+    if (strain * (next - sigma) < 0 && std::abs(next - sigma) > band) {
+      // The stress moved against the radii (it fell as they grew, or rose as they shrank)
+      // by more than the tolerance: the packing rearranged during the relaxation (force
+      // chains buckled near jamming), so the stress at a given scale is no longer what the
+      // bracket's ends measured. Seed 6 at Rmin 1.07 mm and seed 7 at 1.87 mm (54 x 108
+      // mm) collapsed from 70 kPa to 0.8 kPa inside a bracket 3e-7 wide, and the bisection
+      // then sat on zero stress for its remaining tries. The search starts again from the
+      // rearranged packing, with the first guess of the slope.
+      has_below = has_above = false;
+      slope = sim.materials().at(0).contact_modulus;
+    } else if (secant > 0 && std::isfinite(secant)) {
+      slope = secant;
+    } else if (next < spec.target && strain > 0 && !(has_below && has_above)) {
+      // Grown and still unjammed (no stress gained): twice the step next time, so a
+      // loose packing reaches contact in a few tries, not a try per 1e-5 of strain.
+      slope *= Real(0.5);
+    }
     sigma = next;
   }
   return sigma;

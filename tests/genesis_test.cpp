@@ -120,3 +120,28 @@ TEST_CASE("genesis with clump_fraction: clumps of two of the discs' area, bonded
   CHECK(r.porosity < 0.3);
   CHECK(r.bonds == sim.intact_bonds());
 }
+
+TEST_CASE("genesis's isotropic servo converges where the packing rearranges near jamming", "[genesis]") {
+  // 54 x 108 mm at the study's coarse sizes. Seed 4 at Rmin 1.87 mm once ended at 157 MPa
+  // (an unbracketed secant); seeds 6 at 1.07 mm and 7 at 1.87 mm collapsed inside the
+  // bracket (70 kPa to 0.8 kPa at a larger scale) and bisected on zero stress until refused.
+  struct Case {
+    Real rmin;
+    std::uint64_t seed;
+  };
+  for (const Case c : {Case{1.87e-3, 4}, Case{1.07e-3, 6}, Case{1.87e-3, 7}}) {
+    Settings s;
+    s.threads = 2;
+    s.seed = c.seed;
+    Simulation sim(s);
+    const Index mat = sim.add_material(table1_concrete());
+    GenesisSpec g;
+    g.shape = Shape::rectangle(0.054, 0.108);
+    g.seed = c.seed;
+    g.rmin = c.rmin;
+    INFO("Rmin " << c.rmin << " m, seed " << c.seed);
+    const GenesisReport r = build_specimen(sim, g, mat);
+    CHECK(std::abs(r.isotropic_stress - g.isotropic_stress) <= g.stress_tolerance * g.isotropic_stress);
+    CHECK(r.bonds > r.particles);
+  }
+}
