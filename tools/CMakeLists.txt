@@ -5,6 +5,7 @@ add_library(bpm_scene STATIC
   scene/finite_outputs.cpp
   scene/output_folder.cpp
   scene/progress.cpp
+  scene/run_quality.cpp
   scene/run_scene.cpp
   scene/run_checkpoint.cpp
   scene/scene.cpp

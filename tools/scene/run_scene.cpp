@@ -19,6 +19,7 @@
 #include "engine/io/packing_file.hpp"
 #include "engine/io/run_file.hpp"
 #include "engine/io/summary_json.hpp"
+#include "tools/scene/run_quality.hpp"
 #include "engine/io/vdb_export.hpp"
 #include "engine/io/vtp_writer.hpp"
 #include "engine/version.hpp"
@@ -107,62 +108,6 @@ void run_pictures(const std::string& dir, bool quiet) {
 
 std::int64_t saturating_add(std::int64_t a, std::int64_t b) {
   return b > 0 && a > INT64_MAX - b ? INT64_MAX : a + b;
-}
-
-// What a strength test measures: left out of the summary of a run that did not finish,
-// so an interrupted or failed run never reports a strength or a modulus.
-bool is_measurement(const std::string& key) {
-  static const char* const kKeys[] = {"peak_stress_pa", "ucs_pa", "peak_deviatoric_stress_pa", "tensile_strength_pa", "shear_strength_pa",
-                                      "strain_at_peak", "youngs_modulus_pa", "poisson_ratio", "peak_force_n",
-                                      "displacement_at_peak_m", "fast_phase_end_strain",
-                                      "youngs_modulus_secant_pa", "poisson_ratio_secant",
-                                      "youngs_modulus_boundary_secant_pa", "poisson_ratio_boundary_secant",
-                                      "platen_strain_at_peak", "crack_initiation_stress_cracks_pa",
-                                      "crack_initiation_stress_lateral_pa", "crack_damage_stress_pa",
-                                      "crack_damage_stress_specimen_pa", "cracks_at_peak",
-                                      "modulus_stress_from_pa", "modulus_stress_to_pa", "secant_stress_from_pa",
-                                      "secant_stress_to_pa"};
-  for (const char* k : kKeys)
-    if (key == k) return true;
-  return false;
-}
-
-std::string format_number(const char* f, double a, double b = 0) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, f, a, b);
-  return buf;
-}
-
-// The quality flags of issue #34 item 4: what makes a run's figures suspect, said in
-// summary.json "warnings" instead of left for a reader to find (the study and calibrate
-// leave flagged runs out of their fits).
-void add_quality_warnings(SummaryFields& out, const scene::Scene& s, const GenesisReport& g) {
-  auto& w = out.warnings;
-  const double closure = summary_value(out, "energy_closure_max");
-  if (closure > 1e-2)
-    w.push_back(format_number("energy closure %.3g is above 1e-2: the energy balance does not close (time step, "
-                              "damping or a law's energy)", closure));
-  const double bonds0 = summary_value(out, "n_bonds_initial"), broken = summary_value(out, "n_bonds_broken");
-  const std::string status = [&] {
-    for (const auto& [k, v] : out.text)
-      if (k == "status") return v;
-    return std::string();
-  }();
-  if (status == "completed" && s.test != "none" && bonds0 > 0 && broken < 0.01 * bonds0)
-    w.push_back(format_number("the test stopped with %.0f of %.0f bonds broken (under 1%%): no failure; its peak is "
-                              "not a strength", broken, bonds0));
-  const double target = s.genesis.isotropic_stress;
-  if (s.shape != "file" && target > 0 && g.isotropic_stress > 0 &&
-      std::abs(g.isotropic_stress - target) > 0.1 * target)
-    w.push_back(format_number("genesis ended its isotropic servo at %.4g Pa, more than 10%% from its target %.4g Pa",
-                              g.isotropic_stress, target));
-  if (s.shape == "rectangle" || s.shape == "periodic_cell" || s.shape == "disc" || s.shape == "notched_shear_box") {
-    const double mean_diameter = s.genesis.rmin * (1 + s.genesis.size_ratio);
-    const double across = (s.shape == "disc" ? s.diameter : std::min(s.width, s.height)) / mean_diameter;
-    if (across < 10)
-      w.push_back(format_number("the specimen is %.3g mean particle diameters across (under 10): a lattice of a few "
-                                "grains, not a continuum", across));
-  }
 }
 
 }  // namespace
