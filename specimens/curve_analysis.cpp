@@ -89,12 +89,17 @@ CrackThresholds crack_thresholds(const std::vector<double>& axial, const std::ve
       c.initiation_lateral = stress[k];
     }
   }
-  // Volumetric strain's reversal: its largest value before the peak, if not at the peak.
-  std::size_t top = 0;
-  for (std::size_t k = 0; k <= peak_row; ++k)
-    if (axial[k] - lateral[k] > axial[top] - lateral[top]) top = k;
-  if (top < peak_row && top > 0) c.damage_volumetric = stress[top];
+  std::vector<double> volumetric(peak_row + 1);
+  for (std::size_t k = 0; k <= peak_row; ++k) volumetric[k] = axial[k] - lateral[k];
+  c.damage_volumetric = damage_stress(volumetric, stress, peak_row);
   return c;
+}
+
+double damage_stress(const std::vector<double>& volumetric, const std::vector<double>& stress, std::size_t peak_row) {
+  std::size_t top = 0;
+  for (std::size_t k = 0; k <= peak_row && k < volumetric.size(); ++k)
+    if (volumetric[k] > volumetric[top]) top = k;
+  return top < peak_row && top > 0 ? stress[top] : NAN;
 }
 
 }  // namespace bpm

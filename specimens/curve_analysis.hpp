@@ -33,6 +33,10 @@ TangentModuli tangent_moduli(const std::vector<double>& axial, const std::vector
 // - damage_volumetric: the stress where the gauge volumetric strain (axial - lateral,
 //   compression positive) is largest before the peak, where it reverses; NaN when it
 //   still grows at the peak.
+// The stress where `volumetric` (compression positive) is largest before the peak, where
+// it reverses; NaN when it is largest at the peak (or at the start).
+double damage_stress(const std::vector<double>& volumetric, const std::vector<double>& stress, std::size_t peak_row);
+
 inline constexpr double kInitiationCrackFraction = 0.01;
 inline constexpr double kLateralDeparture = 0.05;
 inline constexpr double kLinearFrom = 0.1, kLinearTo = 0.3;

@@ -1,9 +1,9 @@
 #include "gauge_report.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "curve_analysis.hpp"
+#include "measure.hpp"
 #include "lab_test_parts.hpp"
 
 namespace bpm::lab_parts {
@@ -13,7 +13,8 @@ const std::vector<std::string> kGaugeColumns = {"gauge_axial_strain", "gauge_lat
                                                 "specimen_volumetric_strain"};
 
 void append_gauge(const Simulation& sim, const CompressionGauges& gauges, std::vector<double>& row) {
-  const AffineStrain e = gauges.interior.read(sim), w = gauges.specimen.read(sim);
+  const std::vector<int> bonds = intact_bonds_per_disc(sim);
+  const AffineStrain e = gauges.interior.read(sim, bonds), w = gauges.specimen.read(sim, bonds);
   const double axial = e.ok ? -e.eyy : 0, lateral = e.ok ? e.exx : 0;
   row.insert(row.end(), {axial, lateral, axial - lateral, double(e.points), w.ok ? -(w.exx + w.eyy) : 0});
 }
@@ -26,12 +27,6 @@ void put(LabResult& r, const char* key, double v, const std::string& why_absent)
   else r.not_measured.push_back(std::string(key) + ": " + why_absent);
 }
 
-std::string fmt(const char* f, double a, double b = 0) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, f, a, b);
-  return buf;
-}
-
 }  // namespace
 
 void add_gauge_summary(LabResult& r, const std::string& stress_column, std::size_t peak_row, double peak,
@@ -41,11 +36,13 @@ void add_gauge_summary(LabResult& r, const std::string& stress_column, std::size
   const auto& axial = h.column("gauge_axial_strain");
   const auto& lateral = h.column("gauge_lateral_strain");
   const auto& platen = h.column("axial_strain");
+  const auto& tensile = h.column("cracks_tensile");
+  const auto& shear = h.column("cracks_shear");
   std::vector<double> cracks(stress.size());
-  for (std::size_t k = 0; k < stress.size(); ++k) cracks[k] = h.column("cracks_tensile")[k] + h.column("cracks_shear")[k];
+  for (std::size_t k = 0; k < stress.size(); ++k) cracks[k] = tensile[k] + shear[k];
 
   const TangentModuli t = tangent_moduli(axial, lateral, stress, peak_row, peak);
-  const std::string few = fmt("the pre-peak curve does not cross %.3g and %.3g Pa", t.stress_from, t.stress_to);
+  const std::string few = format_figures("the pre-peak curve does not cross %.3g and %.3g Pa", t.stress_from, t.stress_to);
   put(r, "youngs_modulus_pa", t.youngs_modulus, few);
   put(r, "poisson_ratio", t.poisson_ratio, few);
   r.summary.push_back({"modulus_stress_from_pa", t.stress_from});
@@ -66,12 +63,8 @@ void add_gauge_summary(LabResult& r, const std::string& stress_column, std::size
 
   const CrackThresholds c = crack_thresholds(axial, lateral, stress, cracks, peak_row, peak);
   // The damage stress of the whole specimen's area strain (cracks outside the gauge
-  // region dilate it too): crack_thresholds reads axial - lateral, so the column goes in
-  // as the axial and zeros as the lateral.
-  const std::vector<double> zeros(stress.size(), 0.0);
-  const CrackThresholds whole =
-      crack_thresholds(h.column("specimen_volumetric_strain"), zeros, stress, cracks, peak_row, peak);
-  put(r, "crack_damage_stress_specimen_pa", whole.damage_volumetric,
+  // region dilate it too).
+  put(r, "crack_damage_stress_specimen_pa", damage_stress(h.column("specimen_volumetric_strain"), stress, peak_row),
       "the specimen's volumetric strain still grew at the peak (no reversal)");
   put(r, "crack_initiation_stress_cracks_pa", c.initiation_cracks,
       "the crack count did not reach 1% of its count at the peak (at least 2) before it");
@@ -81,9 +74,9 @@ void add_gauge_summary(LabResult& r, const std::string& stress_column, std::size
       "the gauge volumetric strain still grew at the peak (no reversal)");
   r.summary.push_back({"cracks_at_peak", c.cracks_at_peak});
   if (std::isfinite(t.poisson_ratio) && !(t.poisson_ratio > 0 && t.poisson_ratio < 1))
-    r.warnings.push_back(fmt("poisson_ratio %.4g is outside (0, 1), impossible for an isotropic 2D solid", t.poisson_ratio));
+    r.warnings.push_back(format_figures("poisson_ratio %.4g is outside (0, 1), impossible for an isotropic 2D solid", t.poisson_ratio));
   if (gauge_discs < 30)
-    r.warnings.push_back(fmt("the strain gauge holds %.0f discs (under 30): its strains are coarse", double(gauge_discs)));
+    r.warnings.push_back(format_figures("the strain gauge holds %.0f discs (under 30): its strains are coarse", double(gauge_discs)));
 }
 
 }  // namespace bpm::lab_parts

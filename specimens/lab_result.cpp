@@ -1,8 +1,16 @@
 #include "lab_result.hpp"
 
+#include <cstdio>
+
 #include "engine/error.hpp"
 
 namespace bpm {
+
+std::string format_figures(const char* format, double a, double b) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, format, a, b);
+  return buf;
+}
 
 History::History(std::vector<std::string> names)
     : names_(std::move(names)), columns_(names_.size()) {}

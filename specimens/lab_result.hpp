@@ -41,6 +41,9 @@ struct LabResult {
   double value(const std::string& key) const;  // throws when missing
 };
 
+// printf-style text of one or two figures, for warnings and notes ("nu %.4g is ...").
+std::string format_figures(const char* format, double a, double b = 0);
+
 // Called after every history sample; return false to stop the test (Ctrl-C, say).
 using SampleObserver = std::function<bool(const Simulation&, const History&)>;
 

@@ -42,6 +42,15 @@ struct Pairs {
 
 }  // namespace
 
+std::vector<int> intact_bonds_per_disc(const Simulation& sim) {
+  const Pairs c(sim);
+  const auto state = sim.column<std::int32_t>(Store::kContacts, "bond_state");
+  std::vector<int> count(sim.n_particles(), 0);
+  for (std::size_t k = 0; k < state.size(); ++k)
+    if (state[k] == kBondIntact) ++count[c.i[k]], ++count[c.j[k]];
+  return count;
+}
+
 std::vector<int> contacts_per_disc(const Simulation& sim) {
   const Discs p(sim);
   const Pairs c(sim);

@@ -9,6 +9,8 @@ namespace bpm {
 
 // Touching contacts (or intact bonds) per disc index, walls included.
 std::vector<int> contacts_per_disc(const Simulation& sim);
+// Intact bonds per disc index.
+std::vector<int> intact_bonds_per_disc(const Simulation& sim);
 
 // Average stress tensor of the assembly over `area`:
 // sigma_ij = (1/(A t)) sum_c f_i l_j over disc-disc contacts (l: branch vector A->B),

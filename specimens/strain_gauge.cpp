@@ -1,10 +1,10 @@
 #include "strain_gauge.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 
 #include "engine/error.hpp"
-#include "kernels/bond_model.hpp"
 
 namespace bpm {
 
@@ -49,20 +49,6 @@ AffineStrain fit_affine_strain(std::span<const double> x0, std::span<const doubl
   return s;
 }
 
-namespace {
-
-// Intact bonds per disc row now.
-std::vector<int> intact_bonds_per_disc(const Simulation& sim) {
-  std::vector<int> count(sim.n_particles(), 0);
-  const auto i = sim.column<Index>(Store::kContacts, "i"), j = sim.column<Index>(Store::kContacts, "j");
-  const auto state = sim.column<std::int32_t>(Store::kContacts, "bond_state");
-  for (std::size_t k = 0; k < state.size(); ++k)
-    if (state[k] == kBondIntact) ++count[i[k]], ++count[j[k]];
-  return count;
-}
-
-}  // namespace
-
 void StrainGauge::start(const Simulation& sim, const Extent& e, const GaugeRegion& g) {
   validate_gauge_region(g);
   const double x_lo = e.xmin + g.x_from * (e.xmax - e.xmin), x_hi = e.xmin + g.x_to * (e.xmax - e.xmin);
@@ -86,10 +72,11 @@ void StrainGauge::start(const Simulation& sim, const Extent& e, const GaugeRegio
   }
 }
 
-AffineStrain StrainGauge::read(const Simulation& sim) const {
+AffineStrain StrainGauge::read(const Simulation& sim) const { return read(sim, intact_bonds_per_disc(sim)); }
+
+AffineStrain StrainGauge::read(const Simulation& sim, std::span<const int> bonds) const {
   const auto x = sim.column<Real>(Store::kParticles, "x"), y = sim.column<Real>(Store::kParticles, "y");
   const PeriodicCellState cell = sim.periodic_cell();
-  const std::vector<int> bonds = intact_bonds_per_disc(sim);
   std::vector<double> ux(ids_.size()), uy(ids_.size());
   std::vector<std::uint8_t> use(ids_.size(), 0);
   for (std::size_t k = 0; k < ids_.size(); ++k) {

@@ -44,6 +44,8 @@ class StrainGauge {
   // none now (a loose fragment) are left out. In a periodic cell each displacement is
   // the minimum image (a disc's wrap across a side is no displacement).
   AffineStrain read(const Simulation& sim) const;
+  // The same, with the intact bonds per disc row already counted (intact_bonds_per_disc).
+  AffineStrain read(const Simulation& sim, std::span<const int> intact_bonds) const;
   std::size_t discs() const { return ids_.size(); }
 
   // A test checkpoint carries the gauge (its ids, bond marks and reference positions,

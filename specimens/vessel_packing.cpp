@@ -232,10 +232,8 @@ Real install_isotropic_stress(Simulation& sim, const Vessel& v, const IsotropicS
       // The stress moved against the radii (it fell as they grew, or rose as they shrank)
       // by more than the tolerance: the packing rearranged during the relaxation (force
       // chains buckled near jamming), so the stress at a given scale is no longer what the
-      // bracket's ends measured. Seed 6 at Rmin 1.07 mm and seed 7 at 1.87 mm (54 x 108
-      // mm) collapsed from 70 kPa to 0.8 kPa inside a bracket 3e-7 wide, and the bisection
-      // then sat on zero stress for its remaining tries. The search starts again from the
-      // rearranged packing, with the first guess of the slope.
+      // bracket's ends measured, and bisecting on them would sit on zero stress. The
+      // search starts again from the rearranged packing, with the first guess of the slope.
       has_below = has_above = false;
       slope = sim.materials().at(0).contact_modulus;
     } else if (secant > 0 && std::isfinite(secant)) {

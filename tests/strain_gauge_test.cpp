@@ -192,7 +192,7 @@ TEST_CASE("A bonded hexagonal lattice's E and nu come out of the UCS's own gauge
   bo.max_gap = 1e-6 * R;
   sim.install_bonds(bo);
   PlatenTestSpec spec;
-  // Slow enough to be quasi-static: at 0.004 m/s a 180 x 62 mm lattice read E 1.5% low.
+  // Slow enough to be quasi-static: the 1% bound leaves no room for the platens' inertia.
   spec.platen_velocity = 0.001;
   spec.platen_kn = 1e10;
   spec.strain_limit = 1e-3;
@@ -204,8 +204,7 @@ TEST_CASE("A bonded hexagonal lattice's E and nu come out of the UCS's own gauge
   // The UCS's stress divides the platen force by the discs' extent, (nx + 1/2) a with the
   // offset rows. Between two rows 2 nx - 1 diagonal bonds carry it, where a periodic
   // lattice of width nx a has 2 nx: under the interior's uniform strain the force is that
-  // of a periodic lattice (nx - 1/2) a wide (measured: within 0.1% at nx = 30; the
-  // extent's width alone would put it 1.6% off).
+  // of a periodic lattice (nx - 1/2) a wide.
   const double e_expected = e_analytic * (nx - 0.5) / (nx + 0.5);
   INFO("E " << r.value("youngs_modulus_pa") << " against " << e_expected << ", nu " << r.value("poisson_ratio")
             << " against " << nu_analytic << "; boundary secant E " << r.value("youngs_modulus_boundary_secant_pa")

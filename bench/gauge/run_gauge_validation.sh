@@ -4,7 +4,7 @@
 # 12x24, 25x50 and 54x108 mm, seeds 1-5; the periodic biaxial at zero confinement (the
 # periodic cell's uniaxial test) at 25x50 mm, seeds 1-5; then the report.
 #   bash bench/gauge/run_gauge_validation.sh BIN OUT [JOBS] [SIZES]
-# About 20 minutes on 2 cores. The report: /usr/bin/python3 bench/gauge/gauge_report.py OUT
+# About 12 minutes on 2 cores. The report: /usr/bin/python3 bench/gauge/gauge_report.py OUT
 set -uo pipefail
 bin=$(realpath "$1") out=$2 jobs=${3:-2} sizes=${4:-"12x24 25x50 54x108"}
 src=$(cd "$(dirname "$0")/../.." && pwd)

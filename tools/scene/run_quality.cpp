@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace bpm::cli {
 
@@ -22,21 +21,11 @@ bool is_measurement(const std::string& key) {
   return false;
 }
 
-namespace {
-
-std::string format_number(const char* f, double a, double b = 0) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, f, a, b);
-  return buf;
-}
-
-}  // namespace
-
 void add_quality_warnings(SummaryFields& out, const scene::Scene& s, const GenesisReport& g) {
   auto& w = out.warnings;
   const double closure = summary_value(out, "energy_closure_max");
   if (closure > 1e-2)
-    w.push_back(format_number("energy closure %.3g is above 1e-2: the energy balance does not close (time step, "
+    w.push_back(format_figures("energy closure %.3g is above 1e-2: the energy balance does not close (time step, "
                               "damping or a law's energy)", closure));
   const double bonds0 = summary_value(out, "n_bonds_initial"), broken = summary_value(out, "n_bonds_broken");
   const std::string status = [&] {
@@ -45,18 +34,18 @@ void add_quality_warnings(SummaryFields& out, const scene::Scene& s, const Genes
     return std::string();
   }();
   if (status == "completed" && s.test != "none" && bonds0 > 0 && broken < 0.01 * bonds0)
-    w.push_back(format_number("the test stopped with %.0f of %.0f bonds broken (under 1%%): no failure; its peak is "
+    w.push_back(format_figures("the test stopped with %.0f of %.0f bonds broken (under 1%%): no failure; its peak is "
                               "not a strength", broken, bonds0));
   const double target = s.genesis.isotropic_stress;
   if (s.shape != "file" && target > 0 && g.isotropic_stress > 0 &&
       std::abs(g.isotropic_stress - target) > 0.1 * target)
-    w.push_back(format_number("genesis ended its isotropic servo at %.4g Pa, more than 10%% from its target %.4g Pa",
+    w.push_back(format_figures("genesis ended its isotropic servo at %.4g Pa, more than 10%% from its target %.4g Pa",
                               g.isotropic_stress, target));
   if (s.shape == "rectangle" || s.shape == "periodic_cell" || s.shape == "disc" || s.shape == "notched_shear_box") {
     const double mean_diameter = s.genesis.rmin * (1 + s.genesis.size_ratio);
     const double across = (s.shape == "disc" ? s.diameter : std::min(s.width, s.height)) / mean_diameter;
     if (across < 10)
-      w.push_back(format_number("the specimen is %.3g mean particle diameters across (under 10): a lattice of a few "
+      w.push_back(format_figures("the specimen is %.3g mean particle diameters across (under 10): a lattice of a few "
                                 "grains, not a continuum", across));
   }
 }
