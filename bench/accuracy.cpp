@@ -165,12 +165,12 @@ int run_accuracy(const AccuracyOptions& opt) {
                   "{\"git_sha\": \"%s\", \"case\": \"%s\", \"real\": \"%s\", \"threads\": %d, \"n\": %d, "
                   "\"factor\": %.3g, \"velocity\": %.4g, \"skin_rmin\": %.3g, \"density_scaling\": %s, "
                   "\"loading\": \"%s\", \"max_speedup\": %.3g, \"crack_onset\": %.3g, \"width_mm\": %.4g, "
-                  "\"height_mm\": %.4g, \"seed\": %d, \"test\": \"%s\", \"rmin_mm\": %.4g, ",
+                  "\"height_mm\": %.4g, \"seed\": %d, \"test\": \"%s\", \"rmin_mm\": %.4g, \"material\": \"%s\", ",
                   bpm::git_sha(), v.name.c_str(), real, opt.threads, sim.n_particles(), v.factor, v.velocity,
                   v.skin_rmin, v.density_scaling ? "true" : "false", loading_name(v.loading.mode),
                   v.loading.max_speedup, v.loading.crack_onset, shear ? 75.0 : opt.width * 1e3,
                   shear ? 100.0 : brazilian ? opt.width * 1e3 : opt.height * 1e3, opt.seed, opt.test.c_str(),
-                  opt.rmin * 1e3);
+                  opt.rmin * 1e3, sim.materials().at(0).name.c_str());
     char tail[1024];
     try {
       const PhaseTimers before = sim.timers();

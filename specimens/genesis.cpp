@@ -16,16 +16,30 @@ double rmin_for_particle_size(double size, ParticleSizeMeaning meaning, double s
   return meaning == ParticleSizeMeaning::kMinimumRadius ? size : size / (1 + size_ratio);
 }
 
+namespace {
+
+// Discs with fewer than min_contacts contacts, by id. A clump's members cannot grow
+// alone (a clump is rigid): clumps are left as they are.
+std::vector<std::int64_t> floater_ids(const Simulation& sim, int min_contacts) {
+  const std::vector<int> count = contacts_per_disc(sim);
+  std::vector<std::int64_t> floaters;
+  const std::span<const std::int64_t> ids = sim.ids();
+  const auto flags = sim.column<std::uint8_t>(Store::kParticles, "flags");
+  for (Index k = 0; k < sim.n_particles(); ++k)
+    if (count[k] < min_contacts && !(flags[k] & kFlagClump)) floaters.push_back(ids[k]);
+  return floaters;
+}
+
+}  // namespace
+
+Index count_floaters(const Simulation& sim, int min_contacts) {
+  return static_cast<Index>(floater_ids(sim, min_contacts).size());
+}
+
 Index eliminate_floaters(Simulation& sim, const GenesisSpec& spec) {
   Index left = 0;
   for (int pass = 0; pass <= spec.max_floater_passes; ++pass) {
-    const std::vector<int> count = contacts_per_disc(sim);
-    std::vector<std::int64_t> floaters;
-    const std::span<const std::int64_t> ids = sim.ids();
-    // A clump's members cannot grow alone (a clump is rigid): clumps are left as they are.
-    const auto flags = sim.column<std::uint8_t>(Store::kParticles, "flags");
-    for (Index k = 0; k < sim.n_particles(); ++k)
-      if (count[k] < spec.min_contacts && !(flags[k] & kFlagClump)) floaters.push_back(ids[k]);
+    const std::vector<std::int64_t> floaters = floater_ids(sim, spec.min_contacts);
     left = static_cast<Index>(floaters.size());
     if (left == 0 || pass == spec.max_floater_passes) break;
     for (std::int64_t id : floaters) sim.set_radius(id, sim.disc(id).radius * (1 + spec.floater_growth));
@@ -144,14 +158,26 @@ GenesisReport build_periodic_specimen(Simulation& sim, const GenesisSpec& spec, 
   CellAxisControl hold;
   sim.set_cell_control(0, hold);
   sim.set_cell_control(1, hold);
-  r.floaters_left = spec.min_contacts > 0 ? eliminate_floaters(sim, spec) : 0;
+  r.floaters_left = 0;
+  if (spec.min_contacts > 0) {
+    eliminate_floaters(sim, spec);
+    // The grown floaters raise the cell's stress far above the target (see the vessel's
+    // step 3): the servo brings it back before bonding, then holds the cell again.
+    r.bonding_stress = servo_cell_to(sim, spec, spec.isotropic_stress, 10 * spec.max_relax_steps);
+    sim.set_cell_control(0, hold);
+    sim.set_cell_control(1, hold);
+    r.floaters_left = count_floaters(sim, spec.min_contacts);
+  } else {
+    r.bonding_stress = r.isotropic_stress;
+  }
   // 4. bonds, material friction, the cell's stress released (the walls' removal), relaxed.
   if (spec.install_bonds) {
     sim.step(1);
-    sim.install_bonds({.max_gap = spec.bond_gap});
+    r.bonds_installed = sim.install_bonds({.max_gap = spec.bond_gap});
   }
   sim.set_friction(material, mu);
   servo_cell_to(sim, spec, 0, spec.max_relax_steps);
+  r.release_broken_bonds = r.bonds_installed - sim.intact_bonds();
   // 5. nothing to carve: the cell is the specimen.
   const PeriodicCellState c = sim.periodic_cell();
   r.particles = sim.n_particles();
@@ -202,16 +228,29 @@ GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index mat
     throw RunFailure("genesis: the vessel's servo ended at a mean wall stress of " + std::to_string(r.isotropic_stress) +
                      " Pa, not near isotropic_stress = " + std::to_string(spec.isotropic_stress) +
                      " Pa, so the packing is not a specimen; try another seed, or a smaller particle_size for this shape");
-  // 3. floaters.
-  r.floaters_left = spec.min_contacts > 0 ? eliminate_floaters(sim, spec) : 0;
+  // 3. floaters, then the isotropic stress once more. A floater grows by a share of its
+  // radius per pass, and a share of a radius is thousands of times the overlap the
+  // isotropic stress makes, so the grown floaters raise the vessel's stress far above
+  // the target (to 16 MPa from 0.1 MPa in a 25 x 50 mm vessel, the strength of the
+  // calibrated Table-2 material): bonds installed there lock that stress in, and the
+  // walls' removal releases it as a shock that breaks bonds and throws edge discs off.
+  // The radius servo brings the assembly back to the target before bonding.
+  if (spec.min_contacts > 0) {
+    eliminate_floaters(sim, spec);
+    r.bonding_stress = install_isotropic_stress(sim, vessel, iso);
+    r.floaters_left = count_floaters(sim, spec.min_contacts);
+  } else {
+    r.bonding_stress = r.isotropic_stress;
+  }
   // 4. bonds, material friction, walls removed, relaxed.
   if (spec.install_bonds) {
     sim.step(1);  // contact forces of the current configuration, before bonding
-    sim.install_bonds({.max_gap = spec.bond_gap});
+    r.bonds_installed = sim.install_bonds({.max_gap = spec.bond_gap});
   }
   sim.set_friction(material, mu);
   for (Index w : {vessel.left, vessel.top, vessel.right, vessel.bottom}) sim.remove_wall(w);
   relax(sim, spec);
+  r.release_broken_bonds = r.bonds_installed - sim.intact_bonds();
   // 5. carving.
   std::vector<std::int64_t> outside;
   const auto x = sim.column<Real>(Store::kParticles, "x"), y = sim.column<Real>(Store::kParticles, "y");

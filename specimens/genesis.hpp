@@ -60,7 +60,10 @@ struct GenesisReport {
   double coordination = 0;      // mean contacts per disc at the end
   Index floaters_left = 0;
   Index bonds = 0;              // intact bonds at the end
+  Index bonds_installed = 0;    // made in step 4
+  Index release_broken_bonds = 0;  // of those, broken by the walls' removal (the cell's release) and its relaxation
   double isotropic_stress = 0;  // mean wall stress reached in step 2, Pa
+  double bonding_stress = 0;    // mean wall (cell) stress when the bonds were installed, Pa
   double locked_in_stress = 0;  // mean stress of the free specimen, Pa
   double seconds = 0;
   std::int64_t steps = 0;
@@ -71,6 +74,9 @@ struct GenesisReport {
 // spec.floater_growth per pass, with cycling, until none is left or the passes run
 // out; returns how many remain.
 Index eliminate_floaters(Simulation& sim, const GenesisSpec& spec);
+
+// Discs (not clump members) with fewer than min_contacts contacts.
+Index count_floaters(const Simulation& sim, int min_contacts);
 
 // Builds the specimen into `sim` (which holds the material at index `material`).
 GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index material = 0);

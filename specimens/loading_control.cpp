@@ -62,11 +62,19 @@ bool LoadingControl::update(const LoadingSample& s) {
     return velocity_ != before;
   }
   // Quasi-static means the discs' kinetic energy is a small part of the energy stored:
-  // speed up (doubling each sample) while it is, slow down (halving) when it is not.
-  // Before the platens have stored anything the ratio is undefined: the test's rate.
-  const bool quiet = s.elastic > 0 && s.kinetic < spec_.kinetic_ratio_limit * s.elastic;
+  // slow down (halving) when it is above the limit, speed up (doubling) only when it is
+  // below a quarter of it. The kinetic energy the moving platens drive grows with the
+  // square of their speed, so a doubling from under a quarter stays under the limit; a
+  // single threshold made the speed swing 2x up and down every sample, and on a weak
+  // material those swings fell inside the modulus window (40-60% of the peak) and moved
+  // E by up to 17%. Before the platens have stored anything the ratio is undefined: the
+  // test's rate.
+  const double limit = spec_.kinetic_ratio_limit * s.elastic;
+  const bool calm = s.elastic > 0 && s.kinetic < 0.25 * limit;
+  const bool loud = !(s.elastic > 0) || s.kinetic > limit;
   const Real fastest = spec_.max_speedup * test_velocity_;
-  velocity_ = quiet ? std::min(fastest, 2 * velocity_) : std::max(test_velocity_, Real(0.5) * velocity_);
+  if (calm) velocity_ = std::min(fastest, 2 * velocity_);
+  else if (loud) velocity_ = std::max(test_velocity_, Real(0.5) * velocity_);
   return velocity_ != before;
 }
 

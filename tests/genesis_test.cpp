@@ -1,5 +1,6 @@
 // Genesis (docs/physics.md "Specimen genesis"): disc count, isotropic stress, floaters.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 
 #include "engine/clump_store.hpp"
@@ -143,5 +144,34 @@ TEST_CASE("genesis's isotropic servo converges where the packing rearranges near
     const GenesisReport r = build_specimen(sim, g, mat);
     CHECK(std::abs(r.isotropic_stress - g.isotropic_stress) <= g.stress_tolerance * g.isotropic_stress);
     CHECK(r.bonds > r.particles);
+  }
+}
+
+TEST_CASE("bonds are installed at the isotropic stress, and the walls' removal breaks none of a weak material's", "[genesis]") {
+  // docs/physics.md "Specimen genesis" step 3: floater growth raised a held vessel's
+  // stress from 0.1 MPa to about 16 MPa before bonding; the release then broke bonds of
+  // the calibrated Table-2 strengths (8 MPa) and threw edge discs off at metres a second.
+  Material weak = table1_concrete();
+  weak.pb_tensile_mean = weak.pb_shear_mean = 8e6;
+  weak.pb_tensile_std = weak.pb_shear_std = 0.8e6;
+  for (const bool periodic : {false, true}) {
+    INFO((periodic ? "periodic cell" : "vessel"));
+    Settings s;
+    s.threads = 2;
+    Simulation sim(s);
+    const Index mat = sim.add_material(weak);
+    GenesisSpec g;
+    g.shape = Shape::rectangle(0.012, 0.024);
+    g.periodic = periodic;
+    const GenesisReport r = build_specimen(sim, g, mat);
+    CHECK(std::abs(r.bonding_stress - g.isotropic_stress) <= g.stress_tolerance * g.isotropic_stress);
+    CHECK(r.bonds_installed > r.particles);
+    CHECK(r.release_broken_bonds == 0);
+    // Near rest: thrown discs moved at 2-5 m/s; what the relaxation leaves is a few
+    // centimetres a second at most.
+    const auto vx = sim.column<Real>(Store::kParticles, "vx"), vy = sim.column<Real>(Store::kParticles, "vy");
+    double fastest = 0;
+    for (Index k = 0; k < sim.n_particles(); ++k) fastest = std::max(fastest, std::hypot(double(vx[k]), double(vy[k])));
+    CHECK(fastest < 0.1);
   }
 }

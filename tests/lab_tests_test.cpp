@@ -84,6 +84,12 @@ TEST_CASE("direct shear on a small notched box holds the normal stress", "[lab]"
 
 TEST_CASE("a bonded rectangle loaded to a small strain and unloaded retraces its line", "[lab]") {
   Simulation sim = specimen(Shape::rectangle(0.006, 0.012));
+  // Frictionless contacts: genesis bonds the contacts of the packing at its isotropic
+  // stress, and the load closes gaps of nanometres between discs it left unbonded; with
+  // friction those contacts slip on loading and stick on unloading, a true hysteresis
+  // (the unloading line 14% of the peak below the loading one at half the strain) that
+  // is not what this test is after: the bonded skeleton's reversibility.
+  sim.set_friction(0, 0);
   const Extent e = disc_extent(sim);
   // Slow platens: local damping slows the specimen's elastic recovery, and platens
   // that retreat faster than it lose contact (measured: at 0.002 m/s they part from

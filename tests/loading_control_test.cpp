@@ -31,7 +31,7 @@ void check_platen_speeds(const LabResult& r, const char* x, double from, double 
 
 }  // namespace
 
-TEST_CASE("loading control doubles while quiet, halves when not, and returns for good at cracking",
+TEST_CASE("loading control doubles while quiet, halves when loud, holds between, and returns for good at cracking",
           "[loading]") {
   const Real v = 0.016;
   LoadingControl c(LoadingSpec{.mode = Loading::kQuasiStatic, .max_speedup = 8, .kinetic_ratio_limit = 1e-3, .crack_onset = 1e-3}, v);
@@ -56,13 +56,25 @@ TEST_CASE("loading control doubles while quiet, halves when not, and returns for
   c.update(quiet);
   c.update(quiet);
   REQUIRE(c.fast_phase());
+  // Between a quarter of the bound and the bound the speed holds: a doubling quadruples
+  // the kinetic energy the platens drive, so speeding up from there would cross the
+  // bound and swing back (the speed changed every sample under one threshold).
+  const LoadingSample between{.broken_fraction = 0, .kinetic = 0.5e-3, .elastic = 1};
+  for (int k = 0; k < 3; ++k) CHECK_FALSE(c.update(between));
+  CHECK(c.velocity() == Approx(4 * v));
+  c.update(loud);
+  CHECK(c.velocity() == Approx(2 * v));
+  for (int k = 0; k < 3; ++k) CHECK_FALSE(c.update(between));
+  CHECK(c.velocity() == Approx(2 * v));
+  c.update(quiet);
+  c.update(quiet);
   // Below the onset nothing changes; at it the test's rate, for good.
   c.update({.broken_fraction = 0.5e-3, .kinetic = 1e-4, .elastic = 1});
   CHECK(c.velocity() == Approx(8 * v));
   CHECK(c.update({.broken_fraction = 1e-3, .kinetic = 1e-4, .elastic = 1}));
   CHECK(c.velocity() == v);
   CHECK_FALSE(c.fast_phase());
-  CHECK(c.ended_at_sample() == 17);  // the 17th sample
+  CHECK(c.ended_at_sample() == 26);  // the 26th sample
   for (int k = 0; k < 5; ++k) CHECK_FALSE(c.update(quiet));
   CHECK(c.velocity() == v);
 }

@@ -37,10 +37,11 @@ msg=$("$bin" ucs $small --material typo.toml --out x 2>&1); rc=$?
 mkdir -p moved/bin moved/share && cp "$bin" moved/bin/ && cp -r "$(dirname "$bin")/../share/bpm2d" moved/share/
 env -u BPM2D_DATA_DIR moved/bin/bpm2d ucs --width 3 --height 6 --quiet --out moved_run >/dev/null 2>&1
 [[ -s moved_run/stress_strain.png && -s moved_run/failure_pattern.png ]] || { echo "FAIL moved tree: no pictures"; fails=$((fails + 1)); }
-# Issue #15 item 4: bonds broken in genesis are not the test's cracks. With 3 MPa bonds
-# the relaxation of genesis breaks hundreds; the summary's crack counts are the test's
-# own (they equal n_bonds_broken), and run.h5 keeps every break, genesis's included.
-sed -e 's/50 MPa/3 MPa/g' -e 's/"5 MPa"/"0.3 MPa"/g' "$src/specimens/materials/table1_concrete.toml" > weak_bonds.toml
+# Issue #15 item 4: bonds broken in genesis are not the test's cracks. With 0.02 MPa
+# bonds (a fifth of genesis's isotropic stress) the release from the vessel breaks most
+# of them; the summary's crack counts are the test's own (they equal n_bonds_broken), and
+# run.h5 keeps every break, genesis's included.
+sed -e 's/50 MPa/0.02 MPa/g' -e 's/"5 MPa"/"0.002 MPa"/g' "$src/specimens/materials/table1_concrete.toml" > weak_bonds.toml
 "$bin" ucs --width 6 --height 12 --material weak_bonds.toml --quiet --no-pictures --out genesis_cracks >/dev/null 2>&1
 "$py" - genesis_cracks <<'PY' || { echo "FAIL genesis cracks counted"; fails=$((fails + 1)); }
 import json, sys, h5py

@@ -296,7 +296,8 @@ PYBIND11_MODULE(bpm2d, m) {
             py::dict d;
             d["particles"] = r.particles, d["bonds"] = r.bonds, d["porosity"] = r.porosity;
             d["steps"] = r.steps, d["seconds"] = r.seconds, d["floaters_left"] = r.floaters_left;
-            d["clumps"] = r.clumps;
+            d["clumps"] = r.clumps, d["isotropic_stress"] = r.isotropic_stress, d["bonding_stress"] = r.bonding_stress;
+            d["release_broken_bonds"] = r.release_broken_bonds;
             return d;
           },
           py::arg("shape") = "rectangle", py::arg("width") = 0.025, py::arg("height") = 0.05,

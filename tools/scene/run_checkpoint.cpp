@@ -28,6 +28,9 @@ CheckpointExtras checkpoint_extras(const RunState& run, const TestState& test) {
                {"genesis.floaters_left", double(g.floaters_left)},
                {"genesis.bonds", double(g.bonds)},
                {"genesis.isotropic_stress", g.isotropic_stress},
+               {"genesis.bonding_stress", g.bonding_stress},
+               {"genesis.bonds_installed", double(g.bonds_installed)},
+               {"genesis.release_broken_bonds", double(g.release_broken_bonds)},
                {"genesis.locked_in_stress", g.locked_in_stress},
                {"genesis.seconds", g.seconds},
                {"genesis.steps", double(g.steps)},
@@ -62,6 +65,12 @@ ResumePoint read_resume_point(const std::string& path, int threads) {
   g.floaters_left = static_cast<Index>(x.number("genesis.floaters_left"));
   g.bonds = static_cast<Index>(x.number("genesis.bonds"));
   g.isotropic_stress = x.number("genesis.isotropic_stress");
+  // Written since the bonds are installed at the isotropic stress; older checkpoints
+  // bonded after the floaters' growth, at whatever stress that left.
+  const auto optional = [&](const char* key) { return x.has_number(key) ? x.number(key) : 0.0; };
+  g.bonding_stress = optional("genesis.bonding_stress");
+  g.bonds_installed = static_cast<Index>(optional("genesis.bonds_installed"));
+  g.release_broken_bonds = static_cast<Index>(optional("genesis.release_broken_bonds"));
   g.locked_in_stress = x.number("genesis.locked_in_stress");
   g.seconds = x.number("genesis.seconds");
   g.steps = static_cast<std::int64_t>(x.number("genesis.steps"));

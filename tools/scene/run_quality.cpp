@@ -41,6 +41,15 @@ void add_quality_warnings(SummaryFields& out, const scene::Scene& s, const Genes
       std::abs(g.isotropic_stress - target) > 0.1 * target)
     w.push_back(format_figures("genesis ended its isotropic servo at %.4g Pa, more than 10%% from its target %.4g Pa",
                               g.isotropic_stress, target));
+  else if (s.shape != "file" && target > 0 && g.bonding_stress > 0 &&
+           std::abs(g.bonding_stress - target) > 0.1 * target)
+    w.push_back(format_figures("genesis installed the bonds at %.4g Pa, more than 10%% from its isotropic stress %.4g Pa",
+                              g.bonding_stress, target));
+  // Damage before the test: more than the share of broken bonds that ends the loading
+  // control's fast phase (1e-3), where cracking is taken to have begun.
+  if (g.bonds_installed > 0 && g.release_broken_bonds > 1e-3 * g.bonds_installed)
+    w.push_back(format_figures("%.0f of %.0f bonds broke as genesis released the specimen from its vessel: it was "
+                              "damaged before the test", double(g.release_broken_bonds), double(g.bonds_installed)));
   if (s.shape == "rectangle" || s.shape == "periodic_cell" || s.shape == "disc" || s.shape == "notched_shear_box") {
     const double mean_diameter = s.genesis.rmin * (1 + s.genesis.size_ratio);
     const double across = (s.shape == "disc" ? s.diameter : std::min(s.width, s.height)) / mean_diameter;

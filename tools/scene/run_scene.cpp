@@ -409,7 +409,8 @@ int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, con
                 {"threads", std::uint64_t(sim.settings().threads)},
                 {"seed", s.settings.seed},
                 {"genesis_steps", std::uint64_t(g.steps)},
-                {"genesis_floaters_left", std::uint64_t(g.floaters_left)}};
+                {"genesis_floaters_left", std::uint64_t(g.floaters_left)},
+                {"genesis_release_broken_bonds", std::uint64_t(std::max<Index>(0, g.release_broken_bonds))}};
   if (g.clumps > 0) out.counts.push_back({"clumps", std::uint64_t(g.clumps)});
   // Counts the lab test reports as numbers (bonds, cracks) are written as integers.
   for (const char* key : {"n_bonds_initial", "n_bonds_broken", "cracks_tensile", "cracks_shear"})
@@ -429,6 +430,7 @@ int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, con
   out.numbers.push_back({"genesis_coordination", g.coordination});
   out.numbers.push_back({"genesis_locked_in_stress_pa", g.locked_in_stress});
   out.numbers.push_back({"genesis_isotropic_stress_pa", g.isotropic_stress});
+  out.numbers.push_back({"genesis_bonding_stress_pa", g.bonding_stress});
   out.numbers.push_back({"timestep_s", dt});
   if (measured) out.warnings = result.warnings, out.not_measured = result.not_measured;
   add_quality_warnings(out, s, g);
