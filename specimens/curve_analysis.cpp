@@ -102,4 +102,12 @@ double damage_stress(const std::vector<double>& volumetric, const std::vector<do
   return top < peak_row && top > 0 ? stress[top] : NAN;
 }
 
+int speed_changes_in_window(const std::vector<double>& speed, const std::vector<double>& stress,
+                            std::size_t peak_row, double stress_from, double stress_to) {
+  int changes = 0;
+  for (std::size_t k = 1; k <= peak_row && k < speed.size() && k < stress.size(); ++k)
+    if (speed[k] != speed[k - 1] && stress[k] >= stress_from && stress[k] <= stress_to) ++changes;
+  return changes;
+}
+
 }  // namespace bpm

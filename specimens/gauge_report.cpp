@@ -1,5 +1,6 @@
 #include "gauge_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "curve_analysis.hpp"
@@ -75,6 +76,20 @@ void add_gauge_summary(LabResult& r, const std::string& stress_column, std::size
   r.summary.push_back({"cracks_at_peak", c.cracks_at_peak});
   if (std::isfinite(t.poisson_ratio) && !(t.poisson_ratio > 0 && t.poisson_ratio < 1))
     r.warnings.push_back(format_figures("poisson_ratio %.4g is outside (0, 1), impossible for an isotropic 2D solid", t.poisson_ratio));
+  // The history column is the speed the loading control set at each sample (constant
+  // rate: never changes).
+  const auto& names = h.names();
+  if (std::find(names.begin(), names.end(), "platen_velocity") != names.end()) {
+    const int changes = speed_changes_in_window(h.column("platen_velocity"), stress, peak_row, t.stress_from,
+                                                t.stress_to);
+    if (changes > 0)
+      r.warnings.push_back(
+          format_figures("the loading control changed the platen speed %.0f times inside the window where E and nu "
+                         "are read (from %.4g Pa): each change sends a stress wave through the platens, which moved "
+                         "E by up to 11%% on the weak calibrated material (bench/results/accuracy_loading_weak/); "
+                         "loading = \"constant\" reads them without",
+                         double(changes), t.stress_from));
+  }
   if (gauge_discs < 30)
     r.warnings.push_back(format_figures("the strain gauge holds %.0f discs (under 30): its strains are coarse", double(gauge_discs)));
 }

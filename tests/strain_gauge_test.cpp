@@ -157,6 +157,24 @@ TEST_CASE("Tangent moduli at 50% of the peak and crack thresholds from curves of
   CHECK(std::isnan(crack_thresholds(axial, straight, stress, cracks, 100, 100).initiation_lateral));
 }
 
+TEST_CASE("Speed changes of the loading control inside the modulus window are counted", "[gauge]") {
+  // stress = k (peak 100 at k = 100, then a post-peak branch); the speed doubles at rows
+  // 10 and 30 (before the window), changes at rows 45, 46 and 59 (inside 40-60), and
+  // falls at 70 and on the post-peak branch (outside).
+  std::vector<double> stress, speed;
+  double v = 1;
+  for (int k = 0; k <= 120; ++k) {
+    stress.push_back(k <= 100 ? k : 200 - k);
+    if (k == 10 || k == 30 || k == 45) v *= 2;
+    if (k == 46 || k == 59 || k == 70 || k == 110) v /= 2;
+    speed.push_back(v);
+  }
+  CHECK(speed_changes_in_window(speed, stress, 100, 40, 60) == 3);
+  CHECK(speed_changes_in_window(speed, stress, 100, 61, 69) == 0);
+  // A constant rate never changes.
+  CHECK(speed_changes_in_window(std::vector<double>(121, 0.016), stress, 100, 40, 60) == 0);
+}
+
 TEST_CASE("A bonded hexagonal lattice's E and nu come out of the UCS's own gauges within 1%", "[gauge][lab]") {
   // Equal discs of radius R on a hexagonal lattice of nx by ny, each touching pair
   // bonded, contacts off: the plane constants of the periodic test's closed form
