@@ -51,7 +51,7 @@ CrackThresholds crack_thresholds(const std::vector<double>& axial, const std::ve
 // How many times the platen speed changed between two history samples up to the peak
 // whose later sample lies in [stress_from, stress_to]. A change of speed dv sends a
 // stress wave of about rho c dv through the specimen; on a weak material that is a tenth
-// of the modulus window's span, so a change there moves the tangent E by up to 10%.
+// of the modulus window's span, so a change there moves the tangent E by several percent.
 int speed_changes_in_window(const std::vector<double>& speed, const std::vector<double>& stress,
                             std::size_t peak_row, double stress_from, double stress_to);
 

@@ -230,10 +230,10 @@ GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index mat
                      " Pa, so the packing is not a specimen; try another seed, or a smaller particle_size for this shape");
   // 3. floaters, then the isotropic stress once more. A floater grows by a share of its
   // radius per pass, and a share of a radius is thousands of times the overlap the
-  // isotropic stress makes, so the grown floaters raise the vessel's stress far above
-  // the target (to 16 MPa from 0.1 MPa in a 25 x 50 mm vessel, the strength of the
-  // calibrated Table-2 material): bonds installed there lock that stress in, and the
-  // walls' removal releases it as a shock that breaks bonds and throws edge discs off.
+  // isotropic stress makes, so the grown floaters raise the vessel's stress by two orders
+  // of magnitude, to the strength of a weak material: bonds installed there lock that
+  // stress in, and the walls' removal releases it as a shock that breaks bonds and throws
+  // edge discs off.
   // The radius servo brings the assembly back to the target before bonding.
   if (spec.min_contacts > 0) {
     eliminate_floaters(sim, spec);

@@ -63,12 +63,12 @@ bool LoadingControl::update(const LoadingSample& s) {
   }
   // Quasi-static means the discs' kinetic energy is a small part of the energy stored:
   // slow down (halving) when it is above the limit, speed up (doubling) only when it is
-  // below a quarter of it. The kinetic energy the moving platens drive grows with the
-  // square of their speed, so a doubling from under a quarter stays under the limit; a
-  // single threshold made the speed swing 2x up and down every sample, and on a weak
-  // material those swings fell inside the modulus window (40-60% of the peak) and moved
-  // E by up to 17%. Before the platens have stored anything the ratio is undefined: the
-  // test's rate.
+  // below a quarter of it. The kinetic energy the moving platens drive in steady loading
+  // grows with the square of their speed, so a doubling from under a quarter stays under
+  // the limit; a single threshold made the speed swing 2x up and down every sample. The
+  // wave a step of speed launches can still cross the limit, and on a weak material the
+  // speed still changes inside the window E is read in: add_gauge_summary warns of it.
+  // Before the platens have stored anything the ratio is undefined: the test's rate.
   const double limit = spec_.kinetic_ratio_limit * s.elastic;
   const bool calm = s.elastic > 0 && s.kinetic < 0.25 * limit;
   const bool loud = !(s.elastic > 0) || s.kinetic > limit;
