@@ -55,14 +55,20 @@ def curve(out, h5, summary):
         y = hist["stress"][:] / 1e6
         ax.plot(x, y, color="tab:blue", lw=1.2, label="axial stress" if test == "ucs" else "2F/(pi D t)")
         e = summary.get("youngs_modulus_pa")
-        if e and test == "ucs":
+        eb = summary.get("youngs_modulus_boundary_secant_pa")
+        if eb and test == "ucs":
             peak = summary["peak_stress_pa"] / 1e6
             lo, hi = 0.25 * peak, 0.5 * peak
-            # the secant chord from 25% to 50% of the peak, drawn over the curve
+            # the curve drawn is the platens' strain, so the chord over it is the boundary
+            # secant from 25% to 50% of the peak; E and nu are the strain gauge's
             i = next(k for k, v in enumerate(y) if v >= lo)
             j = next(k for k, v in enumerate(y) if v >= hi)
             ax.plot([x[i], x[j]], [y[i], y[j]], color="tab:orange", lw=3, alpha=0.7,
-                    label="E = %.2f GPa (secant 25-50%%)" % (e / 1e9))
+                    label="platen secant 25-50%%: %.2f GPa" % (eb / 1e9))
+        if e and test == "ucs":
+            nu = summary.get("poisson_ratio")
+            ax.plot([], [], " ", label="gauge E %.2f GPa%s (tangents at 50%%)"
+                    % (e / 1e9, ", nu %.3f" % nu if nu is not None else ""))
         ax.set_xlabel("axial strain (%)" if test == "ucs" else "platen closure / D (%)")
         ax.set_ylabel("stress (MPa)")
         if test == "ucs" and "lateral_strain" in hist:
@@ -93,7 +99,8 @@ def curve(out, h5, summary):
         title += ", confining %.3g MPa" % (summary.get("confining_stress_pa", 0) / 1e6)
     ax.set_title(title)
     ax.grid(alpha=0.3)
-    ax.legend(loc="best", fontsize=8)
+    # A UCS curve rises to the upper right, and the second axis's legend sits lower right.
+    ax.legend(loc="upper left" if test == "ucs" else "best", fontsize=8)
     fig.tight_layout()
     save(fig, os.path.join(out, name))
     plt.close(fig)
