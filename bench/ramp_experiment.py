@@ -6,12 +6,13 @@ module's per-step callback (no engine change).
     PYTHONPATH=build/python /usr/bin/python3 bench/ramp_experiment.py SEED RAMP_STEPS [WIDTH_M]
 
 Builds the calibrated Table-2 material's specimen (WIDTH x 2 WIDTH, Rmin 0.27 mm) and runs
-the UCS with loading "quasi_static". Whenever the control sets a new platen speed, the
+the UCS with loading "quasi_static" (or $LOADING). Whenever the control sets a new platen speed, the
 callback moves the platens from the speed applied so far to the new one linearly over
 RAMP_STEPS steps (0: the control's own steps). Prints E, the UCS, the steps and the
 modulus-window warning. Results: bench/results/accuracy_loading_weak/ramp_experiment.md.
 """
 import sys
+import os
 import time
 
 import bpm2d
@@ -53,7 +54,7 @@ def before(s):
 
 sim.set_step_callbacks(before=before)
 t0 = time.time()
-r = bpm2d.run_ucs(sim, loading="quasi_static")
+r = bpm2d.run_ucs(sim, loading=os.environ.get("LOADING", "quasi_static"))
 warned = [w for w in r.get("warnings", []) if "platen speed" in w]
 print("seed %d ramp %d: E %.4f GPa, UCS %.3f MPa, %d steps, %.0f s, %s" % (
     seed, ramp, r["youngs_modulus_pa"] / 1e9, r["peak_stress_pa"] / 1e6, r["steps"], time.time() - t0,
