@@ -11,18 +11,28 @@ callback moves the platens from the speed applied so far to the new one linearly
 RAMP_STEPS steps (0: the control's own steps). Prints E, the UCS, the steps and the
 modulus-window warning. Results: bench/results/accuracy_loading_weak/ramp_experiment.md.
 """
-import sys
 import os
+import sys
 import time
+import tomllib
 
 import bpm2d
 
 seed, ramp = int(sys.argv[1]), int(sys.argv[2])
 width = float(sys.argv[3]) if len(sys.argv) > 3 else 0.054
-strength = 8.511683022e6  # specimens/materials/table2_calibrated.toml
-mat = bpm2d.Material(name="table2_calibrated", density=3000, friction=0.5, contact_modulus=12e9, kn_over_ks=1.7,
-                     pb_radius_multiplier=1.4, pb_modulus=1.7e9, pb_kn_over_ks=3.0, pb_tensile_mean=strength,
-                     pb_tensile_std=0.1 * strength, pb_shear_mean=strength, pb_shear_std=0.1 * strength)
+# The material file itself, so the experiment follows its calibration. Its quantities are
+# "value unit" strings in the few units it uses; the rest are plain numbers or names.
+UNITS = {"kg/m3": 1.0, "Pa": 1.0, "MPa": 1e6, "GPa": 1e9}
+path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "specimens", "materials", "table2_calibrated.toml")
+with open(path, "rb") as f:
+    table = tomllib.load(f)["material"]
+keys = {}
+for key, value in table.items():
+    if isinstance(value, str) and key not in ("name", "contact_model", "bond_model"):
+        number, unit = value.split()
+        value = float(number) * UNITS[unit]
+    keys[key] = value
+mat = bpm2d.Material(**keys)
 sim = bpm2d.Simulation(seed=seed)  # the strengths are drawn with the settings seed
 sim.add_material(mat)
 sim.build_specimen(width=width, height=2 * width, seed=seed)

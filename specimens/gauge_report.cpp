@@ -1,6 +1,5 @@
 #include "gauge_report.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "curve_analysis.hpp"
@@ -78,8 +77,7 @@ void add_gauge_summary(LabResult& r, const std::string& stress_column, std::size
     r.warnings.push_back(format_figures("poisson_ratio %.4g is outside (0, 1), impossible for an isotropic 2D solid", t.poisson_ratio));
   // The history column is the speed the loading control set at each sample (constant
   // rate: never changes).
-  const auto& names = h.names();
-  if (std::find(names.begin(), names.end(), "platen_velocity") != names.end()) {
+  if (h.has("platen_velocity")) {
     const int changes = speed_changes_in_window(h.column("platen_velocity"), stress, peak_row, t.stress_from,
                                                 t.stress_to);
     if (changes > 0)

@@ -1,5 +1,6 @@
 #include "lab_result.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "engine/error.hpp"
@@ -20,6 +21,10 @@ void History::add(const std::vector<double>& row) {
     fail_value("history row width", row.size(), "differs from the column count",
                "report a bug: every row must fill every column");
   for (std::size_t k = 0; k < row.size(); ++k) columns_[k].push_back(row[k]);
+}
+
+bool History::has(const std::string& name) const {
+  return std::find(names_.begin(), names_.end(), name) != names_.end();
 }
 
 const std::vector<double>& History::column(const std::string& name) const {

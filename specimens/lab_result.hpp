@@ -18,6 +18,7 @@ class History {
   std::size_t rows() const { return columns_.empty() ? 0 : columns_[0].size(); }
   const std::vector<std::string>& names() const { return names_; }
   const std::vector<double>& column(const std::string& name) const;
+  bool has(const std::string& name) const;
   const std::vector<std::vector<double>>& columns() const { return columns_; }
 
  private:

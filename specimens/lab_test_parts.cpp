@@ -129,8 +129,7 @@ void add_common_summary(LabResult& r, const Simulation& sim, Index bonds0, std::
   r.summary.push_back({"seed", static_cast<double>(sim.settings().seed)});
   r.summary.push_back({"density_scaling", sim.settings().density_scaling ? 1.0 : 0.0});
   r.summary.push_back({"timestep_factor", sim.settings().timestep_factor});
-  const auto& names = r.history.names();
-  if (std::find(names.begin(), names.end(), "energy_closure") != names.end()) {
+  if (r.history.has("energy_closure")) {
     // Worst closure once the walls have done 1% of their final work (before that the
     // ratio divides by almost nothing), and the closure at the end.
     const auto& w = r.history.column("work_walls");

@@ -16,9 +16,10 @@ namespace bpm::cli {
 bool is_measurement(const std::string& key);
 
 // Appends the run's quality flags to out.warnings: energy closure above 1e-2, a completed
-// test with under 1% of its bonds broken, a genesis servo more than 10% from its target,
-// a specimen under 10 mean particle diameters across (docs/physics.md "Moduli and crack
-// thresholds").
+// test with under 1% of its bonds broken, a genesis servo (or the stress at bonding)
+// more than 10% from its target, more than 0.1% of the bonds broken by the release from
+// the vessel, a specimen under 10 mean particle diameters across (docs/physics.md
+// "Moduli and crack thresholds").
 void add_quality_warnings(SummaryFields& out, const scene::Scene& s, const GenesisReport& g);
 
 }  // namespace bpm::cli
