@@ -22,6 +22,7 @@ struct Variant {
   double factor = 0.8, velocity = 0.016, skin_rmin = 0.2;
   bool density_scaling = false;
   LoadingSpec loading{.mode = Loading::kConstant};
+  bool on_request = false;  // run only when --only names it
 };
 
 // The reference is the smallest step and the slowest loading of the sweeps; each other
@@ -50,11 +51,29 @@ std::vector<Variant> variants() {
   v.push_back({.name = "quasi_static", .loading = LoadingSpec{.mode = q}});
   v.push_back({.name = "quasi_static_first_crack", .loading = LoadingSpec{.mode = q, .crack_onset = 0}});
   v.push_back({.name = "quasi_static_x16", .loading = LoadingSpec{.mode = q, .max_speedup = 16}});
+  // The control before its ramps and its closure cap: speed steps on the kinetic limit alone.
+  v.push_back({.name = "quasi_static_steps", .loading = LoadingSpec{.mode = q, .ramp_transits = 0, .max_closure_per_transit = 1}});
+  // Ensembles (issue #34): a protocol again with its platen speed moved by k parts in 1e9.
+  // That changes nothing physical, only the last bits of the path, which a specimen's
+  // peak amplifies into a scatter of a few percent; over k = 1..8 the mean tells a
+  // protocol's bias from that scatter (bench/loading_ensemble.py).
+  std::vector<Variant> base;
+  for (const Variant& b : v)
+    if (b.name == "reference" || b.name == "factor_0.8" || b.name == "quasi_static") base.push_back(b);
+  for (const Variant& b : base)
+    for (int k = 1; k <= 8; ++k) {
+      Variant e = b;
+      e.name = b.name + "_p" + std::to_string(k);
+      e.velocity = b.velocity * (1 + k * 1e-9);
+      e.on_request = true;
+      v.push_back(e);
+    }
   return v;
 }
 
-bool wanted(const std::string& only, const std::string& name) {
-  if (only.empty()) return name != "factor_0.1";
+bool wanted(const std::string& only, const Variant& v) {
+  const std::string& name = v.name;
+  if (only.empty()) return name != "factor_0.1" && !v.on_request;
   std::stringstream ss(only);
   for (std::string item; std::getline(ss, item, ',');)
     if (item == name) return true;
@@ -117,7 +136,7 @@ int run_accuracy(const AccuracyOptions& opt) {
   }
   const char* real = sizeof(Real) == 4 ? "float" : "double";
   for (const Variant& v : variants()) {
-    if (!wanted(opt.only, v.name)) continue;
+    if (!wanted(opt.only, v)) continue;
     const std::string saved = state_path(opt, v.name);
     const bool resuming = !saved.empty() && std::filesystem::exists(saved);
     Simulation sim = load_checkpoint(resuming ? saved : specimen, opt.threads, /*convert_real=*/!resuming);
@@ -163,7 +182,7 @@ int run_accuracy(const AccuracyOptions& opt) {
     char head[1024];
     std::snprintf(head, sizeof head,
                   "{\"git_sha\": \"%s\", \"case\": \"%s\", \"real\": \"%s\", \"threads\": %d, \"n\": %d, "
-                  "\"factor\": %.3g, \"velocity\": %.4g, \"skin_rmin\": %.3g, \"density_scaling\": %s, "
+                  "\"factor\": %.3g, \"velocity\": %.12g, \"skin_rmin\": %.3g, \"density_scaling\": %s, "
                   "\"loading\": \"%s\", \"max_speedup\": %.3g, \"crack_onset\": %.3g, \"width_mm\": %.4g, "
                   "\"height_mm\": %.4g, \"seed\": %d, \"test\": \"%s\", \"rmin_mm\": %.4g, \"material\": \"%s\", ",
                   bpm::git_sha(), v.name.c_str(), real, opt.threads, sim.n_particles(), v.factor, v.velocity,
@@ -186,12 +205,22 @@ int run_accuracy(const AccuracyOptions& opt) {
       if (!saved.empty()) std::filesystem::remove(saved);  // done: no state to resume (false if none was saved)
       // The engine's phase timers over the test: the profile of where its wall time went.
       const PhaseTimers t = sim.timers();
+      // A UCS's E from the platens' stress and its nu beside the gauge E (issue #34).
+      char ucs_extra[256] = "";
+      auto has = [&](const char* k) {
+        for (const auto& [name, value] : r.summary)
+          if (name == k) return true;
+        return false;
+      };
+      if (!shear && !brazilian && has("youngs_modulus_platen_stress_pa") && has("poisson_ratio"))
+        std::snprintf(ucs_extra, sizeof ucs_extra, "\"youngs_modulus_platen_stress_pa\": %.8g, \"poisson_ratio\": %.8g, ",
+                      r.value("youngs_modulus_platen_stress_pa"), r.value("poisson_ratio"));
       std::snprintf(tail, sizeof tail,
-                    "\"wall_s\": %.4g, \"steps\": %.0f, \"%s\": %.8g, \"%s\": %.8g, "
+                    "%s\"wall_s\": %.4g, \"steps\": %.0f, \"%s\": %.8g, \"%s\": %.8g, "
                     "\"cracks\": %.0f, \"energy_closure_max\": %.4g, \"rebuilds\": %lld, "
                     "\"phase_s\": {\"rebuild\": %.4g, \"forces\": %.4g, \"walls\": %.4g, \"bonds\": %.4g, "
                     "\"integrate\": %.4g}, \"completed\": %s}",
-                    wall, r.value("steps"), strength, r.value(strength), second, r.value(second),
+                    ucs_extra, wall, r.value("steps"), strength, r.value(strength), second, r.value(second),
                     r.value("cracks_tensile") + r.value("cracks_shear"), r.value("energy_closure_max"),
                     static_cast<long long>(t.rebuilds - before.rebuilds), t.rebuild - before.rebuild,
                     t.forces - before.forces, t.walls - before.walls, t.bonds - before.bonds,

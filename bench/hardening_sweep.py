@@ -19,6 +19,7 @@ KEYS = {
     "bonds": ["mode", "gap"],
     "test": ["kind", "platen_velocity", "stop_fraction", "strain_limit", "modulus_from", "modulus_to",
              "history_every", "max_steps", "max_speedup", "kinetic_ratio_limit", "crack_onset", "auto_min_discs",
+             "ramp_transits", "max_closure_per_transit",
              "loading"],
     "run": ["threads", "seed", "timestep_factor", "fixed_timestep", "damping", "thickness", "gravity_y",
             "track_energy", "density_scaling", "check_timestep", "steps"],

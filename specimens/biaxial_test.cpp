@@ -108,8 +108,8 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
   LoadingSpec loading = p.loading;
   loading.mode = resolve_loading(loading, sim.n_particles(), /*proven=*/false);
   LoadingControl control(loading, p.platen_velocity);
-  sim.set_wall_velocity(w.bottom, 0, control.velocity());
-  sim.set_wall_velocity(w.top, 0, -control.velocity());
+  const auto platens = platen_speed(sim, w.bottom, w.top);
+  platens(control.applied());
   const double w0 = sim.wall(w.right).init.x0 - sim.wall(w.left).init.x0;
   const BoxState b0 = measure_box(sim, w, t, w0);
   const double h0 = b0.sep_y;
@@ -134,7 +134,7 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
     std::vector<double> row = {double(sim.step_count()), sim.time(), (h0 - b.sep_y) / h0, (b.sep_x - w0) / w0,
                                (b.sep_x * b.sep_y) / (w0 * h0) - 1, b.sigma_1, b.sigma_3, b.sigma_1 - b.sigma_3,
                                b.f_top, b.f_bottom, b.f_left, b.f_right, kinetic_energy(sim),
-                               double(sim.intact_bonds()), cracks.tensile, cracks.shear, control.velocity()};
+                               double(sim.intact_bonds()), cracks.tensile, cracks.shear, control.applied()};
     append_gauge(sim, gauge, row);
     append_energy(sim, p.track_energy, row);
     r.history.add(row);
@@ -156,7 +156,7 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
     std::int64_t reads = 0, done = 0;
     while (done < p.history_interval) {
       const std::int64_t n = std::min(kReadEvery, p.history_interval - done);
-      sim.step(n);
+      step_loading(sim, control, n, platens);
       done += n;
       const BoxState bi = measure_box(sim, w, t, w0);
       for (Index k : {w.left, w.right}) servo(k, bi.sep_y);  // the stress acts on the current height
@@ -170,7 +170,7 @@ LabResult run_biaxial(Simulation& sim, const BiaxialTestSpec& s, const SampleObs
     sample(b);
     const double strain = (h0 - b.sep_y) / h0, q = b.sigma_1 - b.sigma_3;
     const double kinetic = r.history.column("kinetic_energy").back();
-    control_platens(sim, control, bonds0, kinetic, 0.25 * (b.f_top + b.f_bottom) * (h0 - b.sep_y), w.bottom, w.top);
+    control_platens(sim, control, bonds0, kinetic, 0.5 * (b.f_top + b.f_bottom), h0 - b.sep_y);
     s3_sum += b.sigma_3;
     ++samples;
     if (s3 > 0) s3_dev = std::max(s3_dev, std::abs(b.sigma_3 - s3) / s3);

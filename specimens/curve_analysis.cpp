@@ -59,6 +59,12 @@ TangentModuli tangent_moduli(const std::vector<double>& axial, const std::vector
   return t;
 }
 
+double window_slope(const std::vector<double>& axial, const std::vector<double>& y, const std::vector<double>& stress,
+                    std::size_t peak_row, const TangentModuli& t) {
+  const std::vector<std::size_t> rows = rows_between(stress, peak_row, t.stress_from, t.stress_to);
+  return rows.size() >= 3 ? slope(axial, y, rows) : NAN;
+}
+
 CrackThresholds crack_thresholds(const std::vector<double>& axial, const std::vector<double>& lateral,
                                  const std::vector<double>& stress, const std::vector<double>& cracks,
                                  std::size_t peak_row, double peak) {

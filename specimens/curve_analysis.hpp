@@ -23,6 +23,12 @@ TangentModuli tangent_moduli(const std::vector<double>& axial, const std::vector
                              const std::vector<double>& stress, std::size_t peak_row, double peak,
                              double level = 0.5, double half_window = 0.1);
 
+// The least-squares slope of y against axial over the rows of t's window (the pre-peak
+// rows whose `stress` lies in [t.stress_from, t.stress_to]); NaN under 3 rows. E from a
+// stress read where the strain is read (the gauge's own), over the platens' window.
+double window_slope(const std::vector<double>& axial, const std::vector<double>& y, const std::vector<double>& stress,
+                    std::size_t peak_row, const TangentModuli& t);
+
 // Crack thresholds, Pa; NaN where a method finds none before the peak.
 // - initiation_cracks: the stress at the first sample whose crack count reaches
 //   kInitiationCrackFraction of the count at the peak (and at least 2): the onset of

@@ -143,15 +143,45 @@ void add_common_summary(LabResult& r, const Simulation& sim, Index bonds0, std::
   }
 }
 
-bool control_platens(Simulation& sim, LoadingControl& control, Index bonds0, double kinetic, double elastic,
-                     Index bottom, Index top) {
+bool control_platens(Simulation& sim, LoadingControl& control, Index bonds0, double kinetic, double force,
+                     double closure) {
   const bool was_fast = control.fast_phase();
   const double broken = bonds0 > 0 ? double(bonds0 - sim.intact_bonds()) / bonds0 : 0;
-  if (control.update({broken, kinetic, elastic})) {
-    sim.set_wall_velocity(bottom, 0, control.velocity());
-    sim.set_wall_velocity(top, 0, -control.velocity());
-  }
+  control.update({broken, kinetic, 0.5 * force * closure, transit_time(moving_mass(sim), force, closure), closure});
   return was_fast && !control.fast_phase();
+}
+
+void step_loading(Simulation& sim, LoadingControl& control, std::int64_t n, const std::function<void(Real)>& apply) {
+  if (!control.ramping()) {
+    apply(control.applied());  // a step change (ramps off), or the speed the last ramp reached
+    sim.step(n);
+    return;
+  }
+  const double dt = sim.timestep();
+  for (std::int64_t done = 0; done < n;) {
+    const std::int64_t k = std::min(kRampChunk, n - done);
+    apply(control.advance(k * dt));
+    sim.step(k);
+    done += k;
+  }
+  apply(control.applied());
+}
+
+std::function<void(Real)> platen_speed(Simulation& sim, Index bottom, Index top) {
+  return [&sim, bottom, top](Real v) {
+    sim.set_wall_velocity(bottom, 0, v);
+    sim.set_wall_velocity(top, 0, -v);
+  };
+}
+
+double moving_mass(const Simulation& sim) {
+  const auto inv_mass = sim.column<Real>(Store::kParticles, "inv_mass");
+  const auto flags = sim.column<std::uint8_t>(Store::kParticles, "flags");
+  double m = 0;
+  for (std::size_t q = 0; q < inv_mass.size(); ++q)
+    if (!(flags[q] & (kFlagFixed | kFlagClump))) m += 1 / double(inv_mass[q]);
+  for (Index k = 0; k < sim.n_clumps(); ++k) m += sim.clump(k).mass;
+  return m;
 }
 
 }  // namespace bpm::lab_parts

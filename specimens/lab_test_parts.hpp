@@ -1,6 +1,7 @@
 // Parts every lab test shares (lab_tests.cpp, biaxial_test.cpp): crack counting, the
 // curve readers behind the secant modulus, the energy columns and the common summary.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -65,10 +66,21 @@ void add_common_summary(LabResult& r, const Simulation& sim, Index bonds0, std::
 
 // One sample of the loading control for two platens, `bottom` moving up and `top` down
 // (docs/physics.md "Loading control"): the controller sees the bonds broken since the
-// test began (of bonds0), the kinetic energy and the platens' linear-response work
-// `elastic`, and both platens take its speed for the next samples. True when the fast
-// phase ended at this sample.
-bool control_platens(Simulation& sim, LoadingControl& control, Index bonds0, double kinetic, double elastic,
-                     Index bottom, Index top);
+// test began (of bonds0), the kinetic energy, the platens' mean force and their closure
+// (their linear-response work force * closure / 2, and with the specimen's mass its
+// transit time). The platens follow its speed in step_loading. True when the fast phase
+// ended at this sample.
+bool control_platens(Simulation& sim, LoadingControl& control, Index bonds0, double kinetic, double force,
+                     double closure);
+
+// Steps n steps with the load at the control's applied speed: apply(v) sets it (platens:
+// bottom +v, top -v). While the control ramps, the speed is set anew every kRampChunk
+// steps to its mean over them; otherwise it is set once and the n steps run in one call.
+inline constexpr std::int64_t kRampChunk = 10;
+void step_loading(Simulation& sim, LoadingControl& control, std::int64_t n, const std::function<void(Real)>& apply);
+std::function<void(Real)> platen_speed(Simulation& sim, Index bottom, Index top);
+
+// The mass the loading moves: every free disc's and every clump's (its members not again).
+double moving_mass(const Simulation& sim);
 
 }  // namespace bpm::lab_parts

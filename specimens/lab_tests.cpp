@@ -188,8 +188,9 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
     append_energy(sim, s.track_energy, row);
     r.history.add(row);
   }
+  const auto platens = platen_speed(sim, bottom, top);
   while (true) {
-    sim.step(s.history_interval);
+    step_loading(sim, control, s.history_interval, platens);
     const WallState wt = sim.wall(top), wb = sim.wall(bottom);
     const double sep = wt.init.y0 - wb.init.y0;
     const double strain = (height - sep) / height;
@@ -200,12 +201,12 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
     const double kinetic = kinetic_energy(sim);
     std::vector<double> row = {double(sim.step_count()), sim.time(), strain, lateral, stress, ft, fb,
                                kinetic, double(sim.intact_bonds()), L.cracks.tensile, L.cracks.shear,
-                               control.velocity()};
+                               control.applied()};
     if (kind == PlatenKind::kUcs) append_gauge(sim, L.gauge, row);
     append_energy(sim, s.track_energy, row);
     r.history.add(row);
     // Loading control: the platen speed for the next samples.
-    if (control_platens(sim, control, bonds0, kinetic, 0.25 * (ft + fb) * (height - sep), bottom, top)) {
+    if (control_platens(sim, control, bonds0, kinetic, 0.5 * (ft + fb), height - sep)) {
       L.fast_phase_ended = true;
       L.fast_end_strain = strain;
     }
@@ -324,8 +325,9 @@ LabResult run_direct_shear(Simulation& sim, const ShearTestSpec& s, const Sample
   loading.mode = resolve_loading(loading, sim.n_particles());  // rows: bench/results/accuracy_shear/
   LoadingControl control(loading, s.platen_velocity);
   double fast_end_disp = -1;  // where the platens came back to the test's rate
+  const auto platens = platen_speed(sim, bottom, top);
   while (true) {
-    sim.step(s.history_interval);
+    step_loading(sim, control, s.history_interval, platens);
     const WallState wt = sim.wall(top), wb = sim.wall(bottom);
     const double disp = (wb.init.y0 - yb0) + (yt0 - wt.init.y0);
     const double ft = std::abs(wt.fy), fb = std::abs(wb.fy);
@@ -335,11 +337,11 @@ LabResult run_direct_shear(Simulation& sim, const ShearTestSpec& s, const Sample
     const double kinetic = kinetic_energy(sim);
     std::vector<double> row = {double(sim.step_count()), sim.time(), disp, tau, sn, ft, fb,
                                kinetic, double(sim.intact_bonds()), cracks.tensile, cracks.shear,
-                               control.velocity()};
+                               control.applied()};
     append_energy(sim, s.track_energy, row);
     r.history.add(row);
     // Loading control: the shear platens' speed for the next samples.
-    if (control_platens(sim, control, bonds0, kinetic, 0.25 * (ft + fb) * disp, bottom, top)) fast_end_disp = disp;
+    if (control_platens(sim, control, bonds0, kinetic, 0.5 * (ft + fb), disp)) fast_end_disp = disp;
     sn_sum += sn;
     sn_dev = std::max(sn_dev, std::abs(sn - s.normal_stress) / s.normal_stress);
     ++samples;

@@ -39,17 +39,49 @@ void validate_loading(const LoadingSpec& s) {
   if (!(s.crack_onset >= 0 && s.crack_onset < 1))
     fail_value("crack_onset", s.crack_onset, "must be in [0, 1)", "use 1e-3 (0: the first broken bond)");
   if (s.auto_min_discs < 0) fail_value("auto_min_discs", s.auto_min_discs, "must be >= 0", "use 3000");
+  if (!(s.ramp_transits >= 0 && s.ramp_transits <= 16))
+    fail_value("ramp_transits", s.ramp_transits, "must be in [0, 16]", "use 1 (0: speed changes in one step)");
+  if (!(s.max_closure_per_transit > 0 && s.max_closure_per_transit <= 1))
+    fail_value("max_closure_per_transit", s.max_closure_per_transit, "must be in (0, 1]", "use 0.03");
+}
+
+double transit_time(double mass, double force, double closure) {
+  return mass > 0 && force > 0 && closure > 0 ? std::sqrt(mass * closure / force) : 0;
 }
 
 LoadingControl::LoadingControl(const LoadingSpec& spec, Real test_velocity)
-    : spec_(spec), test_velocity_(test_velocity), velocity_(test_velocity), done_(spec.mode != Loading::kQuasiStatic) {
+    : spec_(spec),
+      test_velocity_(test_velocity),
+      velocity_(test_velocity),
+      applied_(test_velocity),
+      done_(spec.mode != Loading::kQuasiStatic) {
   validate_loading(spec);
   if (spec.mode == Loading::kAuto)
     fail_value("loading", "\"auto\"", "reached the controller unresolved", "resolve it with resolve_loading first");
 }
 
+void LoadingControl::ask(Real v) {
+  if (v == velocity_) return;
+  velocity_ = v;
+  ramp_from_ = applied_;
+  ramp_progress_ = 0;
+  if (!(ramp_time_ > 0)) applied_ = velocity_;  // no transit time known (or ramps off): a step
+}
+
+Real LoadingControl::advance(double dt) {
+  if (!ramping()) return applied_;
+  const double p0 = ramp_progress_;
+  ramp_progress_ = ramp_time_ > 0 ? std::min(1.0, p0 + dt / ramp_time_) : 1.0;
+  const Real dv = velocity_ - ramp_from_;
+  applied_ = ramp_progress_ >= 1 ? velocity_ : ramp_from_ + static_cast<Real>(ramp_progress_) * dv;
+  return ramp_from_ + static_cast<Real>(0.5 * (p0 + ramp_progress_)) * dv;
+}
+
 bool LoadingControl::update(const LoadingSample& s) {
   ++samples_;
+  // The ramp's length follows the specimen's stiffness as it seats (the secant K grows),
+  // so a ramp decided at the first contact does not drag on.
+  if (s.transit_time > 0) ramp_time_ = spec_.ramp_transits * s.transit_time;
   if (done_) return false;
   const Real before = velocity_;
   // Cracking has started (any bond broken when crack_onset is 0): the test's own rate
@@ -58,24 +90,47 @@ bool LoadingControl::update(const LoadingSample& s) {
   if (cracking) {
     done_ = true;
     ended_at_ = samples_;
-    velocity_ = test_velocity_;
+    ask(test_velocity_);
     return velocity_ != before;
   }
   // Quasi-static means the discs' kinetic energy is a small part of the energy stored:
   // slow down (halving) when it is above the limit, speed up (doubling) only when it is
   // below a quarter of it. The kinetic energy the moving platens drive in steady loading
   // grows with the square of their speed, so a doubling from under a quarter stays under
-  // the limit; a single threshold made the speed swing 2x up and down every sample. The
-  // wave a step of speed launches can still cross the limit, and on a weak material the
-  // speed still changes inside the window E is read in: add_gauge_summary warns of it.
+  // the limit; a single threshold made the speed swing 2x up and down every sample.
+  // A change of speed dv launches a stress wave of about rho c dv; made in one step on a
+  // weak material (the platens reach full speed at 40-60% of its peak) it moved E by up
+  // to 11%, spread over one transit time within 1% (docs/physics.md "Loading control").
   // Before the platens have stored anything the ratio is undefined: the test's rate.
   const double limit = spec_.kinetic_ratio_limit * s.elastic;
   const bool calm = s.elastic > 0 && s.kinetic < 0.25 * limit;
   const bool loud = !(s.elastic > 0) || s.kinetic > limit;
-  const Real fastest = spec_.max_speedup * test_velocity_;
-  if (calm) velocity_ = std::min(fastest, 2 * velocity_);
-  else if (loud) velocity_ = std::max(test_velocity_, Real(0.5) * velocity_);
+  // The speed cap from the specimen's own time: closing a fraction f of the closure u per
+  // transit time T is 2 v T = f u (both platens move). Without a transit time (nothing
+  // bears yet) there is no cap but the kinetic limit's.
+  Real fastest = spec_.max_speedup * test_velocity_;
+  if (s.transit_time > 0 && s.closure > 0)
+    fastest = std::min(fastest, static_cast<Real>(spec_.max_closure_per_transit * s.closure / (2 * s.transit_time)));
+  fastest = std::max(fastest, test_velocity_);
+  if (loud) ask(std::max(test_velocity_, Real(0.5) * applied_));
+  else if (calm && !ramping() && applied_ < fastest) ask(std::min(fastest, 2 * applied_));
   return velocity_ != before;
+}
+
+LoadingControl::State LoadingControl::state() const {
+  return {double(velocity_), done_ ? 1.0 : 0.0, double(samples_),   double(ended_at_),
+          double(applied_),  double(ramp_from_), ramp_progress_,    ramp_time_};
+}
+
+void LoadingControl::restore(const State& s) {
+  velocity_ = static_cast<Real>(s.velocity);
+  done_ = s.done != 0;
+  samples_ = static_cast<long>(s.samples);
+  ended_at_ = static_cast<long>(s.ended_at);
+  applied_ = static_cast<Real>(s.applied);
+  ramp_from_ = static_cast<Real>(s.ramp_from);
+  ramp_progress_ = s.ramp_progress;
+  ramp_time_ = s.ramp_time;
 }
 
 template <>
@@ -84,7 +139,11 @@ std::span<const Field<LoadingControl::State>> fields_of<LoadingControl::State>()
   static const Field<S> f[] = {{"velocity", &S::velocity, "m/s", "platen speed now"},
                                {"done", &S::done, "", "1 once the fast phase ended"},
                                {"samples", &S::samples, "", "samples seen"},
-                               {"ended_at", &S::ended_at, "", "sample at which the fast phase ended (-1: not yet)"}};
+                               {"ended_at", &S::ended_at, "", "sample at which the fast phase ended (-1: not yet)"},
+                               {"applied", &S::applied, "m/s", "platen speed applied now (ramping to velocity)"},
+                               {"ramp_from", &S::ramp_from, "m/s", "speed the ramp started from"},
+                               {"ramp_progress", &S::ramp_progress, "", "fraction of the ramp done"},
+                               {"ramp_time", &S::ramp_time, "s", "the ramp's length"}};
   return f;
 }
 

@@ -93,7 +93,11 @@ Eigen::Matrix2d average_stress(const Simulation& sim, double area) {
   return s / (area * sim.settings().thickness);
 }
 
-Eigen::Matrix2d circle_stress(const Simulation& sim, double cx, double cy, double r) {
+namespace {
+
+// sum f l^T over the touching disc-disc contacts whose contact point satisfies inside(x).
+template <class Inside>
+Eigen::Matrix2d contact_sum(const Simulation& sim, Inside inside) {
   const Discs p(sim);
   const Pairs c(sim);
   const Branch branch(sim);
@@ -107,10 +111,25 @@ Eigen::Matrix2d circle_stress(const Simulation& sim, double cx, double cy, doubl
     // Contact point on the line of centres, the overlap shared equally (as the kernels).
     const double arm_a = p.r[a] - 0.5 * (p.r[a] + p.r[b] - dist);
     const Eigen::Vector2d xc = Eigen::Vector2d(p.x[a], p.y[a]) + l * (arm_a / dist);
-    if ((xc - Eigen::Vector2d(cx, cy)).squaredNorm() > r * r) continue;
+    if (!inside(xc)) continue;
     s += Eigen::Vector2d(fx[k], fy[k]) * l.transpose();
   }
+  return s;
+}
+
+}  // namespace
+
+Eigen::Matrix2d circle_stress(const Simulation& sim, double cx, double cy, double r) {
+  const Eigen::Vector2d centre(cx, cy);
+  const Eigen::Matrix2d s = contact_sum(sim, [&](const Eigen::Vector2d& x) { return (x - centre).squaredNorm() <= r * r; });
   return s / (std::numbers::pi * r * r * sim.settings().thickness);
+}
+
+Eigen::Matrix2d rectangle_stress(const Simulation& sim, const Extent& b) {
+  const Eigen::Matrix2d s = contact_sum(sim, [&](const Eigen::Vector2d& x) {
+    return x.x() >= b.xmin && x.x() <= b.xmax && x.y() >= b.ymin && x.y() <= b.ymax;
+  });
+  return s / ((b.xmax - b.xmin) * (b.ymax - b.ymin) * sim.settings().thickness);
 }
 
 Extent disc_extent(const Simulation& sim) {

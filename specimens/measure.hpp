@@ -26,6 +26,11 @@ Eigen::Matrix2d circle_stress(const Simulation& sim, double cx, double cy, doubl
 struct Extent {
   double xmin, xmax, ymin, ymax;
 };
+
+// Stress in a rectangle: the same sum over the disc-disc contacts whose contact point
+// lies inside, over its area; compression positive. A strain gauge's own stress, read
+// where its strain is read (specimens/strain_gauge.hpp).
+Eigen::Matrix2d rectangle_stress(const Simulation& sim, const Extent& box);
 Extent disc_extent(const Simulation& sim);
 
 // Solid area fraction: sum pi r^2 / area.

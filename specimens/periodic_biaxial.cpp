@@ -71,9 +71,10 @@ LabResult run_periodic_biaxial(Simulation& sim, const BiaxialTestSpec& s, const 
   LoadingSpec loading = p.loading;
   loading.mode = resolve_loading(loading, sim.n_particles(), /*proven=*/false);
   LoadingControl control(loading, p.platen_velocity);
-  auto axial_rate = [&] { return -2 * control.velocity() / h0; };
+  // The cell's axial rate is the platens' 2 v / h0 (v each, as the walled test's).
+  const std::function<void(Real)> axial_speed = [&](Real v) { sim.set_cell_control(1, rate_axis(-2 * v / h0)); };
   sim.set_cell_control(0, stress_axis(s3, max_rate_x));
-  sim.set_cell_control(1, rate_axis(axial_rate()));
+  axial_speed(control.applied());
 
   LabResult r;
   r.test = "biaxial";
@@ -115,7 +116,7 @@ LabResult run_periodic_biaxial(Simulation& sim, const BiaxialTestSpec& s, const 
   std::size_t peak_row = 0;
   std::int64_t samples = 0;
   while (true) {
-    sim.step(p.history_interval);
+    step_loading(sim, control, p.history_interval, axial_speed);
     cracks.update(sim);
     const Point m = measure();
     sample(m);
@@ -123,8 +124,10 @@ LabResult run_periodic_biaxial(Simulation& sim, const BiaxialTestSpec& s, const 
     const double kinetic = r.history.column("kinetic_energy").back();
     const double broken = bonds0 > 0 ? double(bonds0 - sim.intact_bonds()) / bonds0 : 0;
     const PeriodicCellState c = sim.periodic_cell();
-    const double elastic = 0.5 * m.sigma_1 * m.axial * c.lx * c.ly * t;  // the load's work were it linear
-    if (control.update({broken, kinetic, elastic})) sim.set_cell_control(1, rate_axis(axial_rate()));
+    // The load on the cell's face and its closure (their product over 2 is the load's work
+    // were it linear), and the cell's transit time from them.
+    const double force = m.sigma_1 * c.lx * t, closure = h0 - c.ly;
+    control.update({broken, kinetic, 0.5 * force * closure, transit_time(moving_mass(sim), force, closure), closure});
     s3_sum += m.sigma_3;
     ++samples;
     if (s3 > 0) s3_dev = std::max(s3_dev, std::abs(m.sigma_3 - s3) / s3);

@@ -58,6 +58,11 @@ void StrainGauge::start(const Simulation& sim, const Extent& e, const GaugeRegio
   const auto id = sim.ids();
   const std::vector<int> bonds = intact_bonds_per_disc(sim);
   ids_.clear(), bonded_.clear(), x0_.clear(), y0_.clear();
+  // The stress band: the region's height across the whole width. Its mean axial stress
+  // is, in equilibrium, the force on every section over its width (the platens' stress),
+  // read at the gauge's own height; the middle half of the width alone carries 2% more or
+  // less than the section's mean, specimen by specimen.
+  box_ = {e.xmin, e.xmax, y_lo, y_hi};
   // In id order, so that the fit's sums run in the same order whatever the rows' order.
   std::vector<std::pair<std::int64_t, std::size_t>> picked;
   for (std::size_t k = 0; k < x.size(); ++k)
@@ -103,6 +108,7 @@ void StrainGauge::save(TestState& st, const std::string& prefix) const {
   st.lists.push_back({prefix + "bonded", bonded_});
   st.lists.push_back({prefix + "x0_bits", bits(x0_)});
   st.lists.push_back({prefix + "y0_bits", bits(y0_)});
+  st.lists.push_back({prefix + "box_bits", bits({box_.xmin, box_.xmax, box_.ymin, box_.ymax})});
 }
 
 void StrainGauge::restore(const TestState& st, const std::string& prefix) {
@@ -115,6 +121,10 @@ void StrainGauge::restore(const TestState& st, const std::string& prefix) {
   bonded_ = st.list(prefix + "bonded");
   x0_ = values(st.list(prefix + "x0_bits"));
   y0_ = values(st.list(prefix + "y0_bits"));
+  const std::vector<double> box = values(st.list(prefix + "box_bits"));
+  if (box.size() != 4) throw Error("checkpoint: the test's strain gauge box holds " + std::to_string(box.size()) +
+                                   " numbers, not 4; give a checkpoint written whole");
+  box_ = {box[0], box[1], box[2], box[3]};
   if (bonded_.size() != ids_.size() || x0_.size() != ids_.size() || y0_.size() != ids_.size())
     throw Error("checkpoint: the test's strain gauge lists differ in length; give a checkpoint written whole");
 }

@@ -47,6 +47,12 @@ class StrainGauge {
   // The same, with the intact bonds per disc row already counted (intact_bonds_per_disc).
   AffineStrain read(const Simulation& sim, std::span<const int> intact_bonds) const;
   std::size_t discs() const { return ids_.size(); }
+  // The stress at the height where the strain is read: the contacts of the band of the
+  // gauge region's height across the specimen's whole width (at start()), compression
+  // positive (rectangle_stress). Read against the gauge's strain it has no lag behind
+  // the platens: E from the platens' stress moved by several percent when the platen
+  // speed changed inside the modulus window (docs/physics.md "Strain gauges").
+  Eigen::Matrix2d stress(const Simulation& sim) const { return rectangle_stress(sim, box_); }
 
   // A test checkpoint carries the gauge (its ids, bond marks and reference positions,
   // the positions' bits as integers: TestState lists are exact integers).
@@ -57,6 +63,7 @@ class StrainGauge {
   std::vector<std::int64_t> ids_;
   std::vector<std::int64_t> bonded_;  // 1: held an intact bond at start()
   std::vector<double> x0_, y0_;
+  Extent box_{0, 0, 0, 0};  // the gauge region at start()
 };
 
 }  // namespace bpm

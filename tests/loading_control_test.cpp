@@ -92,6 +92,87 @@ TEST_CASE("loading control: onset 0 ends at the first broken bond; constant neve
   CHECK(constant.velocity() == 1.0);
 }
 
+TEST_CASE("loading control ramps each change of speed over the specimen's transit time", "[loading]") {
+  const Real v = 0.016;
+  LoadingControl c(LoadingSpec{.mode = Loading::kQuasiStatic, .ramp_transits = 2}, v);
+  // A specimen of 1 kg under 4e6 N/m: sqrt(M / K) = 0.5 ms, so two transits are 1 ms.
+  CHECK(transit_time(1, 4e6, 1) == Approx(5e-4));
+  CHECK(transit_time(1, 0, 1) == 0);  // nothing bears yet: no transit time
+  const double transit = transit_time(1, 4e6, 1);
+  const LoadingSample quiet{.broken_fraction = 0, .kinetic = 1e-4, .elastic = 1, .transit_time = transit};
+  CHECK(c.update(quiet));
+  CHECK(c.velocity() == Approx(2 * v));  // asked for
+  CHECK(c.applied() == v);               // not yet applied
+  REQUIRE(c.ramping());
+  // Linear over 1 ms: a quarter of it returns the mean speed over that quarter, and the
+  // platens stand at a quarter of the way.
+  CHECK(c.advance(2.5e-4) == Approx(v * (1 + 0.125)));
+  CHECK(c.applied() == Approx(v * 1.25));
+  // While the ramp runs a quiet sample does not double again.
+  CHECK_FALSE(c.update(quiet));
+  CHECK(c.velocity() == Approx(2 * v));
+  c.advance(2.5e-4);
+  CHECK(c.applied() == Approx(v * 1.5));
+  // Past its end the ramp stops at the speed asked for.
+  c.advance(1e-3);
+  CHECK(c.applied() == Approx(2 * v));
+  CHECK_FALSE(c.ramping());
+  // Then the next doubling is decided, and a loud sample in its ramp slows down from
+  // the speed applied, not from the one asked for.
+  CHECK(c.update(quiet));
+  CHECK(c.velocity() == Approx(4 * v));
+  c.advance(5e-4);
+  CHECK(c.applied() == Approx(3 * v));
+  CHECK(c.update({.broken_fraction = 0, .kinetic = 2e-3, .elastic = 1, .transit_time = transit}));
+  CHECK(c.velocity() == Approx(1.5 * v));
+  CHECK(c.applied() == Approx(3 * v));
+  // Cracking ends the fast phase with a ramp down to the test's rate.
+  CHECK(c.update({.broken_fraction = 1e-3, .kinetic = 1e-4, .elastic = 1, .transit_time = transit}));
+  CHECK(c.velocity() == v);
+  CHECK_FALSE(c.fast_phase());
+  c.advance(1e-3);
+  CHECK(c.applied() == v);
+  // ramp_transits 0, or no transit time known: the change is a step.
+  LoadingControl steps(LoadingSpec{.mode = Loading::kQuasiStatic, .ramp_transits = 0}, v);
+  steps.update(quiet);
+  CHECK(steps.applied() == Approx(2 * v));
+  LoadingControl unknown(LoadingSpec{.mode = Loading::kQuasiStatic}, v);
+  unknown.update({.broken_fraction = 0, .kinetic = 1e-4, .elastic = 1, .transit_time = 0});
+  CHECK(unknown.applied() == Approx(2 * v));
+  // A ramp is carried through a checkpoint of the test.
+  LoadingControl a(LoadingSpec{.mode = Loading::kQuasiStatic}, v), b(LoadingSpec{.mode = Loading::kQuasiStatic}, v);
+  a.update(quiet);
+  a.advance(1e-4);
+  b.restore(a.state());
+  CHECK(b.advance(1e-4) == a.advance(1e-4));
+  CHECK(b.applied() == a.applied());
+  CHECK_THROWS_WITH(LoadingControl(LoadingSpec{.ramp_transits = -1}, v), Catch::Contains("ramp_transits"));
+}
+
+TEST_CASE("loading control closes the specimen by at most max_closure_per_transit of its closure per transit",
+          "[loading]") {
+  const Real v = 0.016;
+  LoadingControl c(LoadingSpec{.mode = Loading::kQuasiStatic, .ramp_transits = 0, .max_closure_per_transit = 0.03}, v);
+  // Closure 1 mm, transit 0.5 ms: 2 v T <= 0.03 u caps v at 0.03 m/s, under the doubling.
+  LoadingSample quiet{.broken_fraction = 0, .kinetic = 1e-4, .elastic = 1, .transit_time = 5e-4, .closure = 1e-3};
+  c.update(quiet);
+  CHECK(c.velocity() == Approx(0.03));
+  CHECK_FALSE(c.update(quiet));  // at the cap: no change
+  // The cap grows with the closure (and the kinetic limit still doubles at most).
+  quiet.closure = 4e-3;
+  c.update(quiet);
+  CHECK(c.velocity() == Approx(0.06));
+  c.update(quiet);
+  CHECK(c.velocity() == Approx(0.12));
+  // A cap under the test's rate never slows the test below it.
+  LoadingControl slow(LoadingSpec{.mode = Loading::kQuasiStatic, .ramp_transits = 0}, v);
+  quiet.closure = 1e-6;
+  slow.update(quiet);
+  CHECK(slow.velocity() == v);
+  CHECK_THROWS_WITH(LoadingControl(LoadingSpec{.max_closure_per_transit = 0}, v),
+                    Catch::Contains("max_closure_per_transit"));
+}
+
 TEST_CASE("loading control refuses out-of-range settings, naming the field", "[loading][errors]") {
   CHECK_THROWS_WITH(LoadingControl(LoadingSpec{.max_speedup = 0.5}, 1.0), Catch::Contains("max_speedup"));
   CHECK_THROWS_WITH(LoadingControl(LoadingSpec{.kinetic_ratio_limit = 0}, 1.0),
@@ -174,6 +255,11 @@ TEST_CASE("quasi-static direct shear: the constant-rate strength in fewer steps,
   const double end = quasi.value("fast_phase_end_displacement_m");
   CHECK(end > 0);
   CHECK(end < quasi.value("displacement_at_peak_m"));
-  // The rows after the one that ended it (that row still carries the fast speed).
-  check_platen_speeds(quasi, "shear_displacement", std::nextafter(end, 1.0), 0.05);
+  // From there the platens ramp down to the test's rate (one transit time) and stay:
+  // the speed never rises again, and the peak is crossed at the test's rate.
+  const auto& speed = quasi.history.column("platen_velocity");
+  const auto& disp = quasi.history.column("shear_displacement");
+  for (std::size_t k = 1; k < speed.size(); ++k)
+    if (disp[k - 1] > end) CHECK(speed[k] <= speed[k - 1]);
+  check_platen_speeds(quasi, "shear_displacement", quasi.value("displacement_at_peak_m"), 0.05);
 }

@@ -216,6 +216,13 @@ TEST_CASE("A bonded hexagonal lattice's E and nu come out of the UCS's own gauge
   spec.strain_limit = 1e-3;
   spec.history_interval = 50;
   spec.loading.mode = Loading::kConstant;
+  // The gauge's discs are rows 19 to 54 and its band holds the 36 rows of bonds from
+  // rows 18-19 to 53-54: edges a quarter row above a row of centres, so that the band's
+  // stress (its contacts over its height) counts whole rows of bonds, each over its own
+  // height h (with the middle half's edges a row more or less is 3% on 36 rows).
+  const double extent_y = (ny - 1) * h + 2 * R;
+  spec.gauge.y_from = (18.25 * h + R) / extent_y;
+  spec.gauge.y_to = (54.25 * h + R) / extent_y;
   const LabResult r = run_ucs(sim, spec);
   const double e_analytic = 2 * std::sqrt(3.0) * m.pb_modulus * (1 + 1 / kr) / (3 + 1 / kr);
   const double nu_analytic = (1 - 1 / kr) / (3 + 1 / kr);
@@ -230,5 +237,14 @@ TEST_CASE("A bonded hexagonal lattice's E and nu come out of the UCS's own gauge
   CHECK(r.value("youngs_modulus_pa") == Approx(e_expected).epsilon(0.01));
   CHECK(r.value("poisson_ratio") == Approx(nu_analytic).epsilon(0.01));
   CHECK(r.value("youngs_modulus_secant_pa") == Approx(e_expected).epsilon(0.01));
+  CHECK(r.value("youngs_modulus_platen_stress_pa") == Approx(e_expected).epsilon(0.01));
   CHECK(r.value("gauge_discs") > 200);
+  // The gauge band's contact stress is, in equilibrium, the platens' stress (the force on
+  // every section over its width), and the band carries no lateral stress between free
+  // sides.
+  const auto& band = r.history.column("gauge_axial_stress");
+  const auto& platen = r.history.column("stress");
+  const auto& lateral = r.history.column("gauge_lateral_stress");
+  CHECK(band.back() == Approx(platen.back()).epsilon(0.01));
+  CHECK(std::abs(lateral.back()) < 0.01 * platen.back());
 }

@@ -51,7 +51,7 @@ MEASURED = ("status", "peak_stress_pa", "cracks_tensile", "cracks_shear", "n_par
             "poisson_ratio_boundary_secant", "modulus_stress_from_pa", "modulus_stress_to_pa",
             "strain_at_peak", "platen_strain_at_peak", "crack_initiation_stress_cracks_pa",
             "crack_initiation_stress_lateral_pa", "crack_damage_stress_pa", "crack_damage_stress_specimen_pa",
-            "cracks_at_peak")
+            "cracks_at_peak", "youngs_modulus_platen_stress_pa")
 
 
 def load(folder):

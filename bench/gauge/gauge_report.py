@@ -50,6 +50,19 @@ def ms(v):
     return float(np.mean(v)), float(np.std(v, ddof=1)) if len(v) > 1 else 0.0
 
 
+def std_interval(sd, n):
+    """The 90% confidence interval of a standard deviation from n normal samples (chi-square)."""
+    if sd is None or n < 3:
+        return ""
+    try:
+        from scipy.stats import chi2
+    except ImportError:
+        return ""
+    lo = sd * np.sqrt((n - 1) / chi2.ppf(0.95, n - 1))
+    hi = sd * np.sqrt((n - 1) / chi2.ppf(0.05, n - 1))
+    return "; 90%% interval %.4f-%.4f" % (lo, hi)
+
+
 def pm(m, s, scale=1.0, d=3):
     return "-" if m is None else "%.*f +- %.*f" % (d, m / scale, d, s / scale)
 
@@ -102,7 +115,8 @@ def main():
                            "nu %s" % ", ".join("%.3f" % x for x in nus_all)))
             if size != "12x24":
                 checks.append(("%s %s: nu seed std <= 0.03" % (mat, size), nu[1] is not None and nu[1] <= 0.03,
-                               "std %.4f" % (nu[1] if nu[1] is not None else float("nan"))))
+                               "std %.4f over %d seeds%s" % (nu[1] if nu[1] is not None else float("nan"),
+                                                             len(nus_all), std_interval(nu[1], len(nus_all)))))
                 if psn[0] is not None:
                     checks.append(("%s %s: walled gauge nu within 0.03 of the periodic cell's (same window)" % (mat, size),
                                    abs(nu[0] - psn[0]) <= 0.03, "%.3f against %.3f" % (nu[0], psn[0])))
@@ -112,11 +126,17 @@ def main():
                                              "nu_boundary": nub, "E_periodic_same_window": pse,
                                              "nu_periodic_same_window": psn}
         result["%s_periodic_own" % mat] = {"E": per_e, "nu": per_nu}
+        per_nus = [s.get("poisson_ratio") for _, _, s in per if s.get("poisson_ratio") is not None]
+        if per_nu[1] is not None:
+            checks.append(("%s periodic cell 25x50 (all its discs measured): its own nu seed std, for scale" % mat,
+                           per_nu[1] <= 0.03, "std %.4f over %d seeds%s" % (per_nu[1], len(per_nus),
+                                                                          std_interval(per_nu[1], len(per_nus)))))
         rows.append("| %s | periodic 25x50, its own window | %d | %s | %s | | | | | | | | |" % (
             mat, len(per), pm(*per_e, 1e9, 2), pm(*per_nu, 1, 3)))
     md = ["# Strain gauges: walled UCS against the periodic cell (issue #34)", "",
           "`bash bench/gauge/run_gauge_validation.sh build/bin/bpm2d OUT` then `/usr/bin/python3 "
-          "bench/gauge/gauge_report.py OUT`. Seed mean +- standard deviation over seeds 1-5. E in GPa.", "",
+          "bench/gauge/gauge_report.py OUT`. Seed mean +- standard deviation over the seeds run (5 unless the "
+          "completed column says more). E in GPa.", "",
           "- *gauge*: tangents at 50% of the peak (40-60%) of the interior's affine fit (the new "
           "`youngs_modulus_pa`, `poisson_ratio`); *gauge secant*: 25-50% of the peak; *boundary secant*: "
           "platen strain and side bands, the figures reported before 0.3.",

@@ -126,6 +126,8 @@ void read_loading(TableReader& t, LoadingSpec& l) {
   l.kinetic_ratio_limit = t.quantity("kinetic_ratio_limit", Kind::kNone, l.kinetic_ratio_limit, 0, 1, true);
   l.crack_onset = t.quantity("crack_onset", Kind::kNone, l.crack_onset, 0, 1);
   l.auto_min_discs = t.integer("auto_min_discs", l.auto_min_discs, 0, 1000000000);
+  l.ramp_transits = t.quantity("ramp_transits", Kind::kNone, l.ramp_transits, 0, 16);
+  l.max_closure_per_transit = t.quantity("max_closure_per_transit", Kind::kNone, l.max_closure_per_transit, 0, 1, true);
 }
 
 // [from, to], fractions of the specimen's extent with 0 <= from < to <= 1 (the strain
