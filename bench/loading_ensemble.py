@@ -70,7 +70,8 @@ def main():
            "strain); *: a reference run before E was read so, its E from the platens' stress (at a constant rate "
            "the two differ by 0.1-0.3%). The last column: E from the platens' stress against the reference's.", ""]
     out += ["| material | specimen | seed | protocol | members | UCS | E | UCS bias | E bias | nu | E of the platens' "
-            "stress, bias | steps (mean) |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+            "stress, bias | UCS against the constant rate | steps (mean) |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     summary = {}
     for key in sorted(groups):
         g = groups[key]
@@ -111,21 +112,41 @@ def main():
             eb, ebe = bias(e, se, re_, rse)
             sd_text = lambda x: "" if math.isnan(x) else " +- %.3f" % x
             star = "*" if any(r.get("platen_e") for r in members) else ""
-            row = "| %s | %s | %d | %s | %d | %.3f%s | %.4f%s%s | %s | %s | %s | %s | %.0f |" % (
+            # The control's own effect: against the constant rate's ensemble on the same specimen.
+            vs_constant = ""
+            base = g.get("factor_0.8")
+            if base and name not in ("reference", "factor_0.8"):
+                nb, bu, bsu = stats([r["ucs_pa"] / 1e6 for r in base])
+                spread = [x for x in (su, bsu) if not math.isnan(x)]
+                sp = max(spread) if spread else float("nan")
+                se_ = math.sqrt((su if not math.isnan(su) else sp) ** 2 / n + (bsu if not math.isnan(bsu) else sp) ** 2 / nb)
+                vs_constant = "%+.2f%% +- %.2f" % (100 * (u / bu - 1), 100 * se_ / bu)
+                summary.setdefault((key[0], name + "|vs"), []).append((100 * (u / bu - 1), 100 * se_ / bu, 0, 0, key))
+            row = "| %s | %s | %d | %s | %d | %.3f%s | %.4f%s%s | %s | %s | %s | %s | %s | %.0f |" % (
                 key[0], key[1], key[2], label, n, u, sd_text(su), e, sd_text(se), star,
                 "" if name == "reference" else "%+.2f%% +- %.2f" % (ub, ube),
-                "" if name == "reference" else "%+.2f%% +- %.2f" % (eb, ebe), nu_text, pe_text, steps)
+                "" if name == "reference" else "%+.2f%% +- %.2f" % (eb, ebe), nu_text, pe_text, vs_constant, steps)
             out.append(row)
             if name != "reference":
                 summary.setdefault((key[0], name), []).append((ub, ube, eb, ebe, key))
     out += ["", "Worst bias per material and protocol (its standard error beside it):", "",
             "| material | protocol | specimens | worst UCS bias | worst E bias |", "|---|---|---|---|---|"]
     for (mat, name), items in sorted(summary.items()):
+        if name.endswith("|vs"):
+            continue
         wu = max(items, key=lambda t: abs(t[0]))
         we = max(items, key=lambda t: abs(t[2]))
         out.append("| %s | %s | %d | %+.2f%% +- %.2f (%s) | %+.2f%% +- %.2f (%s) |" % (
             mat, dict(PROTOCOLS)[name], len(items), wu[0], wu[1], "%s s%d" % wu[4][1:], we[2], we[3],
             "%s s%d" % we[4][1:]))
+    out += ["", "The control's own effect on the UCS (its ensemble against the constant rate's, same specimen):", "",
+            "| material | protocol | specimens | worst UCS against the constant rate |", "|---|---|---|---|"]
+    for (mat, name), items in sorted(summary.items()):
+        if not name.endswith("|vs"):
+            continue
+        w = max(items, key=lambda t: abs(t[0]))
+        out.append("| %s | %s | %d | %+.2f%% +- %.2f (%s) |" % (mat, dict(PROTOCOLS)[name[:-3]], len(items), w[0], w[1],
+                                                          "%s s%d" % w[4][1:]))
     text = "\n".join(out) + "\n"
     with open(os.path.join(ens, "loading_ensemble.md"), "w") as f:
         f.write(text)

@@ -98,16 +98,19 @@ bool LoadingControl::update(const LoadingSample& s) {
   // below a quarter of it. The kinetic energy the moving platens drive in steady loading
   // grows with the square of their speed, so a doubling from under a quarter stays under
   // the limit; a single threshold made the speed swing 2x up and down every sample.
-  // A change of speed dv launches a stress wave of about rho c dv; made in one step on a
-  // weak material (the platens reach full speed at 40-60% of its peak) it moved E by up
-  // to 11%, spread over one transit time within 1% (docs/physics.md "Loading control").
-  // Before the platens have stored anything the ratio is undefined: the test's rate.
+  // A change of speed dv launches a stress wave of about rho c dv (ask() ramps it over a
+  // transit time) and moves the platens' lead over the interior's strain, which no ramp
+  // undoes: E is read on the gauge band's own stress, which has no lead (docs/physics.md
+  // "Strain gauges"). Before the platens have stored anything the ratio is undefined:
+  // the test's rate.
   const double limit = spec_.kinetic_ratio_limit * s.elastic;
   const bool calm = s.elastic > 0 && s.kinetic < 0.25 * limit;
   const bool loud = !(s.elastic > 0) || s.kinetic > limit;
   // The speed cap from the specimen's own time: closing a fraction f of the closure u per
-  // transit time T is 2 v T = f u (both platens move). Without a transit time (nothing
-  // bears yet) there is no cap but the kinetic limit's.
+  // transit time T is 2 v T = f u (both platens move). The kinetic limit alone is the same
+  // group at f of about 0.1 (K / U = (v T / u)^2 / 3 in steady loading), where the weak
+  // material's nu read 0.026 low at 8x. Without a transit time (nothing bears yet) there
+  // is no cap but the kinetic limit's.
   Real fastest = spec_.max_speedup * test_velocity_;
   if (s.transit_time > 0 && s.closure > 0)
     fastest = std::min(fastest, static_cast<Real>(spec_.max_closure_per_transit * s.closure / (2 * s.transit_time)));
