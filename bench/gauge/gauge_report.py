@@ -128,7 +128,7 @@ def main():
         result["%s_periodic_own" % mat] = {"E": per_e, "nu": per_nu}
         per_nus = [s.get("poisson_ratio") for _, _, s in per if s.get("poisson_ratio") is not None]
         if per_nu[1] is not None:
-            checks.append(("%s periodic cell 25x50 (all its discs measured): its own nu seed std, for scale" % mat,
+            checks.append(("%s periodic cell 25x50 (its gauge on the middle half): its own nu seed std, for scale" % mat,
                            per_nu[1] <= 0.03, "std %.4f over %d seeds%s" % (per_nu[1], len(per_nus),
                                                                           std_interval(per_nu[1], len(per_nus)))))
         rows.append("| %s | periodic 25x50, its own window | %d | %s | %s | | | | | | | | |" % (
