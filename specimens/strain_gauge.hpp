@@ -16,9 +16,12 @@
 namespace bpm {
 
 // The gauge region as fractions of the specimen's extent at the test's start (default:
-// the middle half of the width and of the height).
+// 80% of the width, the middle half of the height). The middle half of the width samples
+// a quarter of the specimen: at 25 x 50 mm its nu scattered 0.030-0.033 over 20 seeds
+// where a periodic cell's own lengths scatter 0.008; across 80% of the width 0.022-0.026,
+// with the same means (bench/results/gauge/after_loading_fix/).
 struct GaugeRegion {
-  double x_from = 0.25, x_to = 0.75, y_from = 0.25, y_to = 0.75;
+  double x_from = 0.1, x_to = 0.9, y_from = 0.25, y_to = 0.75;
 };
 // Throws bpm::Error naming the field unless 0 <= from < to <= 1 on both axes.
 void validate_gauge_region(const GaugeRegion& g);

@@ -83,7 +83,7 @@ TEST_CASE("A strain gauge reads the interior's deformation, in a walled specimen
     const double g[2][2] = {{2.0, 0.5}, {-0.3, -4.0}}, v0[2] = {0.01, 0};  // 1/s, m/s
     Simulation sim = moving_discs(false, lx, ly, g, v0);
     StrainGauge gauge;
-    gauge.start(sim, Extent{0, lx, 0, ly}, GaugeRegion{});
+    gauge.start(sim, Extent{0, lx, 0, ly}, GaugeRegion{0.25, 0.75, 0.25, 0.75});
     CHECK(gauge.discs() == 16);  // the middle half of 8 x 8 on each axis
     sim.step(5000);
     const double t = sim.time();

@@ -18,7 +18,9 @@ for mat in table1_concrete table2_calibrated; do
       cmds+=("$((w * h)) $bin ucs --material $src/specimens/materials/$mat.toml --width $w --height $h --seed $seed --threads 1 --quiet --no-pictures --frames 2 --overwrite --out $out/walled_${mat}_${size}_s$seed")
     done
   done
+  # The periodic cells (25x50 only; PERIODIC=0 leaves them out, to re-run walled cases alone).
   case " $sizes " in *" 25x50 "*) periodic_seeds=$seeds ;; *) periodic_seeds="" ;; esac
+  [ "${PERIODIC:-1}" = 0 ] && periodic_seeds=""
   for seed in $periodic_seeds; do
     cmds+=("1250 $bin biaxial --periodic --confining-stress 0 --material $src/specimens/materials/$mat.toml --width 25 --height 50 --seed $seed --threads 1 --quiet --no-pictures --frames 2 --overwrite --out $out/periodic_${mat}_25x50_s$seed")
   done
