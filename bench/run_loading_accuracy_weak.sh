@@ -14,20 +14,14 @@ bin=$(realpath "${1:-build/bin}")
 src=$(cd "$(dirname "$0")/.." && pwd)
 out=$(realpath -m "${2:-$src/bench/results/accuracy_loading_weak}") jobs=${3:-2}
 cases=reference,factor_0.8,quasi_static
+source "$src/bench/weak_specimen.sh"
 one_specimen() {
   local mat=$1 size=$2 seed=$3 dir=$out/$1/specimen_$2_s$3
-  mkdir -p "$dir"
-  {
-    printf '[specimen]\nshape = "rectangle"\nwidth = "%s mm"\nheight = "%s mm"\nparticle_size = "0.27 mm"\n' \
-      "${size%x*}" "${size#*x}"
-    printf '[test]\nkind = "none"\n[run]\nsteps = 0\nseed = %s\nthreads = 1\n[output]\nframes = 0\npictures = false\n' "$seed"
-    grep -v '^#' "$src/specimens/materials/$mat.toml"
-  } > "$dir/specimen.toml"
-  "$bin/bpm2d" run "$dir/specimen.toml" --out "$dir/genesis" --overwrite --quiet --checkpoint "$dir/specimen.h5" &&
+  build_weak_specimen "$mat" "$size" "$seed" &&
     "$bin/bpm2d-bench" --accuracy --accuracy-size "$size" --seed "$seed" --threads 1 --results "$dir" \
       --specimen "$dir/specimen.h5" --only "$cases" > "$dir/log.txt" 2>&1 || echo "FAILED: $mat $size seed $seed"
 }
-export -f one_specimen
+export -f one_specimen build_weak_specimen
 export bin src out cases
 # Longest first, so the pool finishes together; one folder a specimen (no two processes
 # append to one file), merged below.

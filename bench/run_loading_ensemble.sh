@@ -18,17 +18,9 @@ seq_cases() {  # seq_cases NAME FROM TO: NAME_pFROM,...,NAME_pTO
   for ((k = $2; k <= $3; k++)); do list+="${list:+,}$1_p$k"; done
   echo "$list"
 }
+source "$src/bench/weak_specimen.sh"
 build_specimen() {
-  local mat=$1 size=$2 seed=$3 dir=$out/$1/specimen_$2_s$3
-  mkdir -p "$dir"
-  {
-    printf '[specimen]\nshape = "rectangle"\nwidth = "%s mm"\nheight = "%s mm"\nparticle_size = "0.27 mm"\n' \
-      "${size%x*}" "${size#*x}"
-    printf '[test]\nkind = "none"\n[run]\nsteps = 0\nseed = %s\nthreads = 1\n[output]\nframes = 0\npictures = false\n' "$seed"
-    grep -v '^#' "$src/specimens/materials/$mat.toml"
-  } > "$dir/specimen.toml"
-  "$bin/bpm2d" run "$dir/specimen.toml" --out "$dir/genesis" --overwrite --quiet --checkpoint "$dir/specimen.h5" ||
-    echo "FAILED genesis: $mat $size seed $seed"
+  build_weak_specimen "$@" || echo "FAILED genesis: $*"
 }
 run_cases() {
   local mat=$1 size=$2 seed=$3 job=$4 cases=$5 dir=$out/$1/specimen_$2_s$3
@@ -36,7 +28,7 @@ run_cases() {
   "$bin/bpm2d-bench" --accuracy --accuracy-size "$size" --seed "$seed" --threads 1 --results "$dir/$job" \
     --specimen "$dir/specimen.h5" --only "$cases" > "$dir/$job/log.txt" 2>&1 || echo "FAILED: $mat $size $seed $job"
 }
-export -f build_specimen run_cases
+export -f build_specimen build_weak_specimen run_cases
 export bin src out
 specimens=("table2_calibrated 54x108 1" "table2_calibrated 54x108 2" "table2_calibrated 25x50 1"
   "table2_calibrated 25x50 2" "table1_concrete 25x50 1" "table1_concrete 25x50 2")

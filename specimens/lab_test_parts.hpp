@@ -64,12 +64,11 @@ void append_energy(Simulation& sim, bool on, std::vector<double>& row);
 void add_common_summary(LabResult& r, const Simulation& sim, Index bonds0, std::int64_t steps, double sim_time,
                         double wall_s, const CrackCounter& cracks);
 
-// One sample of the loading control for two platens, `bottom` moving up and `top` down
-// (docs/physics.md "Loading control"): the controller sees the bonds broken since the
-// test began (of bonds0), the kinetic energy, the platens' mean force and their closure
-// (their linear-response work force * closure / 2, and with the specimen's mass its
-// transit time). The platens follow its speed in step_loading. True when the fast phase
-// ended at this sample.
+// One sample of the loading control (docs/physics.md "Loading control"): the controller
+// sees the bonds broken since the test began (of bonds0), the kinetic energy, the
+// platens' mean force and their closure (their linear-response work force * closure / 2,
+// and with the specimen's mass its transit time). The platens follow its speed in
+// step_loading. True when the fast phase ended at this sample.
 bool control_platens(Simulation& sim, LoadingControl& control, Index bonds0, double kinetic, double force,
                      double closure);
 
