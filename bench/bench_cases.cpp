@@ -18,12 +18,29 @@ namespace {
 // in the store's cell order), between platens closing at 0.05 m/s: the lattice's step on
 // the packing the lab tests run. Why: the lab tests' gather is 35% of their step against
 // 22% on the lattice (perf, 54x108), which the lattice cases do not show.
+//
+// flatjoint: the same specimen with flat joints in place of parallel bonds (docs/physics.md
+// "Flat joint"; two elements, lambda 1, Table 1's contact modulus and strength levels),
+// so the two cases differ by the bonded law alone.
+Material flat_joint_table1() {
+  Material m = table1_concrete();
+  m.bond_model = FlatJoint::kName;
+  m.fj_elements = 2;
+  m.fj_radius_multiplier = 1;
+  m.fj_modulus = m.contact_modulus;
+  m.fj_tensile_mean = m.pb_tensile_mean;
+  m.fj_tensile_std = m.pb_tensile_std;
+  m.fj_cohesion_mean = m.pb_shear_mean;
+  m.fj_cohesion_std = m.pb_shear_std;
+  return m;
+}
+
 BuiltCase specimen_case(const CaseSpec& spec, std::chrono::steady_clock::time_point t0) {
   Settings s;
   s.threads = spec.threads;
   BuiltCase out{Simulation(s)};
   Simulation& sim = out.sim;
-  const Index mat = sim.add_material(table1_concrete());
+  const Index mat = sim.add_material(spec.kind == "flatjoint" ? flat_joint_table1() : table1_concrete());
   GenesisSpec g;
   g.shape = Shape::rectangle(spec.width, spec.height);
   g.rmin = spec.rmin;
@@ -51,7 +68,7 @@ BuiltCase specimen_case(const CaseSpec& spec, std::chrono::steady_clock::time_po
 
 BuiltCase build_case(const CaseSpec& spec) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (spec.kind == "specimen") return specimen_case(spec, t0);
+  if (spec.kind == "specimen" || spec.kind == "flatjoint") return specimen_case(spec, t0);
   Settings s;
   s.threads = spec.threads;
   BuiltCase out{Simulation(s)};

@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
   bool energy = false;
   app.add_flag("--energy", energy,
                "energy terms every step, as the lab tests run (their names get an -energy suffix)");
-  app.add_option("--cases", cases, "contacts, bonded, irregular (bonded, uneven radii), periodic, specimen (bonded, by genesis), genesis (comma separated)");
+  app.add_option("--cases", cases, "contacts, bonded, irregular (bonded, uneven radii), periodic, specimen (bonded, by genesis), flatjoint (the specimen with flat joints), genesis (comma separated)");
   app.add_option("--sizes", sizes, "WxH in mm (comma separated)");
   app.add_option("--threads", threads, "thread counts (comma separated)");
   app.add_option("--steps", steps, "steps per repeat")->check(CLI::Range(1, 100000000));

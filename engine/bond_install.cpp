@@ -16,17 +16,42 @@
 
 namespace bpm {
 
+namespace {
+
+// The gap within which a pair of the law's pair constants b is bonded: a law with a gap
+// of its own (a flat joint's fj_install_gap) says, the caller's otherwise.
+template <class Bond>
+Real install_gap_of(const typename Bond::Pair& b, Real requested) {
+  if constexpr (requires { Bond::install_gap(b, requested); }) return Bond::install_gap(b, requested);
+  else return requested;
+}
+
+// The widest gap any pair of the run's law is bonded within (the search must reach it).
+Real widest_install_gap(const BondLaws& law, Real requested) {
+  return std::visit(
+      [&](const auto& l) {
+        using Bond = typename std::decay_t<decltype(l)>::Type;
+        Real widest = requested;
+        for (const auto& b : l.pairs) widest = std::max(widest, install_gap_of<Bond>(b, requested));
+        return widest;
+      },
+      law);
+}
+
+}  // namespace
+
 Index install_bonds(World& w, const BondInstallOptions& opt) {
   facade::require_non_negative("bond max_gap", opt.max_gap, "give metres, or 0 for touching pairs");
   if (!w.prepared) prepare(w);
+  const Real max_gap = widest_install_gap(w.bond_law, opt.max_gap);
   // The candidate list must reach every pair to bond: the skin is widened for this one
   // search and then put back, since an intact bond stays a contact at any gap (the
   // rebuild keeps it). A wide skin kept for the run would count every disc within
   // max_gap in the time step (docs/physics.md "Time step") and in every rebuild: a 1 mm
   // gap made the step 2.5 times shorter and each step several times dearer.
   const Real run_skin = w.skin;
-  const bool widened = opt.max_gap >= w.skin;
-  if (widened) w.skin = opt.max_gap * Real(1.01) + Real(1e-12);
+  const bool widened = max_gap >= w.skin;
+  if (widened) w.skin = max_gap * Real(1.01) + Real(1e-12);
   rebuild(w);
   const ContactView& c = w.contacts.view();
   const ParticleView& p = w.particles.view();
@@ -48,7 +73,7 @@ Index install_bonds(World& w, const BondInstallOptions& opt) {
           Real dx, dy;
           pair_branch(p, a, b, dx, dy);
           const Real gap = det::hypot(dx, dy) - p.radius[a] - p.radius[b];
-          if (gap > opt.max_gap) continue;
+          if (gap > install_gap_of<Bond>(bonds.of(p, a, b), opt.max_gap)) continue;
           const std::int64_t lo = std::min(p.id[a], p.id[b]), hi = std::max(p.id[a], p.id[b]);
           if (opt.pairs && !wanted.erase({lo, hi})) continue;
           Bond::install(bonds.of(p, a, b), c, k, w.settings.seed, static_cast<std::uint64_t>(lo),

@@ -11,6 +11,8 @@ namespace bpm {
 // The pair, the slots and every registered law's history (kernels/contact_view.hpp).
 ContactStore::ContactStore() { declare_contact_columns(table_); }
 
+void ContactStore::declare_bond_law(const std::string& name) { declare_bond_law_columns(table_, name); }
+
 void ContactStore::build_index(Index n_particles) {
   // Counting sort by i gives the offsets (contacts are sorted by i already); by j,
   // filled in ascending contact order, gives the deterministic j-side list.

@@ -5,6 +5,7 @@
 // kernels/parallel_bond.hpp); all in one registry (engine/column_table.hpp).
 #pragma once
 #include <span>
+#include <string>
 #include <vector>
 
 #include "engine/column_table.hpp"
@@ -14,7 +15,9 @@ namespace bpm {
 
 class ContactStore {
  public:
-  ContactStore();  // declares the pair, the slots and every model's history
+  ContactStore();  // declares the pair, the slots, the contact laws' history and bond_state
+  // Declares a bonded law's own columns (once a material names it; again: nothing).
+  void declare_bond_law(const std::string& name);
   Index size() const { return table_.size(); }
   const ContactView& view() const { return table_.view(); }
   ColumnTable<ContactView>& columns() { return table_; }

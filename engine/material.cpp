@@ -17,9 +17,10 @@ void validate_material(const Material& m) {
                "use one of " + BondModels::names());
   for_each_material_param(m, [&](const ParamInfo& p, const Real& v) {
     const bool low = v < p.lo || (p.lo_open && v == p.lo);
-    if (std::isfinite(v) && !low && v <= p.hi) return;
+    if (std::isfinite(v) && !low && v <= p.hi && (!p.integer || v == std::floor(v))) return;
     std::ostringstream problem;
-    if (p.lo == 0 && p.lo_open && !(v > p.hi)) problem << "must be a positive finite number";
+    if (p.integer && std::isfinite(v) && !low && v <= p.hi) problem << "must be a whole number";
+    else if (p.lo == 0 && p.lo_open && !(v > p.hi)) problem << "must be a positive finite number";
     else if (p.lo == 0 && !(v > p.hi)) problem << "must be finite and not negative";
     else problem << "must be in " << (p.lo_open ? "(" : "[") << p.lo << ", " << p.hi << "]";
     fail_value(at + p.name, v, problem.str(), p.fix);

@@ -50,6 +50,7 @@ struct ParamInfo {
   const char* owner;  // the law that reads it ("" for every law)
   ParamOwner owner_kind;
   ParamRole role;     // what calibration may scale it with
+  bool integer;       // whole numbers only
 };
 
 // Whether material m's laws read parameter p (a key of another law is refused).
@@ -68,7 +69,7 @@ void visit_params(M& m, const List& list, const char* owner, ParamOwner kind, Fn
   using Part = std::conditional_t<std::is_const_v<M>, const P, P>;
   Part& part = m;  // the base (or Material itself) that holds these fields
   for (const Param<P>& p : list)
-    fn(ParamInfo{p.name, p.unit, p.lo, p.hi, p.lo_open, p.fix, owner, kind, p.role}, part.*p.member);
+    fn(ParamInfo{p.name, p.unit, p.lo, p.hi, p.lo_open, p.fix, owner, kind, p.role, p.integer}, part.*p.member);
 }
 }  // namespace detail
 

@@ -82,6 +82,7 @@ void Simulation::invalidate() { world_->prepared = false; }
 
 Index Simulation::add_material(const Material& m) {
   validate_material(m);
+  world_->contacts.declare_bond_law(m.bond_model);
   world_->materials.push_back(m);
   invalidate();
   return static_cast<Index>(world_->materials.size() - 1);
@@ -91,6 +92,7 @@ void Simulation::set_material(Index k, const Material& m) {
   if (k < 0 || k >= static_cast<Index>(world_->materials.size()))
     fail_value("material", k, "names no material", "use an index returned by add_material");
   validate_material(m);
+  world_->contacts.declare_bond_law(m.bond_model);
   world_->materials[k] = m;
   invalidate();
 }

@@ -12,7 +12,10 @@
 //   kReplacesContact           true: while bonded, the pair's contact law is off (the
 //                              bond is the whole interface); false: in parallel with it
 //   step()                     this step's force and moment from the increment, the
-//                              break test, its columns updated; kBondJustBroken on failure
+//                              break test, its columns updated; kBondJustBroken on failure.
+//                              A law with kReplacesContact is also given the pair's
+//                              overlap (it may end only while the discs are apart) and the
+//                              step's slip-loss sum (its own friction)
 //   add_stiffness()            its share of the critical step (docs/physics.md "Time step")
 //   stored_energy()            the strain energy it holds (zero at installation)
 //   install()                  a force-free bond with its strength draws (host)

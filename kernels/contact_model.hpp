@@ -42,6 +42,7 @@ struct Param {
   bool lo_open;  // lo itself excluded (a positive quantity)
   const char* fix;
   ParamRole role = ParamRole::kNone;
+  bool integer = false;  // a count (a flat joint's elements): whole numbers only
 };
 
 // What a wall brings to a disc-wall contact (engine/wall_store.hpp: WallInit).

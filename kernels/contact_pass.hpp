@@ -94,22 +94,36 @@ BPM_HD inline void disc_contact_pair(const ContactView& c, const ParticleView& p
     // A contact that stops touching drops its shear history; the spring's energy goes
     // with it (counted with friction; zero when there was none).
     // (Only a run that keeps the energy terms pays for the losses.)
-    c.fs[k] = touching ? cf.fs : Real(0);
-    fn = touching ? cf.fn : Real(0);
-    fs = touching ? cf.fs : Real(0);
-    if constexpr (F::kEnergy) slip += touching ? cf.slip_loss : Model::shear_energy(law_ab, fs_old, radius);
-    if constexpr (F::kBonds) {
-      const BondStep bs = Bond::step(bonds.template row<kOneMaterial>(p, a, b), c, k, ra, rb, inc, bonded);
+    if constexpr (F::kBonds && Bond::kReplacesContact) {
+      // The bond is the whole interface while it holds: the contact law is off, and its
+      // shear history is dropped (a contact that forms once the bond is gone starts afresh).
+      const bool law_on = touching && !bonded;
+      c.fs[k] = law_on ? cf.fs : Real(0);
+      fn = law_on ? cf.fn : Real(0);
+      fs = law_on ? cf.fs : Real(0);
+      if constexpr (F::kEnergy) slip += law_on ? cf.slip_loss : Model::shear_energy(law_ab, fs_old, radius);
+      Real bond_slip = Real(0);
+      const BondStep bs = Bond::step(bonds.template row<kOneMaterial>(p, a, b), c, k, ra, rb, inc, bonded,
+                                     g.overlap, &bond_slip);
+      if constexpr (F::kEnergy) slip += bond_slip;
       bond_kn = bs.kn;
       bond_ks = bs.ks;
-      if constexpr (Bond::kReplacesContact) {
-        // The bond is the whole interface while it holds: the contact law is off.
-        fn = bonded ? Real(0) : fn;
-        fs = bonded ? Real(0) : fs;
-      }
       fn += bs.fn;
       fs += bs.fs;
       moment = bs.m;
+    } else {
+      c.fs[k] = touching ? cf.fs : Real(0);
+      fn = touching ? cf.fn : Real(0);
+      fs = touching ? cf.fs : Real(0);
+      if constexpr (F::kEnergy) slip += touching ? cf.slip_loss : Model::shear_energy(law_ab, fs_old, radius);
+      if constexpr (F::kBonds) {
+        const BondStep bs = Bond::step(bonds.template row<kOneMaterial>(p, a, b), c, k, ra, rb, inc, bonded);
+        bond_kn = bs.kn;
+        bond_ks = bs.ks;
+        fn += bs.fn;
+        fs += bs.fs;
+        moment = bs.m;
+      }
     }
   } else {
     fn = touching ? Model::normal_force(law_ab, overlap, radius) : Real(0);
@@ -132,7 +146,9 @@ BPM_HD inline void disc_contact_pair(const ContactView& c, const ParticleView& p
     // Affine stiffness d sigma_xx / d eps_x = sum d_x^2 (kn n_x^2 + ks n_y^2) / A (and y):
     // the stress controller's gain. The contact's tangent and the bond's springs.
     Real kn = bond_kn, ks = bond_ks;
-    if (touching) {
+    bool law_on = touching;
+    if constexpr (F::kBonds && Bond::kReplacesContact) law_on = touching && !bonded;
+    if (law_on) {
       const ContactStiffness ck = Model::stiffness(law_ab, overlap, radius);
       kn += ck.kn;
       ks += ck.ks;

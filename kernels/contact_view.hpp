@@ -4,6 +4,8 @@
 // one list makes both these members and the registry's declarations: a new law with
 // history of its own is its header and its list entry, and nothing here changes.
 #pragma once
+#include <string>
+
 #include "law_list.hpp"
 #include "particle_views.hpp"
 #include "state_columns.hpp"
@@ -45,10 +47,27 @@ using WallContactHistory = InheritAll<UniqueTypes<typename ContactModels::wall_s
 struct ContactView : ContactPairColumns, ContactHistory {};
 struct WallContactView : WallContactColumns, WallContactHistory {};
 
-// Every column of a contact store, in the order a checkpoint lists them: the store's
-// own, then the laws' history.
+// The columns every contact store has, in the order a checkpoint lists them: the store's
+// own, the contact laws' history and the bond state every part reads. A bonded law's own
+// columns are declared when a material names it (declare_bond_law_columns): a run pays
+// for the history of the laws it uses only (a flat joint's elements are 92 bytes a contact).
 template <class Table>
 void declare_contact_columns(Table& t) {
+  ContactPairColumns::declare<ContactView>(t);
+  InheritAll<UniqueTypes<typename ContactModels::contact_states>>::template declare_all<ContactView>(t);
+  BondedContactState::declare<ContactView>(t);
+}
+// The columns of the bonded law named `name` (none if no law has that name).
+template <class Table>
+void declare_bond_law_columns(Table& t, const std::string& name) {
+  BondModels::for_each([&](auto model) {
+    using Bond = typename decltype(model)::type;
+    if (name == Bond::kName) InheritAll<UniqueTypes<typename Bond::ContactState>>::template declare_all<ContactView>(t);
+  });
+}
+// Every registered law's columns (a test's table of one contact, the /bonds writer's list).
+template <class Table>
+void declare_all_contact_columns(Table& t) {
   ContactPairColumns::declare<ContactView>(t);
   ContactHistory::declare_all<ContactView>(t);
 }

@@ -1,4 +1,5 @@
-// Every law bpm2d has, in one place (docs/physics.md "Contact models", "Parallel bond").
+// Every law bpm2d has, in one place (docs/physics.md "Contact models", "Parallel bond",
+// "Flat joint").
 // These two lists drive the material's parameters and scene keys, the stores' history
 // columns (kernels/contact_view.hpp), the step loop's instantiations, the C API's and
 // the CLI's name lists, the scene-format table of keys (bpm2d info --keys), calibration's
@@ -9,6 +10,7 @@
 // laws: that header defines BPM_EXTRA_CONTACT_MODELS and BPM_EXTRA_BOND_MODELS, each
 // empty or a comma-led list (", TestContact").
 #pragma once
+#include "flat_joint.hpp"
 #include "hertz_contact.hpp"
 #include "linear_contact.hpp"
 #include "model_list.hpp"
@@ -30,6 +32,6 @@ namespace bpm {
 // The contact laws a material may choose (contact_model = "...").
 using ContactModels = ModelList<LinearContact, HertzContact, NoContact BPM_EXTRA_CONTACT_MODELS>;
 // The bonded laws a material may choose (bond_model = "..."); genesis installs it.
-using BondModels = ModelList<ParallelBond BPM_EXTRA_BOND_MODELS>;
+using BondModels = ModelList<ParallelBond, FlatJoint BPM_EXTRA_BOND_MODELS>;
 
 }  // namespace bpm

@@ -38,13 +38,31 @@ BPM_HD inline void add_pair_stiffness(StiffnessSum& s, const ContactView& c, con
   const Real ra = p.radius[a], rb = p.radius[b];
   const Real overlap = pair_overlap(p, a, b);
   const Real arm = (as_a ? ra : rb) - Real(0.5) * k_max(overlap, Real(0));
-  if (overlap > Real(0) || query.count_candidates) {
+  const bool law_counts = overlap > Real(0) || query.count_candidates;
+  if constexpr (kBonds && Bond::kReplacesContact) {
+    if (c.bond_state[k] == kBondIntact) {
+      // Bond or contact law, never both at once: the stiffer of the two (the contact law
+      // takes over when the bond is deleted, which may be between two estimates).
+      Real kt = 0, kr = 0, bt = 0, br = 0;
+      if (law_counts) {
+        const ContactStiffness k2 = Model::stiffness(law.of(p, a, b), overlap_bound(query, overlap),
+                                                     Model::contact_radius(ra, rb));
+        kt = k_max(k2.kn, k2.ks);
+        kr = k2.ks * arm * arm;
+      }
+      Bond::add_stiffness(bonds.of(p, a, b), c, k, ra, rb, arm, bt, br);
+      s.kt += k_max(kt, bt);
+      s.kr += k_max(kr, br);
+      return;
+    }
+  }
+  if (law_counts) {
     const ContactStiffness k2 = Model::stiffness(law.of(p, a, b), overlap_bound(query, overlap),
                                                  Model::contact_radius(ra, rb));
     s.kt += k_max(k2.kn, k2.ks);
     s.kr += k2.ks * arm * arm;
   }
-  if constexpr (kBonds) {
+  if constexpr (kBonds && !Bond::kReplacesContact) {
     if (c.bond_state[k] == kBondIntact)
       Bond::add_stiffness(bonds.of(p, a, b), c, k, ra, rb, arm, s.kt, s.kr);
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/error.hpp"
+#include "kernels/flat_joint.hpp"
 
 namespace bpm::lab_parts {
 
@@ -121,6 +122,18 @@ void add_common_summary(LabResult& r, const Simulation& sim, Index bonds0, std::
                     {"n_bonds_broken", bonds0 - sim.intact_bonds()},
                     {"cracks_tensile", cracks.tensile},
                     {"cracks_shear", cracks.shear}});
+  // A flat joint's damage (kernels/flat_joint.hpp): joints that hold with some of their
+  // elements broken.
+  bool element_bits = false;
+  for (const ColumnInfo& c : sim.columns(Store::kContacts)) element_bits = element_bits || c.name == "fj_element_bits";
+  if (element_bits) {
+    const auto state = sim.column<std::int32_t>(Store::kContacts, "bond_state");
+    const auto bits = sim.column<std::int32_t>(Store::kContacts, "fj_element_bits");
+    double partial = 0;
+    for (std::size_t k = 0; k < state.size(); ++k)
+      partial += state[k] == kBondIntact && (bits[k] & kFjDamaged) && (bits[k] & 0xff);
+    r.summary.push_back({"n_bonds_partially_damaged", partial});
+  }
   r.summary.push_back({"steps", static_cast<double>(steps)});
   r.summary.push_back({"simulated_time_s", sim_time});
   r.summary.push_back({"wall_time_s", wall_s});

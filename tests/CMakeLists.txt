@@ -12,6 +12,8 @@ add_executable(bpm_tests
   thread_pool_test.cpp
   energy_test.cpp
   errors_test.cpp
+  flat_joint_test.cpp
+  flat_joint_run_test.cpp
   genesis_test.cpp
   hertz_contact_test.cpp
   io_test.cpp

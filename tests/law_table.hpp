@@ -103,7 +103,7 @@ Findings check_contact_law() {
 struct OneContact {
   ColumnTable<ContactView> table;
   OneContact() {
-    declare_contact_columns(table);
+    declare_all_contact_columns(table);
     table.resize(1);
   }
   const ContactView& view() const { return table.view(); }

@@ -1,5 +1,6 @@
 #include "engine/io/run_file.hpp"
 
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -195,12 +196,19 @@ void RunFile::write_bonds_and_cracks(const Simulation& sim) {
     const auto state = sim.column<std::int32_t>(Store::kContacts, "bond_state");
     const auto ci = sim.column<Index>(Store::kContacts, "i"), cj = sim.column<Index>(Store::kContacts, "j");
     const auto ids = sim.ids();
+    // Every bonded law's own columns, as the laws declare them (kernels/law_list.hpp).
+    ColumnTable<ContactView> bond_columns;
+    BondModels::for_each([&](auto model) {
+      using States = typename decltype(model)::type::ContactState;
+      InheritAll<UniqueTypes<States>>::template declare_all<ContactView>(bond_columns);
+    });
     // After an instability the bond forces may be past meaning; the table is written only
     // when every value is finite (the file never holds NaN), else omitted with a note.
     bool finite = true;
     std::vector<Index> bonded;
-    for (const char* force : {"bfn", "bfs", "bm"}) {
-      const auto f = sim.column<Real>(Store::kContacts, force);
+    for (const ColumnInfo& c : sim.columns(Store::kContacts)) {
+      if (!bond_columns.find(c.name) || c.type != column_type_of<Real>()) continue;
+      const auto f = sim.column<Real>(Store::kContacts, c.name);
       for (std::size_t k = 0; k < state.size(); ++k)
         if (state[k] != kBondNone) finite = finite && std::isfinite(f[k]);
     }
@@ -216,14 +224,16 @@ void RunFile::write_bonds_and_cracks(const Simulation& sim) {
     if (!finite) h5::write_string_attribute(b, "omitted", "bond forces were not finite when the run failed");
     write_described(b, "id_a", ida, "", "first disc id");
     write_described(b, "id_b", idb, "", "second disc id");
-    // Every bonded law's own columns, as the laws declare them (kernels/law_list.hpp).
-    ColumnTable<ContactView> bond_columns;
-    BondModels::for_each([&](auto model) {
-      using States = typename decltype(model)::type::ContactState;
-      InheritAll<UniqueTypes<States>>::template declare_all<ContactView>(bond_columns);
-    });
     for (const ColumnInfo& c : sim.columns(Store::kContacts))
       if (bond_columns.find(c.name)) h5::write_column_data(b, c, sim.column_data(Store::kContacts, c.name), &bonded);
+    bool element_bits = false;
+    for (const ColumnInfo& c : sim.columns(Store::kContacts)) element_bits = element_bits || c.name == "fj_element_bits";
+    if (element_bits) {  // a flat joint's elements (kernels/flat_joint.hpp)
+      const auto bits = sim.column<std::int32_t>(Store::kContacts, "fj_element_bits");
+      std::vector<std::int32_t> n;
+      for (Index k : bonded) n.push_back(std::popcount(static_cast<std::uint32_t>(bits[k] & 0xff)));
+      write_described(b, "bonded_elements", n, "", "flat joint: how many of its elements are bonded");
+    }
     H5::Group cr = impl_->file.createGroup("/cracks");
     h5::describe(cr, "", "every bond break in order (a crack: the bond's line segment at the break)");
     h5::write_string_attribute(cr, "type_codes", "0 tensile, 1 shear");

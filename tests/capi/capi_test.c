@@ -36,7 +36,8 @@ int main(void) {
   check(bpm_set_material(sim, mat, "pb_tensile_mean", 40e6) == BPM_OK, "set a bond strength by name");
   check(strstr(bpm_contact_models(), "none") != NULL && strstr(bpm_contact_models(), "hertz") != NULL,
         "the contact laws listed");
-  check(strcmp(bpm_bond_models(), "parallel") == 0, "the bonded laws listed");
+  check(strstr(bpm_bond_models(), "parallel") != NULL && strstr(bpm_bond_models(), "flatjoint") != NULL,
+        "the bonded laws listed");
   check(bpm_set_material_law(sim, mat, "bond_model", "parallel") == BPM_OK, "set the bonded law by name");
   check_error(bpm_set_material_law(sim, mat, "bond_model", "glue"), BPM_ERROR_INPUT, "bond_model",
               "an unknown bonded law is refused, naming the key");

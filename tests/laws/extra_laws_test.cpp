@@ -15,6 +15,9 @@ TEST_CASE("the test-only laws are in the lists", "[laws][extra]") {
   CHECK(ContactModels::contains("test_stiffening"));
   CHECK(BondModels::contains("test_elements"));
   Simulation sim;
+  Material m = table1_concrete();
+  m.bond_model = ElementBond::kName;
+  sim.add_material(m);  // a law's columns come with the first material that names it
   bool block = false;
   for (const ColumnInfo& c : sim.columns(Store::kContacts)) block = block || c.name == "eb_fn_3";
   CHECK(block);  // a fixed-size block of four per-element columns, eb_fn_0 .. eb_fn_3

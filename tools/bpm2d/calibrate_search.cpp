@@ -1,6 +1,7 @@
 #include "calibrate_search.hpp"
 
 #include <algorithm>
+#include <string_view>
 
 #include "engine/error.hpp"
 #include "kernels/det_math.hpp"
@@ -35,6 +36,18 @@ double worst_error(const CalibrateOptions& o, const Measured& m) {
   rel(o.bts_mpa, m.bts);
   if (asked(o.nu)) w = std::max(w, std::abs(m.nu - o.nu) / o.nu_tolerance);
   return std::isfinite(w) ? w : INFINITY;
+}
+
+// The bonded law's shear-to-tensile strength ratio (the means its material uses:
+// pb_shear_mean / pb_tensile_mean, fj_cohesion_mean / fj_tensile_mean).
+double shear_to_tensile(const Material& m) {
+  double shear = 0, tensile = 0;
+  for_each_material_param(m, [&](const ParamInfo& p, const Real& v) {
+    if (!material_uses(m, p) || !std::string_view(p.name).ends_with("_mean")) return;
+    if (p.role == ParamRole::kShearStrength) shear += v;
+    if (p.role == ParamRole::kStrength) tensile += v;
+  });
+  return shear / tensile;
 }
 
 constexpr double kMaxLogStep = 1.0986;     // ln 3: the moduli and strengths move at most 3x an iteration
@@ -105,7 +118,7 @@ Factors next_factors(const CalibrateOptions& o, const Material& m0, const Factor
       s.ratio_power = secant(have, det::log(ratio / prev_ratio), det::log((m.ucs / m.bts) / (s.prev_m.ucs / s.prev_m.bts)),
                              s.ratio_power, Search{}.ratio_power);
       const double want = det::log((o.ucs_mpa / o.bts_mpa) / (m.ucs / m.bts)) / s.ratio_power;
-      const double start_ratio = m0.pb_shear_mean / m0.pb_tensile_mean;
+      const double start_ratio = shear_to_tensile(m0);
       // Out of reach: the ratio the measured power asks for lies more than 2x past a bound.
       const double absolute = ratio * det::exp(want) * start_ratio;
       ratio *= det::exp(std::clamp(want, -kMaxLogRatioStep, kMaxLogRatioStep));
@@ -113,7 +126,7 @@ Factors next_factors(const CalibrateOptions& o, const Material& m0, const Factor
           ratio * start_ratio > kStrengthRatioHi)
         throw Error("--target-ucs " + number(o.ucs_mpa) + " with --target-bts " + number(o.bts_mpa) + ": out of reach: "
                     "UCS/BTS = " + number(o.ucs_mpa / o.bts_mpa) + " asked, " + number(m.ucs / m.bts) + " measured; the "
-                    "parallel-bond model would need a bond shear-to-tensile strength ratio of " + number(absolute) +
+                    "bonded law \"" + m0.bond_model + "\" would need a shear-to-tensile strength ratio of " + number(absolute) +
                     ", outside [" + number(kStrengthRatioLo) + ", " + number(kStrengthRatioHi) +
                     "]; ask UCS and BTS nearer the measured ratio, or one of them");
     }
