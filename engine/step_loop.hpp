@@ -3,6 +3,7 @@
 // instantiated; nothing here is decided per contact.
 #pragma once
 #include <cmath>
+#include <type_traits>
 
 #include "engine/bond_breaks.hpp"
 #include "engine/fast_clock.hpp"
@@ -18,6 +19,15 @@
 #include "kernels/wall_pass.hpp"
 
 namespace bpm {
+
+// The law the contact pass runs for Bond: Bond itself, or the variant its specialise()
+// picks for this table (a flat joint's element loop as long as the run's widest joint,
+// kernels/flat_joint.hpp). Chosen on the host, from the table, once a step.
+template <class Bond, class Fn>
+decltype(auto) with_bond_variant(const PairTableView<typename Bond::Pair>& table, Fn&& fn) {
+  if constexpr (requires { Bond::specialise(table, fn); }) return Bond::specialise(table, fn);
+  else return fn(std::type_identity<Bond>{});
+}
 
 // Returns the steps taken (fewer than n when the last bond broke: the caller goes on
 // with the bond-free loop).
@@ -47,8 +57,11 @@ std::int64_t step_loop(World& w, const ContactLaw<Model>& law_tables, const Bond
     const Real dt_inc = w.dt_prev > 0 ? w.dt_prev : w.dt;
 
     const bool large = large_model_slots(cv.n);
-    const ContactPassResult cres = be.ordered_blocks<ContactPassResult>(cv.n, [=](Index begin, Index end) BPM_LOOP_BODY {
-      return disc_contact_block<Model, Bond, F, kPeriodic, HostContactBlocks>(cv, pv, law, bonds, dt_inc, begin, end, large);
+    const ContactPassResult cres = with_bond_variant<Bond>(bonds, [&](auto variant) {
+      using Pass = typename decltype(variant)::type;
+      return be.ordered_blocks<ContactPassResult>(cv.n, [=](Index begin, Index end) BPM_LOOP_BODY {
+        return disc_contact_block<Model, Pass, F, kPeriodic, HostContactBlocks>(cv, pv, law, bonds, dt_inc, begin, end, large);
+      });
     });
     std::uint64_t t1 = clock_ticks();
     w.timers.forces += t1 - t0;

@@ -97,7 +97,9 @@ BPM_HD inline void disc_contact_pair(const ContactView& c, const ParticleView& p
     if constexpr (F::kBonds && Bond::kReplacesContact) {
       // The bond is the whole interface while it holds: the contact law is off, and its
       // shear history is dropped (a contact that forms once the bond is gone starts afresh).
-      const bool law_on = touching && !bonded;
+      // (& rather than &&: GCC vectorises no short-circuit of the int bond state's mask
+      // with a double's.)
+      const bool law_on = touching & !bonded;
       c.fs[k] = law_on ? cf.fs : Real(0);
       fn = law_on ? cf.fn : Real(0);
       fs = law_on ? cf.fs : Real(0);

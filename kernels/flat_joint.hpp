@@ -12,6 +12,8 @@
 // negated with the swap, is +1 or -1: the store's s and dtheta are fj_frame times the
 // installation frame's. Normal closure and the shear forces do not change with the swap.
 #pragma once
+#include <type_traits>
+
 #include "bond_model.hpp"
 #include "rng.hpp"
 
@@ -24,6 +26,7 @@ inline constexpr int kFlatJointMaxElements = 8;
 // stiffnesses per unit area kn = E / (RA + RB), ks = kn / (kn/ks).
 struct FlatJointShape {
   int n;
+  Real count;  // n as a Real (the vectorised loop compares in doubles)
   Real rbar, le, half, ae, kn, ks;
   // The centroid of element e (0-based) along s: -Rbar + (e + 1/2) Le.
   BPM_HD Real x(int e) const { return -rbar + (Real(e) + Real(0.5)) * le; }
@@ -46,13 +49,10 @@ BPM_HD inline ElementLoad element_load(const FlatJointShape& s, Real thickness, 
   const Real h = s.half;
   // The unbonded element's closed part: u > 0 beyond x0 = -um / th on the side th points to.
   const Real x0 = -um / (th != Real(0) ? th : Real(1));
-  Real lo = th > Real(0) ? k_clamp(x0, -h, h) : -h;
-  Real hi = th < Real(0) ? k_clamp(x0, -h, h) : h;
-  if (th == Real(0)) hi = um > Real(0) ? h : -h;
-  if (bonded) {
-    lo = -h;
-    hi = h;
-  }
+  const Real lo_open = th > Real(0) ? k_clamp(x0, -h, h) : -h;
+  const Real hi_open = th < Real(0) ? k_clamp(x0, -h, h) : ((th == Real(0)) & !(um > Real(0)) ? -h : h);
+  const Real lo = bonded ? -h : lo_open;
+  const Real hi = bonded ? h : hi_open;
   const Real L = hi - lo, c = Real(0.5) * (hi + lo);
   const Real w = bonded ? um + th * c : k_max(um + th * c, Real(0));
   const Real knt = s.kn * thickness;
@@ -76,7 +76,9 @@ BPM_HD inline Real slip_capped(Real trial, Real limit) {
 // broken in tension (16-23); bit 24: some element has broken (the joint is damaged).
 // release() turns the step's breaks into cracks and clears bits 8-23.
 inline constexpr std::int32_t kFjBrokeShift = 8, kFjTensionShift = 16, kFjDamaged = 1 << 24;
-BPM_HD inline bool fj_bit(std::int32_t bits, int e) { return (bits >> e) & 1; }
+// A comparison, not a conversion to bool: the contact loop vectorises (GCC does not
+// vectorise a conversion of an int to bool).
+BPM_HD inline bool fj_bit(std::int32_t bits, int e) { return (bits & (std::int32_t(1) << e)) != 0; }
 
 #define BPM_FLAT_JOINT_COLUMNS(COLUMN, BLOCK)                                                                 \
   COLUMN(Real, fj_closure, "m", "interface closure at its centre since installation (u_c)", kColumnHistory)   \
@@ -90,6 +92,9 @@ struct FlatJointState {
   BPM_STATE_MEMBERS(BPM_FLAT_JOINT_COLUMNS)
   BPM_STATE_DECLARE(FlatJointState, BPM_FLAT_JOINT_COLUMNS)
 };
+
+template <int kWidth>
+struct FlatJointOf;
 
 struct FlatJoint {
   static constexpr const char* kName = "flatjoint";
@@ -134,6 +139,7 @@ struct FlatJoint {
 
   struct Pair {
     int n;
+    Real count;  // n as a Real, so that the vectorised loop compares in doubles
     Real lambda, modulus, ks_over_kn, thickness;
     Real tensile_mean, tensile_std, cohesion_mean, cohesion_std;
     Real tan_phi, mu, slit_fraction, install_gap;
@@ -142,7 +148,9 @@ struct FlatJoint {
   static Pair mix(const Params& a, const Params& b, Real thickness) {
     auto mean = [](Real x, Real y) { return Real(0.5) * (x + y); };
     const double phi = mean(a.fj_friction_angle, b.fj_friction_angle) * 0.017453292519943295;
-    return {static_cast<int>(k_floor(mean(a.fj_elements, b.fj_elements) + Real(0.5))),
+    const int n = static_cast<int>(k_floor(mean(a.fj_elements, b.fj_elements) + Real(0.5)));
+    return {n,
+            Real(n),
             mean(a.fj_radius_multiplier, b.fj_radius_multiplier),
             mean(a.fj_modulus, b.fj_modulus),
             Real(1) / mean(a.fj_kn_over_ks, b.fj_kn_over_ks),
@@ -163,6 +171,7 @@ struct FlatJoint {
   BPM_HD static FlatJointShape shape(const Pair& c, Real ra, Real rb) {
     FlatJointShape s;
     s.n = c.n;
+    s.count = c.count;
     s.rbar = c.lambda * k_min(ra, rb);
     s.le = Real(2) * s.rbar / Real(c.n);
     s.half = Real(0.5) * s.le;
@@ -175,76 +184,95 @@ struct FlatJoint {
   // One step of the joint (docs/physics.md "Flat joint": force and moment, breaking,
   // deletion). The closure and rotation are updated; the shear forces of elements that
   // break keep their last value for release(), which redoes the step for the energy.
-  template <class View>
-  BPM_HD static BondStep step(const Pair& c, const View& v, Index k, Real ra, Real rb, const PairIncrement& inc,
-                              bool bonded, Real overlap = 0, Real* slip = nullptr) {
-    BondStep out{0, 0, 0, 0, 0};
-    if (!bonded) return out;
+  // Without branches, as the parallel bond's step, so that the pass vectorises over
+  // contacts: kWidth elements are computed (FlatJointOf<kWidth>, the run's widest
+  // fj_elements rounded up to 2, 4 or 8: engine/step_loop.hpp), those past N masked off.
+  template <int kWidth, class View>
+  BPM_HD static BondStep step_elements(const Pair& c, const View& v, Index k, Real ra, Real rb,
+                                       const PairIncrement& inc, bool bonded, Real overlap, Real* slip) {
     const FlatJointShape s = shape(c, ra, rb);
     const Real frame = Real(v.fj_frame[k]);
-    const Real uc = v.fj_closure[k] + inc.dun;
-    const Real th = v.fj_rotation[k] + frame * inc.dtheta;
-    v.fj_closure[k] = uc;
-    v.fj_rotation[k] = th;
+    const Real uc0 = v.fj_closure[k], th0 = v.fj_rotation[k];
+    const Real uc = uc0 + inc.dun;
+    const Real th = th0 + frame * inc.dtheta;
+    v.fj_closure[k] = bonded ? uc : uc0;
+    v.fj_rotation[k] = bonded ? th : th0;
     const std::int32_t bits0 = v.fj_element_bits[k];
-    std::int32_t bonded_bits = bits0 & 0xff, broke = 0, tension = 0;
     const Real sigma_b = v.fj_tensile[k], coh = v.fj_cohesion[k];
     const Real ks_ae = s.ks * s.ae;
+    // The element bits as sums of powers of two in Real, the flags as doubles'
+    // comparisons, and `bonded` only ever choosing between two values at the end: GCC
+    // vectorises no mix of the int bond state's mask with the doubles' in one condition
+    // (nor an int's bit test), so the loop is written for a joint and a lane without
+    // one keeps its columns as they were.
+    Real bonded_sum = 0, broke_sum = 0, tension_sum = 0;
     Real fn = 0, fs = 0, m = 0, loss = 0;
-    for (int e = 0; e < s.n; ++e) {
+#pragma GCC unroll 8
+    for (int e = 0; e < kWidth; ++e) {
+      const Real active = Real(e) < s.count ? Real(1) : Real(0);
+      const Real weight = Real(std::int32_t(1) << e);
+      const Real was = Real((bits0 >> e) & 1);
       const Real xe = s.x(e);
       const Real um = uc + th * xe;
       const Real fs_old = v.fj_shear[e][k];
       const Real trial = fs_old - ks_ae * inc.dus;
-      const bool was_bonded = fj_bit(bonded_bits, e);
-      bool now_bonded = was_bonded;
-      if (was_bonded) {
-        // Tension first, at the centroid; then Coulomb shear, compression raising it.
-        const Real sigma = -s.kn * um;
-        const bool breaks_tension = sigma >= sigma_b;
-        const bool breaks_shear = !breaks_tension && k_abs(trial) >= (coh - sigma * c.tan_phi) * s.ae;
-        if (breaks_tension || breaks_shear) {
-          now_bonded = false;
-          bonded_bits &= ~(1 << e);
-          broke |= 1 << e;
-          if (breaks_tension) tension |= 1 << e;
-        }
-      }
-      const ElementLoad load = element_load(s, c.thickness, xe, um, th, now_bonded);
-      Real fs_e = trial;
-      if (!now_bonded) {
-        const Real capped = slip_capped(trial, c.mu * k_max(load.fn, Real(0)));
-        if (was_bonded) {
-          fs_e = fj_bit(tension, e) ? Real(0) : capped;  // the break's own rule; its column waits for release()
-        } else {
-          fs_e = capped;
-          loss += (fs_old + capped) * (trial - capped) / (Real(2) * ks_ae);  // as coulomb_shear counts it
-          v.fj_shear[e][k] = capped;
-        }
-      } else {
-        v.fj_shear[e][k] = trial;
-      }
-      fn += load.fn;
-      fs += fs_e;
-      m += load.moment;
+      // Tension first, at the centroid; then Coulomb shear, compression raising it.
+      const Real sigma = -s.kn * um;
+      // (`was` only ever multiplies: GCC folds a comparison of it back into a bit test.)
+      const Real tension_break = was * (sigma >= sigma_b ? active : Real(0));
+      const Real shear_break =
+          was * (!(sigma >= sigma_b) & (k_abs(trial) >= (coh - sigma * c.tan_phi) * s.ae) ? active : Real(0));
+      const Real breaks = tension_break + shear_break;
+      const Real now = was - breaks;  // 1: bonded after this step
+      bonded_sum += now * weight;
+      broke_sum += breaks * weight;
+      tension_sum += tension_break * weight;
+      const ElementLoad load = element_load(s, c.thickness, xe, um, th, now > Real(0));
+      const Real capped = slip_capped(trial, c.mu * k_max(load.fn, Real(0)));
+      // A bonded element takes its trial force; an unbonded one the capped force, its
+      // loss counted as coulomb_shear counts it; one that breaks now the break's rule,
+      // its column left for release().
+      const Real fs_e = now > Real(0) ? trial : (tension_break > Real(0) ? Real(0) : capped);
+      const Real slides = active * (Real(1) - was);
+      loss += slides * ((fs_old + capped) * (trial - capped) / (Real(2) * ks_ae));
+      const Real fs_kept = (active > Real(0)) & !(breaks > Real(0)) ? fs_e : fs_old;
+      v.fj_shear[e][k] = bonded ? fs_kept : fs_old;
+      fn += active > Real(0) ? load.fn : Real(0);
+      fs += active > Real(0) ? fs_e : Real(0);
+      m += active > Real(0) ? load.moment : Real(0);
     }
+    const std::int32_t bonded_bits = bonded ? std::int32_t(bonded_sum) : (bits0 & 0xff);
+    const std::int32_t broke = bonded ? std::int32_t(broke_sum) : 0;
+    const std::int32_t tension = bonded ? std::int32_t(tension_sum) : 0;
     const bool open = uc + k_abs(th) * s.rbar < Real(0);
-    const bool deleted = bonded_bits == 0 && open && !(overlap > Real(0));
-    std::int32_t state = v.bond_state[k];
-    if (deleted) state = kBondBrokenTension | kBondJustBroken;
-    else if (broke) state |= kBondJustDamaged;
-    v.bond_state[k] = state;
-    v.fj_element_bits[k] = bonded_bits | (broke << kFjBrokeShift) | (tension << kFjTensionShift) |
-                           ((broke != 0) ? kFjDamaged : (bits0 & kFjDamaged));
-    if (slip) *slip += loss;
-    const bool holds = !deleted;
-    out.kn = holds ? s.kn * s.ae * Real(s.n) : Real(0);
-    out.ks = holds ? ks_ae * Real(s.n) : Real(0);
-    out.fn = holds ? fn : Real(0);
-    out.fs = holds ? fs : Real(0);
-    out.m = holds ? frame * m : Real(0);
+    const bool gone = (bonded_sum == Real(0)) & open & !(overlap > Real(0));  // if a joint
+    const std::int32_t state0 = v.bond_state[k];
+    const std::int32_t damaged_state = broke ? (state0 | kBondJustDamaged) : state0;
+    const std::int32_t joint_state = gone ? std::int32_t(kBondBrokenTension | kBondJustBroken) : damaged_state;
+    v.bond_state[k] = bonded ? joint_state : state0;
+    const std::int32_t bits = bonded_bits | (broke << kFjBrokeShift) | (tension << kFjTensionShift) |
+                              (broke ? kFjDamaged : (bits0 & kFjDamaged));
+    v.fj_element_bits[k] = bonded ? bits : bits0;
+    if (slip) *slip += bonded ? loss : Real(0);
+    const Real kept = gone ? Real(0) : Real(1);
+    BondStep out;
+    out.kn = bonded ? kept * s.kn * s.ae * s.count : Real(0);
+    out.ks = bonded ? kept * ks_ae * s.count : Real(0);
+    out.fn = bonded ? kept * fn : Real(0);
+    out.fs = bonded ? kept * fs : Real(0);
+    out.m = bonded ? kept * frame * m : Real(0);
     return out;
   }
+
+  template <class View>
+  BPM_HD static BondStep step(const Pair& c, const View& v, Index k, Real ra, Real rb, const PairIncrement& inc,
+                              bool bonded, Real overlap = 0, Real* slip = nullptr) {
+    return step_elements<kFlatJointMaxElements>(c, v, k, ra, rb, inc, bonded, overlap, slip);
+  }
+
+  // The law the pass runs (engine/step_loop.hpp): the width of the table's widest joint.
+  template <class Fn>
+  static decltype(auto) specialise(const PairTableView<Pair>& t, Fn&& fn);
 
   // Its share of the critical step (docs/physics.md "Time step"), as a parallel bond's:
   // kt += max(kn, ks) A, kr += ks A d^2 + kn I.
@@ -339,5 +367,26 @@ struct FlatJoint {
     v.fj_element_bits[k] = bits & (0xff | kFjDamaged);
   }
 };
+
+// The flat joint with its element loop kWidth long: what the contact pass runs for a
+// run whose joints have at most kWidth elements (fewer are masked off), so a two-element
+// joint does not pay for eight. The same law, the same bits: only the loop's length differs.
+template <int kWidth>
+struct FlatJointOf : FlatJoint {
+  template <class View>
+  BPM_HD static BondStep step(const Pair& c, const View& v, Index k, Real ra, Real rb, const PairIncrement& inc,
+                              bool bonded, Real overlap = 0, Real* slip = nullptr) {
+    return step_elements<kWidth>(c, v, k, ra, rb, inc, bonded, overlap, slip);
+  }
+};
+
+template <class Fn>
+decltype(auto) FlatJoint::specialise(const PairTableView<Pair>& t, Fn&& fn) {
+  int widest = 1;
+  for (Index q = 0; q < t.n_materials * t.n_materials; ++q) widest = t.rows[q].n > widest ? t.rows[q].n : widest;
+  if (widest <= 2) return fn(std::type_identity<FlatJointOf<2>>{});
+  if (widest <= 4) return fn(std::type_identity<FlatJointOf<4>>{});
+  return fn(std::type_identity<FlatJointOf<8>>{});
+}
 
 }  // namespace bpm
