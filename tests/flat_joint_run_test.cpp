@@ -55,19 +55,8 @@ Material parallel_material() {
 }
 
 Simulation specimen(const Shape& shape, const Material& m, int threads = 1, std::uint64_t seed = 3,
-                    int reorder_every = 20) {
-  Settings s;
-  s.threads = threads;
-  s.seed = seed;
-  s.reorder_every = reorder_every;
-  Simulation sim(s);
-  const Index mat = sim.add_material(m);
-  GenesisSpec g;
-  g.shape = shape;
-  g.seed = seed;
-  g.rmin = 0.27e-3;
-  build_specimen(sim, g, mat);
-  return sim;
+                    int reorder_every = Settings{}.reorder_every) {
+  return bpm::test::genesis_specimen(shape, seed, threads, m, 0.27e-3, reorder_every);
 }
 
 }  // namespace
