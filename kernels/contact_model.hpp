@@ -25,10 +25,20 @@
 
 namespace bpm {
 
-// What calibration may do with a parameter (tools/bpm2d/calibrate_command.cpp): scale
+// What calibration may do with a parameter (tools/bpm2d/calibrate_search.cpp): scale
 // it with the stiffness level (E), the stiffness ratio (nu), the strength level (BTS,
-// or UCS) or the shear-to-tensile strength ratio (UCS/BTS); kNone: it keeps its value.
-enum class ParamRole : std::uint8_t { kNone, kStiffness, kStiffnessRatio, kStrength, kShearStrength };
+// or UCS) or the shear-to-tensile strength ratio (UCS/BTS); scale the tangent of a
+// friction angle (degrees) with that ratio; raise a slit fraction where the ratio needs
+// more than the strengths give; kNone: it keeps its value.
+enum class ParamRole : std::uint8_t {
+  kNone,
+  kStiffness,
+  kStiffnessRatio,
+  kStrength,
+  kShearStrength,
+  kFrictionAngle,
+  kSlitFraction
+};
 
 // One per-material parameter of a model: the scene key and C++ field name, its
 // unit ("Pa", "m", "1", "kg/m3"), the valid range, what to write instead, and its

@@ -131,10 +131,10 @@ struct FlatJoint {
       {"fj_cohesion_std", &Params::fj_cohesion_std, "Pa", 0, 1e15, false, "give the spread in Pa, e.g. 2.5e6",
        ParamRole::kShearStrength},
       {"fj_friction_angle", &Params::fj_friction_angle, "deg", 0, 89, false,
-       "give the local friction angle in degrees, 0 to 89, e.g. 30"},
+       "give the local friction angle in degrees, 0 to 89, e.g. 30", ParamRole::kFrictionAngle},
       {"fj_friction", &Params::fj_friction, "1", 0, 1e6, false, "give the residual friction coefficient, e.g. 0.5"},
       {"fj_slit_fraction", &Params::fj_slit_fraction, "1", 0, 1, false,
-       "give the share of joints installed unbonded, 0 to 1, e.g. 0.1"},
+       "give the share of joints installed unbonded, 0 to 1, e.g. 0.1", ParamRole::kSlitFraction},
       {"fj_install_gap", &Params::fj_install_gap, "m", 0, 1, false, "give metres, or 0 for touching pairs"}};
 
   struct Pair {
@@ -186,7 +186,7 @@ struct FlatJoint {
   // break keep their last value for release(), which redoes the step for the energy.
   // Without branches, as the parallel bond's step, so that the pass vectorises over
   // contacts: kWidth elements are computed (FlatJointOf<kWidth>, the run's widest
-  // fj_elements rounded up to 2, 4 or 8: engine/step_loop.hpp), those past N masked off.
+  // fj_elements rounded up to 2 or 8: engine/step_loop.hpp), those past N masked off.
   template <int kWidth, class View>
   BPM_HD static BondStep step_elements(const Pair& c, const View& v, Index k, Real ra, Real rb,
                                        const PairIncrement& inc, bool bonded, Real overlap, Real* slip) {
@@ -384,8 +384,9 @@ template <class Fn>
 decltype(auto) FlatJoint::specialise(const PairTableView<Pair>& t, Fn&& fn) {
   int widest = 1;
   for (Index q = 0; q < t.n_materials * t.n_materials; ++q) widest = t.rows[q].n > widest ? t.rows[q].n : widest;
+  // Two widths, not 2, 4 and 8: each is a dozen step-loop instantiations per ISA level
+  // (minutes of compile time); a joint of 3 or 4 elements pays for 8 instead.
   if (widest <= 2) return fn(std::type_identity<FlatJointOf<2>>{});
-  if (widest <= 4) return fn(std::type_identity<FlatJointOf<4>>{});
   return fn(std::type_identity<FlatJointOf<8>>{});
 }
 

@@ -19,6 +19,8 @@ add_executable(bpm_tests
   io_test.cpp
   law_table_test.cpp
   biaxial_test.cpp
+  calibrate_search_test.cpp
+  ${PROJECT_SOURCE_DIR}/tools/bpm2d/calibrate_search.cpp
   lab_tests_test.cpp
   loading_control_test.cpp
   parallel_bond_test.cpp
@@ -26,7 +28,8 @@ add_executable(bpm_tests
   strain_gauge_test.cpp
   strength_draw_test.cpp
   timestep_test.cpp)
-target_link_libraries(bpm_tests PRIVATE bpm::specimens bpm::io hdf5::hdf5_cpp hdf5::hdf5 Catch2::Catch2 bpm_options)
+target_link_libraries(bpm_tests PRIVATE bpm::specimens bpm::io hdf5::hdf5_cpp hdf5::hdf5 Catch2::Catch2 bpm_options
+                      nlohmann_json::nlohmann_json)
 target_include_directories(bpm_tests PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 catch_discover_tests(bpm_tests)
 

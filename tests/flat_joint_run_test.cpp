@@ -72,6 +72,17 @@ TEST_CASE("genesis installs flat joints: every element bonded, the joints force-
   for (const ColumnInfo& c : sim.columns(Store::kContacts)) CHECK(c.name != "bfn");
 }
 
+TEST_CASE("a flat joint needs a contact law for its deleted joints: contact_model none is refused",
+          "[flatjoint][lab]") {
+  Material m = flat_joint_material();
+  m.contact_model = NoContact::kName;
+  REQUIRE_THROWS_WITH(validate_material(m), Catch::Contains("contact_model") && Catch::Contains("\"none\"") &&
+                                                Catch::Contains("flatjoint") && Catch::Contains("linear"));
+  // The parallel bond acts beside the contact law, so it may go without one.
+  m.bond_model = ParallelBond::kName;
+  CHECK_NOTHROW(validate_material(m));
+}
+
 TEST_CASE("a slit fraction leaves that share of the joints unbonded", "[flatjoint][lab]") {
   Material m = flat_joint_material();
   m.fj_slit_fraction = 0.3;

@@ -277,3 +277,39 @@ TEST_CASE("a fully broken flat joint is deleted only once open and apart", "[fla
   const BondStep back = k.step(-uc + 1e-9, 0, 0, 1e-6);
   CHECK(back.fn == Approx(k.kn() * k.area() * 1e-9).epsilon(1e-6));
 }
+
+TEST_CASE("the element loop's width is no physics: a 2-element joint gives the same bits at width 2 and 8",
+          "[flatjoint]") {
+  // engine/step_loop.hpp runs FlatJointOf<2> when every joint has 2 elements or fewer,
+  // FlatJointOf<8> otherwise: the masked lanes past N must add exact zeros only.
+  const Material m = joint_material(2, 3e6, 6e6, 30, 0.5);
+  Joint narrow(m), wide(m);
+  auto step_as = [](Joint& j, auto width, Real dun, Real dus, Real dth, Real overlap) {
+    using Law = FlatJointOf<decltype(width)::value>;
+    const PairIncrement inc{dun, dus, dth};
+    const bool bonded = j.v().bond_state[0] == kBondIntact;
+    const BondStep s = Law::step(j.pair, j.v(), 0, kR, kR, inc, bonded, overlap, &j.slip);
+    if (j.v().bond_state[0] & kBondStepFlags) {
+      Law::release(j.pair, j.v(), 0, kR, kR, inc, [&](const BondCrack& b) { j.cracks.push_back(b); });
+      j.v().bond_state[0] &= ~kBondStepFlags;
+    }
+    return s;
+  };
+  // Compression, then shear with a little rotation until both elements break in shear
+  // (c + sigma tan(phi), about 6.06 MPa, near 120 steps) and the interface slips.
+  for (int k = 0; k < 400; ++k) {
+    const Real dun = k < 50 ? 2e-10 : 0, dus = k < 50 ? 0 : 1e-8, dth = k < 50 ? 0 : 1e-9;
+    const BondStep a = step_as(narrow, std::integral_constant<int, 2>{}, dun, dus, dth, 1e-9);
+    const BondStep b = step_as(wide, std::integral_constant<int, 8>{}, dun, dus, dth, 1e-9);
+    REQUIRE(a.fn == b.fn);
+    REQUIRE(a.fs == b.fs);
+    REQUIRE(a.m == b.m);
+    REQUIRE(narrow.v().fj_element_bits[0] == wide.v().fj_element_bits[0]);
+    REQUIRE(narrow.v().fj_shear[0][0] == wide.v().fj_shear[0][0]);
+    REQUIRE(narrow.v().fj_shear[1][0] == wide.v().fj_shear[1][0]);
+    REQUIRE(narrow.slip == wide.slip);
+  }
+  CHECK(narrow.cracks.size() == 2);  // the path did break both elements
+  REQUIRE(narrow.cracks.size() == wide.cracks.size());
+  for (std::size_t e = 0; e < narrow.cracks.size(); ++e) CHECK(narrow.cracks[e].energy == wide.cracks[e].energy);
+}

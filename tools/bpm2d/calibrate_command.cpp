@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <H5Cpp.h>
@@ -43,6 +44,25 @@ std::string material_toml(const Material& m, const std::string& comment) {
        << "\n";
   });
   return os.str();
+}
+
+// The means a calibration moves, for its report: each moved parameter that the
+// material's laws read (not the spreads, which follow their means), in GPa, MPa, degrees
+// or as a ratio.
+struct MovedParam {
+  std::string name, unit;
+  double value;
+};
+std::vector<MovedParam> moved_params(const Material& m) {
+  std::vector<MovedParam> out;
+  for_each_material_param(m, [&](const ParamInfo& p, const Real& v) {
+    if (p.role == ParamRole::kNone || !material_uses(m, p) || std::string_view(p.name).ends_with("_std")) return;
+    const std::string unit = p.unit;
+    if (p.role == ParamRole::kStiffness) out.push_back({p.name, "GPa", v / 1e9});
+    else if (unit == "Pa") out.push_back({p.name, "MPa", v / 1e6});
+    else out.push_back({p.name, unit == "1" ? "-" : unit, v});
+  });
+  return out;
 }
 
 Material start_material(const CalibrateOptions& o) {
@@ -276,8 +296,11 @@ int run_calibration(const CalibrateOptions& o) {
                                 {"tolerance", o.tolerance}, {"nu_tolerance", o.nu_tolerance}, {"seeds", o.seeds},
                                 {"iterations", nlohmann::ordered_json::array()}};
   std::ostringstream table;
-  table << "| iteration | E (GPa) | nu | UCS (MPa) | BTS (MPa) | Ec (GPa) | kn/ks | sigma_c (MPa) | tau_c (MPa) | "
-           "worst error / tolerance | runs made / reused |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  table << "| iteration | E (GPa) | nu | UCS (MPa) | BTS (MPa) |";
+  for (const MovedParam& p : moved_params(m0)) table << " " << p.name << " (" << p.unit << ") |";
+  table << " worst error / tolerance | runs made / reused |\n|---|---|---|---|---|";
+  for (std::size_t k = 0; k < moved_params(m0).size(); ++k) table << "---|";
+  table << "---|---|\n";
   int runs_made = 0, runs_reused = 0;
   std::string outcome, why;
   for (int iter = 0; iter < o.max_iterations; ++iter) {
@@ -309,21 +332,24 @@ int run_calibration(const CalibrateOptions& o) {
     std::fprintf(stderr, "bpm2d calibrate: iteration %d: E %.4g GPa, nu %.3g, UCS %.4g MPa, BTS %.4g MPa; worst error "
                  "%.2f tolerances\n", iter, got.e, got.nu, got.ucs, got.bts, worst);
     table << "| " << iter << " | " << pm(got.e, got.e_se) << " | " << pm(got.nu, got.nu_se, 3) << " | "
-          << pm(got.ucs, got.ucs_se) << " | " << pm(got.bts, got.bts_se) << " | " << number(m.contact_modulus / 1e9)
-          << " | " << number(m.kn_over_ks) << " | " << number(m.pb_tensile_mean / 1e6) << " | "
-          << number(m.pb_shear_mean / 1e6) << " | " << pm(worst, NAN, 3) << " | "
-          << made << " / " << reused << " |\n";
-    log["iterations"].push_back({{"iteration", iter},
+          << pm(got.ucs, got.ucs_se) << " | " << pm(got.bts, got.bts_se) << " | ";
+    for (const MovedParam& p : moved_params(m)) table << number(p.value) << " | ";
+    table << pm(worst, NAN, 3) << " | " << made << " / " << reused << " |\n";
+    nlohmann::ordered_json row = {{"iteration", iter},
                                  {"youngs_modulus_gpa", got.e}, {"youngs_modulus_se", got.e_se},
                                  {"poisson_ratio", got.nu}, {"poisson_ratio_se", got.nu_se},
                                  {"ucs_mpa", got.ucs}, {"ucs_se", got.ucs_se},
                                  {"bts_mpa", got.bts}, {"bts_se", got.bts_se},
                                  {"failed_runs", got.failed}, {"unmeasured_runs", got.unmeasured},
-                                 {"flagged_runs", got.flagged},
-                                 {"contact_modulus_pa", m.contact_modulus}, {"pb_modulus_pa", m.pb_modulus},
-                                 {"kn_over_ks", m.kn_over_ks}, {"pb_kn_over_ks", m.pb_kn_over_ks},
-                                 {"pb_tensile_mean_pa", m.pb_tensile_mean}, {"pb_shear_mean_pa", m.pb_shear_mean},
-                                 {"worst_error_in_tolerances", worst}});
+                                 {"flagged_runs", got.flagged}};
+    // The parameters calibration moves, in SI: name_pa, name_deg or name (tools/compare_studies.py reads them).
+    for_each_material_param(m, [&](const ParamInfo& p, const Real& v) {
+      if (p.role == ParamRole::kNone || !material_uses(m, p)) return;
+      const std::string unit = p.unit;
+      row[std::string(p.name) + (unit == "Pa" ? "_pa" : unit == "deg" ? "_deg" : "")] = v;
+    });
+    row["worst_error_in_tolerances"] = worst;
+    log["iterations"].push_back(row);
     if (got.failed > 0 || !measured(o, got)) {
       outcome = "failed";
       why = got.failed > 0 ? std::to_string(got.failed) + " run(s) of iteration " + std::to_string(iter) +

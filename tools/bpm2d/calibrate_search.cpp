@@ -6,15 +6,24 @@
 #include "engine/error.hpp"
 #include "kernels/det_math.hpp"
 #include "run_results.hpp"
-#include "tools/scene/scripts.hpp"
 
 namespace bpm::cli {
 
 Material apply(const Material& m0, const Factors& f) {
   Material m = m0;
   m.name = m0.name + "_calibrated";
+  constexpr double kDeg = 0.017453292519943295;
   for_each_material_param(m, [&](const ParamInfo& p, Real& v) {
-    if (p.role != ParamRole::kNone) v *= f.of(p.role);
+    if (p.role == ParamRole::kFrictionAngle) {
+      // Its tangent scaled; a start of 0 stays 0 (no Coulomb term to raise), and a move
+      // stops at kMaxFrictionAngle (or at the start's angle, if that was already above it).
+      const double t = det::sin(v * kDeg) / det::cos(v * kDeg) * f.friction;
+      if (v > 0) v = std::min(det::atan2(t, 1.0) / kDeg, std::max<double>(v, kMaxFrictionAngle));
+    } else if (p.role == ParamRole::kSlitFraction) {
+      v = std::clamp<double>(v + f.slit, 0, std::max<double>(v, kMaxSlitFraction));
+    } else if (p.role != ParamRole::kNone) {
+      v *= f.of(p.role);
+    }
   });
   return m;
 }
@@ -48,6 +57,15 @@ double shear_to_tensile(const Material& m) {
     if (p.role == ParamRole::kStrength) tensile += v;
   });
   return shear / tensile;
+}
+
+// The start's value of the parameter with that role that its laws use (NaN: none has one).
+double role_value(const Material& m, ParamRole role) {
+  double out = NAN;
+  for_each_material_param(m, [&](const ParamInfo& p, const Real& v) {
+    if (p.role == role && material_uses(m, p)) out = v;
+  });
+  return out;
 }
 
 constexpr double kMaxLogStep = 1.0986;     // ln 3: the moduli and strengths move at most 3x an iteration
@@ -115,20 +133,50 @@ Factors next_factors(const CalibrateOptions& o, const Material& m0, const Factor
     double ratio = f.shear / f.tensile;  // tau_c / sigma_c over the start's
     if (bts && ucs) {
       const double prev_ratio = have ? s.prev.shear / s.prev.tensile : ratio;
-      s.ratio_power = secant(have, det::log(ratio / prev_ratio), det::log((m.ucs / m.bts) / (s.prev_m.ucs / s.prev_m.bts)),
-                             s.ratio_power, Search{}.ratio_power);
-      const double want = det::log((o.ucs_mpa / o.bts_mpa) / (m.ucs / m.bts)) / s.ratio_power;
+      const double d_ratio_of_strengths = det::log((m.ucs / m.bts) / (s.prev_m.ucs / s.prev_m.bts));
+      s.ratio_power = secant(have, det::log(ratio / prev_ratio), d_ratio_of_strengths, s.ratio_power, Search{}.ratio_power);
+      // A slit move of more than 0.05 is read (the ratio unchanged by it: one lever a step).
+      // Slits raise UCS/BTS only where the unbonded joints' compression and friction keep
+      // the specimen's structure; where they lowered it, no slit fraction reaches the target.
+      if (have && std::abs(f.slit - s.prev.slit) > 0.05 && std::isfinite(d_ratio_of_strengths)) {
+        const double power = d_ratio_of_strengths / (f.slit - s.prev.slit);
+        if (!(power > 0))
+          throw Error("--target-ucs " + number(o.ucs_mpa) + " with --target-bts " + number(o.bts_mpa) + ": out of reach: "
+                      "UCS/BTS = " + number(m.ucs / m.bts) + " measured with the shear-to-tensile strength ratio at its "
+                      "bound " + number(kStrengthRatioHi) + ", and a slit fraction raised by " +
+                      number(f.slit - s.prev.slit) + " lowered UCS/BTS (from " + number(s.prev_m.ucs / s.prev_m.bts) +
+                      "); ask UCS and BTS nearer the measured ratio, or change what the calibration does not move "
+                      "(fj_install_gap, fj_friction, fj_elements)");
+        s.slit_power = std::clamp(power, 0.5 * Search{}.slit_power, 2 * Search{}.slit_power);
+      }
+      const double needed_log = det::log((o.ucs_mpa / o.bts_mpa) / (m.ucs / m.bts));
+      const double want = needed_log / s.ratio_power;
       const double start_ratio = shear_to_tensile(m0);
-      // Out of reach: the ratio the measured power asks for lies more than 2x past a bound.
       const double absolute = ratio * det::exp(want) * start_ratio;
-      ratio *= det::exp(std::clamp(want, -kMaxLogRatioStep, kMaxLogRatioStep));
-      if (absolute < kStrengthRatioLo / 2 || absolute > 2 * kStrengthRatioHi || ratio * start_ratio < kStrengthRatioLo ||
-          ratio * start_ratio > kStrengthRatioHi)
-        throw Error("--target-ucs " + number(o.ucs_mpa) + " with --target-bts " + number(o.bts_mpa) + ": out of reach: "
-                    "UCS/BTS = " + number(o.ucs_mpa / o.bts_mpa) + " asked, " + number(m.ucs / m.bts) + " measured; the "
-                    "bonded law \"" + m0.bond_model + "\" would need a shear-to-tensile strength ratio of " + number(absolute) +
-                    ", outside [" + number(kStrengthRatioLo) + ", " + number(kStrengthRatioHi) +
-                    "]; ask UCS and BTS nearer the measured ratio, or one of them");
+      const double start_slit = role_value(m0, ParamRole::kSlitFraction);
+      const bool slits = std::isfinite(start_slit);  // the law has a slit fraction to raise
+      if (slits && want > 0 && ratio * start_ratio >= kStrengthRatioHi * 0.9999) {
+        // The strengths' ratio at its bound: the rest of the way by slits, which weaken
+        // compression less than tension (broken-off joints still carry compression).
+        if (start_slit + f.slit >= kMaxSlitFraction * 0.9999)
+          throw Error("--target-ucs " + number(o.ucs_mpa) + " with --target-bts " + number(o.bts_mpa) + ": out of reach: "
+                      "UCS/BTS = " + number(o.ucs_mpa / o.bts_mpa) + " asked, " + number(m.ucs / m.bts) + " measured "
+                      "with the shear-to-tensile strength ratio at its bound " + number(kStrengthRatioHi) +
+                      " and the slit fraction at " + number(kMaxSlitFraction) + "; ask UCS and BTS nearer the measured ratio");
+        n.slit = f.slit + std::clamp(needed_log / s.slit_power, 0.0, 0.2);
+      } else {
+        ratio *= det::exp(std::clamp(want, -kMaxLogRatioStep, kMaxLogRatioStep));
+        const bool past = absolute < kStrengthRatioLo / 2 || (absolute > 2 * kStrengthRatioHi && !slits);
+        if (past || ratio * start_ratio < kStrengthRatioLo || (ratio * start_ratio > kStrengthRatioHi && !slits))
+          throw Error("--target-ucs " + number(o.ucs_mpa) + " with --target-bts " + number(o.bts_mpa) + ": out of reach: "
+                      "UCS/BTS = " + number(o.ucs_mpa / o.bts_mpa) + " asked, " + number(m.ucs / m.bts) + " measured; the "
+                      "bonded law \"" + m0.bond_model + "\" would need a shear-to-tensile strength ratio of " + number(absolute) +
+                      ", outside [" + number(kStrengthRatioLo) + ", " + number(kStrengthRatioHi) +
+                      "]; ask UCS and BTS nearer the measured ratio, or one of them");
+        ratio = std::min(ratio, kStrengthRatioHi / start_ratio);
+        // The friction angle's tangent moves with the ratio (both raise UCS over BTS).
+        n.friction = f.friction * ratio / (f.shear / f.tensile);
+      }
     }
     const double new_level = level * det::exp(step);
     n.tensile = new_level / std::sqrt(ratio);

@@ -27,18 +27,29 @@ struct Factors {
   double modulus = 1;  // ParamRole::kStiffness (contact_modulus, pb_modulus, ...)
   double ratio = 1;    // ParamRole::kStiffnessRatio (kn_over_ks, pb_kn_over_ks, ...)
   double tensile = 1;  // ParamRole::kStrength (pb_tensile_mean and _std, ...)
-  double shear = 1;    // ParamRole::kShearStrength (pb_shear_mean and _std, ...)
+  double shear = 1;    // ParamRole::kShearStrength (pb_shear_mean and _std, fj_cohesion_mean and _std)
+  // ParamRole::kFrictionAngle (fj_friction_angle): its tangent scales with shear / tensile,
+  // the shear-to-tensile ratio's move, as a Coulomb strength c + sigma tan(phi) rises with both.
+  double friction = 1;
+  double slit = 0;  // ParamRole::kSlitFraction (fj_slit_fraction): added to the start's
   double of(ParamRole role) const {
     switch (role) {
       case ParamRole::kStiffness: return modulus;
       case ParamRole::kStiffnessRatio: return ratio;
       case ParamRole::kStrength: return tensile;
       case ParamRole::kShearStrength: return shear;
+      case ParamRole::kFrictionAngle:
+      case ParamRole::kSlitFraction:
       case ParamRole::kNone: break;
     }
     return 1;
   }
 };
+
+// The friction angles and slit fractions a move keeps to (degrees; share of the joints):
+// past 60 degrees a local friction makes joints that never slip, past 0.8 a slit fraction
+// leaves too few joints for a bonded material.
+constexpr double kMaxFrictionAngle = 60, kMaxSlitFraction = 0.8;
 
 // What an iteration measured: the mean over the seeds and its standard error.
 struct Measured {
@@ -68,6 +79,7 @@ struct Search {
   double e_ratio_slope = -0.8;  // d ln E / d ln(kn/ks) at fixed moduli (softer shear springs: lower E)
   double strength_power = 1;    // d ln(BTS or UCS) / d ln(strengths), both moved together
   double ratio_power = 0.5;     // d ln(UCS/BTS) / d ln(tau_c / sigma_c)
+  double slit_power = 0.25;     // d ln(UCS/BTS) / d (slit fraction)
 };
 
 // The next factors (calibrate_search.cpp); throws an Error naming the target when it

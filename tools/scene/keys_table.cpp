@@ -13,6 +13,8 @@ const char* role_name(ParamRole r) {
     case ParamRole::kStiffnessRatio: return "stiffness ratio";
     case ParamRole::kStrength: return "strength";
     case ParamRole::kShearStrength: return "shear strength";
+    case ParamRole::kFrictionAngle: return "friction angle";
+    case ParamRole::kSlitFraction: return "slit fraction";
     case ParamRole::kNone: break;
   }
   return "";
