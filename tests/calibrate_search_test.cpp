@@ -80,7 +80,7 @@ TEST_CASE("calibrate: UCS/BTS below its target raises cohesion/tensile and the f
   CHECK(n.slit == 0);
 }
 
-TEST_CASE("calibrate: with cohesion/tensile at its bound the flat joint's slits carry the rest; then out of reach",
+TEST_CASE("calibrate: with cohesion/tensile at its bound the flat joint's slits carry the rest, then out of reach",
           "[calibrate]") {
   const Material m0 = flat_jointed(10);  // at kStrengthRatioHi
   Search s;

@@ -96,7 +96,7 @@ TEST_CASE("a disc pressed on a wall and pushed sideways slips at mu*Fn", "[conta
   CHECK(std::abs(fx - mu * fn) / (mu * fn) < 1e-9);
 }
 
-TEST_CASE("contact_model none: overlapping discs carry no force; a bond still pulls; a wall of its own stiffness pushes",
+TEST_CASE("contact_model none: overlapping discs carry no force, a bond still pulls, a wall of its own stiffness pushes",
           "[contact]") {
   const Real r = 1e-3, rho = 2500;
   Material m = plain_material(1e9, 0.5, 1.7, rho);

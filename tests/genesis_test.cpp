@@ -9,7 +9,7 @@
 
 using namespace bpm;
 
-TEST_CASE("<R^2> and N follow the spec's formulas; the 54 mm disc check", "[genesis]") {
+TEST_CASE("<R^2> and N follow the spec's formulas, and the 54 mm disc check", "[genesis]") {
   // <R^2> = (Rmax^3 - Rmin^3) / (3 (Rmax - Rmin)): the mean of R^2 for R uniform.
   const double rmin = 0.27e-3, rmax = 0.27e-3 * 1.56;
   CHECK(mean_square_radius(rmin, rmax) ==

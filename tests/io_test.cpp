@@ -55,7 +55,7 @@ std::vector<T> read(H5::H5File& f, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("run.h5 written then read back equal; the XDMF names only existing datasets", "[io]") {
+TEST_CASE("run.h5 written then read back equal, and the XDMF names only existing datasets", "[io]") {
   const fs::path dir = temp_dir("runfile");
   Simulation sim = loaded_specimen();
   sim.step(200);

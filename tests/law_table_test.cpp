@@ -4,6 +4,7 @@
 // disagrees with its force is caught.
 #include <catch2/catch.hpp>
 
+#include "engine/feature_dispatch.hpp"
 #include "law_table.hpp"
 
 using namespace bpm;
@@ -63,9 +64,20 @@ TEST_CASE("every bonded law: installation, force, stiffness, energy and failure 
 TEST_CASE("every pair of laws: its state round-trips a checkpoint", "[laws][io]") {
   ContactModels::for_each([&](auto contact) {
     BondModels::for_each([&](auto bond) {
-      const std::string c = decltype(contact)::type::kName, b = decltype(bond)::type::kName;
+      using Model = typename decltype(contact)::type;
+      using Bond = typename decltype(bond)::type;
+      const std::string c = Model::kName, b = Bond::kName;
       INFO(c << " + " << b);
-      CHECK(joined(state_round_trip(c, b)) == "");
+      if constexpr (kLawsPair<Model, Bond>) {
+        CHECK(joined(state_round_trip(c, b)) == "");
+      } else {
+        // A pairing the engine does not run (a flat joint over no contact law): refused
+        // when the material is validated, so no run, and no checkpoint, can hold it.
+        Material m = table1_concrete();
+        m.contact_model = c;
+        m.bond_model = b;
+        CHECK_THROWS_WITH(validate_material(m), Catch::Contains("contact_model"));
+      }
     });
   });
 }

@@ -79,7 +79,7 @@ TEST_CASE("loading control doubles while quiet, halves when loud, holds between,
   CHECK(c.velocity() == v);
 }
 
-TEST_CASE("loading control: onset 0 ends at the first broken bond; constant never speeds up", "[loading]") {
+TEST_CASE("loading control: onset 0 ends at the first broken bond, constant never speeds up", "[loading]") {
   LoadingControl first(LoadingSpec{.mode = Loading::kQuasiStatic, .crack_onset = 0}, 1.0);
   first.update({.broken_fraction = 0, .kinetic = 0, .elastic = 1});
   CHECK(first.velocity() == 2.0);
