@@ -16,6 +16,9 @@ import os
 import statistics as st
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import biaxial_envelope  # noqa: E402  (bench/biaxial_envelope.py: the envelope fit)
+
 
 def summaries(pattern):
     out = []
@@ -35,14 +38,9 @@ def stat(values):
 
 
 def fit(points):
-    n = len(points)
-    sx = sum(p[0] for p in points); sy = sum(p[1] for p in points)
-    sxx = sum(p[0] ** 2 for p in points); sxy = sum(p[0] * p[1] for p in points)
-    k = (n * sxy - sx * sy) / (n * sxx - sx * sx)
-    sc = (sy - k * sx) / n
-    sin_phi = (k - 1) / (k + 1)
-    c = sc * (1 - sin_phi) / (2 * math.sqrt(1 - sin_phi ** 2))
-    return {"cohesion_mpa": c, "friction_angle_deg": math.degrees(math.asin(sin_phi)), "sigma_c_mpa": sc, "k": k}
+    """The Mohr-Coulomb fit of bench/biaxial_envelope.py, as a dict."""
+    c, phi, sc, k, _ = biaxial_envelope.fit(points)
+    return {"cohesion_mpa": c, "friction_angle_deg": phi, "sigma_c_mpa": sc, "k": k}
 
 
 def material_row(root, mat):
