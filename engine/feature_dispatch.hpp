@@ -18,15 +18,14 @@ void with_bool(bool b, Fn&& fn) {
   else fn(std::false_type{});
 }
 
-// fn(Features<...>{}) for the run's switches; bonds imply shear.
+// fn(Features<...>{}) for the run's switches; bonds imply shear. Damping is not among
+// them: it acts in the integration alone, which step_loop picks at run time
+// (engine/step_loop.hpp), so it does not double the loop's instantiations.
 template <class Fn>
 void with_features(const FeatureSet& f, Fn&& fn) {
   auto rest = [&](auto shear, auto bonds) {
-    with_bool(f.damping, [&](auto damping) {
-      with_bool(f.energy, [&](auto energy) {
-        fn(Features<decltype(shear)::value, decltype(bonds)::value, decltype(damping)::value,
-                    decltype(energy)::value>{});
-      });
+    with_bool(f.energy, [&](auto energy) {
+      fn(Features<decltype(shear)::value, decltype(bonds)::value, false, decltype(energy)::value>{});
     });
   };
   if (f.bonds) rest(std::true_type{}, std::true_type{});

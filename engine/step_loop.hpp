@@ -97,16 +97,26 @@ std::int64_t step_loop(World& w, const ContactLaw<Model>& law_tables, const Bond
     const Real dt_v = w.dt_prev > 0 ? Real(0.5) * (w.dt_prev + w.dt) : w.dt;
     const StepConstants k{w.dt, dt_v, w.settings.damping, w.settings.gravity_x, w.settings.gravity_y,
                           w.particles.has_external_forces(), w.skin};
-    IntegrateResult ir = be.ordered_blocks<IntegrateResult>(pv.n, [=](Index begin, Index end) BPM_LOOP_BODY {
-      return integrate_block<F>(pv, cv, wcv, g, k, begin, end);
-    });
-    if (w.clumps.size() > 0) {
-      const ClumpView clv = w.clumps.view();
-      const ClumpMemberView cmv = w.clumps.members();
-      ir += be.ordered_blocks<IntegrateResult>(clv.n, [=](Index begin, Index end) BPM_LOOP_BODY {
-        return clump_block<F>(clv, cmv, pv, k, begin, end);
+    // Local damping (docs/physics.md "Damping") acts here alone: the integration comes in
+    // two instantiations, picked by the run's switch, and the contact pass above in one
+    // (F never has kDamping; engine/feature_dispatch.hpp), which halves the step loop's
+    // compile time at the same bits.
+    auto integrate = [&]<class FI>(std::type_identity<FI>) {
+      IntegrateResult r = be.ordered_blocks<IntegrateResult>(pv.n, [=](Index begin, Index end) BPM_LOOP_BODY {
+        return integrate_block<FI>(pv, cv, wcv, g, k, begin, end);
       });
-    }
+      if (w.clumps.size() > 0) {
+        const ClumpView clv = w.clumps.view();
+        const ClumpMemberView cmv = w.clumps.members();
+        r += be.ordered_blocks<IntegrateResult>(clv.n, [=](Index begin, Index end) BPM_LOOP_BODY {
+          return clump_block<FI>(clv, cmv, pv, k, begin, end);
+        });
+      }
+      return r;
+    };
+    using Damped = Features<F::kShear, F::kBonds, true, F::kEnergy>;
+    const IntegrateResult ir =
+        w.features.damping ? integrate(std::type_identity<Damped>{}) : integrate(std::type_identity<F>{});
     const double wall_work = move_walls(w);
     if constexpr (kPeriodic) deform_cell(w, w.dt);
     t1 = clock_ticks();

@@ -129,7 +129,8 @@ Real servo_cell_to(Simulation& sim, const GenesisSpec& spec, Real stress, std::i
   return 0.5 * (s.stress_xx + s.stress_yy);
 }
 
-GenesisReport build_periodic_specimen(Simulation& sim, const GenesisSpec& spec, Index material) {
+GenesisReport build_periodic_specimen(Simulation& sim, const GenesisSpec& spec, Index material,
+                                      const GenesisStageHook& stage) {
   const auto t0 = std::chrono::steady_clock::now();
   if (spec.clump_fraction > 0)
     fail_value("clump_fraction", spec.clump_fraction, "is not supported in a periodic cell yet",
@@ -142,9 +143,11 @@ GenesisReport build_periodic_specimen(Simulation& sim, const GenesisSpec& spec, 
   const Real mu = sim.materials().at(material).friction;
   r.expected_count = disc_count_for(vs.width * vs.height, spec.porosity, spec.rmin, spec.rmin * spec.size_ratio);
   // 1. packing in the cell at rest, friction 0.
+  stage("packing");
   pack_periodic_cell(sim, vs);
   r.packed_count = sim.n_particles();
   // 2. isotropic stress: the cell's servo, both axes.
+  stage("isotropic stress");
   r.isotropic_stress = servo_cell_to(sim, spec, spec.isotropic_stress, 10 * spec.max_relax_steps);
   const PeriodicCellState c2 = sim.periodic_cell();
   const Real band = spec.stress_tolerance * spec.isotropic_stress;
@@ -160,6 +163,7 @@ GenesisReport build_periodic_specimen(Simulation& sim, const GenesisSpec& spec, 
   sim.set_cell_control(1, hold);
   r.floaters_left = 0;
   if (spec.min_contacts > 0) {
+    stage("floaters");
     eliminate_floaters(sim, spec);
     // The grown floaters raise the cell's stress far above the target (see the vessel's
     // step 3): the servo brings it back before bonding, then holds the cell again.
@@ -171,6 +175,7 @@ GenesisReport build_periodic_specimen(Simulation& sim, const GenesisSpec& spec, 
     r.bonding_stress = r.isotropic_stress;
   }
   // 4. bonds, material friction, the cell's stress released (the walls' removal), relaxed.
+  stage("bonds and release");
   if (spec.install_bonds) {
     sim.step(1);
     r.bonds_installed = sim.install_bonds({.max_gap = spec.bond_gap});
@@ -192,7 +197,9 @@ GenesisReport build_periodic_specimen(Simulation& sim, const GenesisSpec& spec, 
 
 }  // namespace
 
-GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index material) {
+GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index material,
+                             const GenesisStageHook& on_stage) {
+  const GenesisStageHook stage = on_stage ? on_stage : [](const char*) {};
   if (!(spec.isotropic_stress > 0))
     fail_value("isotropic_stress", spec.isotropic_stress, "must be positive", "give Pa, e.g. 0.1e6");
   if (spec.min_contacts < 0)
@@ -200,7 +207,7 @@ GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index mat
   if (sim.n_particles() != 0)
     fail_value("simulation particles", sim.n_particles(), "are already present",
                "build the specimen into an empty simulation");
-  if (spec.periodic) return build_periodic_specimen(sim, spec, material);
+  if (spec.periodic) return build_periodic_specimen(sim, spec, material, stage);
   const auto t0 = std::chrono::steady_clock::now();
   GenesisReport r;
   const VesselSpec vs = vessel_spec_of(spec, material);
@@ -208,12 +215,14 @@ GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index mat
   r.expected_count = disc_count_for(vs.width * vs.height, spec.porosity, spec.rmin,
                                     spec.rmin * spec.size_ratio);
   // 1. vessel packing, friction 0.
+  stage("packing");
   const Vessel vessel = pack_vessel(sim, vs);
   r.packed_count = sim.n_particles();
   // 1b. clumps in place of a fraction of the discs, in the loose packing, so that steps
   // 2 and 3 make the packing with them (a clump of two reaches further than its disc).
   if (replace_by_clumps(sim, spec.clump_fraction, spec.seed) > 0) relax(sim, spec);
   // 2. isotropic stress.
+  stage("isotropic stress");
   IsotropicSpec iso;
   iso.target = spec.isotropic_stress;
   iso.tolerance = spec.stress_tolerance;
@@ -236,6 +245,7 @@ GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index mat
   // edge discs off.
   // The radius servo brings the assembly back to the target before bonding.
   if (spec.min_contacts > 0) {
+    stage("floaters");
     eliminate_floaters(sim, spec);
     r.bonding_stress = install_isotropic_stress(sim, vessel, iso);
     r.floaters_left = count_floaters(sim, spec.min_contacts);
@@ -243,6 +253,7 @@ GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index mat
     r.bonding_stress = r.isotropic_stress;
   }
   // 4. bonds, material friction, walls removed, relaxed.
+  stage("bonds and release");
   if (spec.install_bonds) {
     sim.step(1);  // contact forces of the current configuration, before bonding
     r.bonds_installed = sim.install_bonds({.max_gap = spec.bond_gap});
@@ -268,6 +279,7 @@ GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index mat
   for (std::size_t k = 0; k < ids.size(); ++k)
     if (!member[k] && !spec.shape.contains(x[k], y[k])) outside.push_back(ids[k]);
   if (!outside.empty()) {
+    stage("carving");
     sim.remove_particles(outside);
     relax(sim, spec);
   }

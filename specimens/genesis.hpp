@@ -4,6 +4,7 @@
 // so the cut faces are free surfaces of an already-bonded material, as when PFC
 // users delete balls from a bonded assembly).
 #pragma once
+#include <functional>
 #include <cstdint>
 
 #include "engine/simulation.hpp"
@@ -78,7 +79,12 @@ Index eliminate_floaters(Simulation& sim, const GenesisSpec& spec);
 // Discs (not clump members) with fewer than min_contacts contacts.
 Index count_floaters(const Simulation& sim, int min_contacts);
 
+// Told the name of each genesis stage as it starts ("packing", "isotropic stress", ...),
+// for a progress display; physics never depends on it.
+using GenesisStageHook = std::function<void(const char* stage)>;
+
 // Builds the specimen into `sim` (which holds the material at index `material`).
-GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index material = 0);
+GenesisReport build_specimen(Simulation& sim, const GenesisSpec& spec, Index material = 0,
+                             const GenesisStageHook& on_stage = {});
 
 }  // namespace bpm

@@ -14,6 +14,8 @@ add_executable(bpm_tests
   errors_test.cpp
   flat_joint_test.cpp
   flat_joint_run_test.cpp
+  frame_schedule_test.cpp
+  ${PROJECT_SOURCE_DIR}/tools/scene/frame_schedule.cpp
   genesis_test.cpp
   hertz_contact_test.cpp
   io_test.cpp
@@ -60,7 +62,7 @@ catch_discover_tests(bpm_validation PROPERTIES LABELS validation)
 
 # The command line end to end: outputs readable by h5py, bad scenes exit 2 naming
 # key and line, Ctrl-C leaves a readable run.h5, the hardening regressions of issue #16.
-foreach(script calibrate check_outputs bad_scenes docs_keys facade_only hardening interrupt flag_rules lab_flags packing_files resume scene_keys study_quick)
+foreach(script calibrate check_outputs bad_scenes doc_commands docs_keys facade_only hardening interrupt flag_rules lab_flags movie new_user packing_files resume scene_keys study_quick)
   add_test(NAME cli_${script}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.sh $<TARGET_FILE:bpm2d>
                    ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR})

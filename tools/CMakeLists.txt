@@ -3,6 +3,7 @@
 # are both faces of it.
 add_library(bpm_scene STATIC
   scene/finite_outputs.cpp
+  scene/frame_schedule.cpp
   scene/output_folder.cpp
   scene/progress.cpp
   scene/run_quality.cpp
@@ -18,7 +19,7 @@ target_link_libraries(bpm_scene PUBLIC bpm_specimens bpm_io tomlplusplus::tomlpl
 target_compile_definitions(bpm_scene PRIVATE BPM_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/bpm2d")
 target_link_libraries(bpm_scene PRIVATE ${CMAKE_DL_LIBS})
 # The build tree's own share/bpm2d (found relative to bin/bpm2d and python/, as installed).
-set(_scripts plot_run.py study_report.py plot_calibration.py)
+set(_scripts plot_run.py study_report.py plot_calibration.py make_movie.py)
 set(_copied)
 foreach(s ${_scripts})
   add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/share/bpm2d/${s}
@@ -40,7 +41,8 @@ if(BPM_BUILD_TOOLS)
     bpm2d/executor.cpp
     bpm2d/demo_command.cpp
     bpm2d/lab_commands.cpp
-    bpm2d/study_command.cpp)
+    bpm2d/study_command.cpp
+    bpm2d/suggest.cpp)
   target_link_libraries(bpm2d PRIVATE bpm_scene bpm_io CLI11::CLI11 nlohmann_json::nlohmann_json bpm_options
                                       hdf5::hdf5_cpp hdf5::hdf5)
   # The MPI executor (`--executor mpi`, tools/bpm2d/executor_mpi.cpp) where OpenMPI's

@@ -23,12 +23,14 @@ import re
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import EllipseCollection, LineCollection  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 
 def curve(out, h5, summary):
     hist = h5["history"]
     test = summary.get("test", "")
-    fig, ax = plt.subplots(figsize=(6.5, 4))
+    fig, ax = plt.subplots(figsize=(6.5, 4.6))
+    legend_axes = []  # second axes whose entries join the one legend, below the plot
     if test == "direct_shear":
         x = hist["shear_displacement"][:] * 1e3
         y = hist["shear_stress"][:] / 1e6
@@ -67,8 +69,9 @@ def curve(out, h5, summary):
                     label="platen secant 25-50%%: %.2f GPa" % (eb / 1e9))
         if e and test == "ucs":
             nu = summary.get("poisson_ratio")
+            # A 2D (plane) Poisson's ratio may reach 1, not 0.5 as in 3D.
             ax.plot([], [], " ", label="gauge E %.2f GPa%s (tangents at 50%%)"
-                    % (e / 1e9, ", nu %.3f" % nu if nu is not None else ""))
+                    % (e / 1e9, ", nu %.3f (2D bound: 1)" % nu if nu is not None else ""))
         ax.set_xlabel("axial strain (%)" if test == "ucs" else "platen closure / D (%)")
         ax.set_ylabel("stress (MPa)")
         if test == "ucs" and "lateral_strain" in hist:
@@ -85,7 +88,10 @@ def curve(out, h5, summary):
                 ax3.spines["right"].set_position(("axes", 1.18))
                 ax3.plot(x, cracks, color="tab:purple", lw=0.8, label="cracks")
                 ax3.set_ylabel("cracks", color="tab:purple")
-            ax2.legend(loc="lower right", fontsize=7)
+                ax3.yaxis.set_major_locator(MaxNLocator(integer=True))  # a count: whole ticks
+                ax3.set_ylim(bottom=0)
+                legend_axes.append(ax3)
+            legend_axes.append(ax2)
         name = "stress_strain.png"
     else:
         plt.close(fig)
@@ -93,15 +99,19 @@ def curve(out, h5, summary):
     k = int(max(range(len(y)), key=lambda n: y[n])) if len(y) else 0
     if len(y):
         ax.plot([x[k]], [y[k]], "o", color="tab:red", label="peak %.2f MPa" % y[k])
-    title = "%s%s: %d discs" % ("periodic " if summary.get("periodic", 0) == 1 else "", test,
-                                 summary.get("n_particles", 0))
-    if test == "biaxial":
-        title += ", confining %.3g MPa" % (summary.get("confining_stress_pa", 0) / 1e6)
-    ax.set_title(title)
+    title = run_title(h5, summary, "confining %.3g MPa" % (summary.get("confining_stress_pa", 0) / 1e6)
+                      if test == "biaxial" else summary.get("status", "completed"))
+    ax.set_title(title, fontsize=8)
     ax.grid(alpha=0.3)
-    # A UCS curve rises to the upper right, and the second axis's legend sits lower right.
-    ax.legend(loc="upper left" if test == "ucs" else "best", fontsize=8)
+    # One legend below the axes, where no curve runs (inside it covered the stress curve
+    # near the peak, or the crack curve).
+    handles, labels = ax.get_legend_handles_labels()
+    for other in legend_axes:
+        h2, l2 = other.get_legend_handles_labels()
+        handles, labels = handles + h2, labels + l2
+    ax.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, fontsize=7, frameon=False)
     fig.tight_layout()
+    mark_unfinished(fig, summary)
     save(fig, os.path.join(out, name))
     plt.close(fig)
 
@@ -145,6 +155,54 @@ def scene_value(h5, key):
     text = text.decode() if isinstance(text, bytes) else str(text)
     m = re.search(r"^\s*%s\s*=\s*\"?([^\"\n#]+)\"?" % re.escape(key), text, re.M)
     return m.group(1).strip() if m else None
+
+
+def material_name(h5):
+    """The run's material: the scene's [material] name, else the default Table 1."""
+    text = h5["parameters"].attrs.get("scene", "")
+    text = text.decode() if isinstance(text, bytes) else str(text)
+    m = re.search(r"^\[material\]\s*$(.*?)(?=^\[|\Z)", text, re.M | re.S)
+    if not m:
+        return "Table 1 concrete"
+    name = re.search(r"^\s*name\s*=\s*\"([^\"]*)\"", m.group(1), re.M)
+    bond = re.search(r"^\s*bond_model\s*=\s*\"([^\"]*)\"", m.group(1), re.M)
+    label = name.group(1) if name and name.group(1) else "material of the scene"
+    return label + (" (%s bonds)" % bond.group(1) if bond else "")
+
+
+def specimen_size(h5, summary):
+    """Width x height of the specimen in mm, from the first frame (a periodic cell: its size)."""
+    if summary.get("periodic", 0) == 1:
+        return summary.get("cell_width_m", 0) * 1e3, summary.get("cell_height_m", 0) * 1e3
+    frames = sorted(h5["frames"].keys())
+    if not frames:
+        return 0, 0
+    f0 = h5["frames"][frames[0]]
+    x, y, r = f0["x"][:], f0["y"][:], f0["radius"][:]
+    return ((x + r).max() - (x - r).min()) * 1e3, ((y + r).max() - (y - r).min()) * 1e3
+
+
+def run_title(h5, summary, what):
+    """Two title lines: the test, size, particle size and material; the run and the engine."""
+    test = summary.get("test", "")
+    w, h = specimen_size(h5, summary)
+    size = "%.3g mm disc" % w if test == "brazilian" else "%.3g x %.3g mm" % (w, h)
+    first = "%s%s %s, particle size %s, %s" % ("periodic " if summary.get("periodic", 0) == 1 else "", test, size,
+                                               scene_value(h5, "particle_size") or "?", material_name(h5))
+    second = "%s: %d discs, seed %s, bpm2d %s (%s)" % (what, summary.get("n_particles", 0), summary.get("seed", "?"),
+                                                      summary.get("engine_version", "?"), summary.get("git_sha", "?"))
+    return first + "\n" + second
+
+
+def mark_unfinished(fig, summary):
+    """A run that did not complete says so across its picture, with why."""
+    status = summary.get("status", "completed")
+    if status == "completed":
+        return
+    fig.text(0.5, 0.5, status.upper(), ha="center", va="center", fontsize=40, color="tab:red", alpha=0.25,
+             rotation=20, transform=fig.transFigure)
+    fig.text(0.5, 0.005, "%s: %s" % (status, summary.get("stop_reason", "")), ha="center", va="bottom", fontsize=7,
+             color="tab:red", transform=fig.transFigure, wrap=True)
 
 
 def pattern(out, h5, summary):
@@ -202,18 +260,12 @@ def pattern(out, h5, summary):
     ax.set_aspect("equal")
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
-    size = scene_value(h5, "particle_size")
-    rate = scene_value(h5, "platen_velocity")
-    w0 = ((f0["x"][:] + f0["radius"][:]).max() - (f0["x"][:] - f0["radius"][:]).min()) * mm
-    h0 = ((f0["y"][:] + f0["radius"][:]).max() - (f0["y"][:] - f0["radius"][:]).min()) * mm
-    if periodic:
-        w0, h0 = summary.get("cell_width_m", 0) * mm, summary.get("cell_height_m", 0) * mm
-        test = "periodic " + test
-    ax.set_title("%s %.0f x %.0f mm, particle size %s, %s, seed %s\n%d discs, %d cracks" % (
-        test, w0, h0, size or "?", rate or "?", summary.get("seed", "?"), summary.get("n_particles", 0),
-        (summary.get("cracks_tensile") or 0) + (summary.get("cracks_shear") or 0)), fontsize=8)
+    cracks = (summary.get("cracks_tensile") or 0) + (summary.get("cracks_shear") or 0)
+    ax.set_title(run_title(h5, summary, "%d cracks at %s" % (cracks, scene_value(h5, "platen_velocity") or "?")),
+                 fontsize=7)
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=2, fontsize=7, frameon=False)
     fig.tight_layout()
+    mark_unfinished(fig, summary)
     save(fig, os.path.join(out, "failure_pattern.png"))
     plt.close(fig)
 

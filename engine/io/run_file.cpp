@@ -14,8 +14,14 @@
 
 namespace bpm {
 
+// Frames are written to a scratch file beside the run file and copied into it at
+// close(): a run thins its frames as it goes (tools/scene/frame_schedule.hpp), and frames
+// unlinked from run.h5 itself would leave their space behind in it (HDF5 does not shrink
+// a file), doubling its size.
 struct RunFile::Impl {
   H5::H5File file;
+  H5::H5File scratch;
+  bool scratch_open = false;
 };
 
 RunFile::RunFile(const std::string& path, const RunInfo& info)
@@ -47,10 +53,16 @@ RunFile::RunFile(const std::string& path, const RunInfo& info)
 // and leaves the temporary name: a final run.h5 is always a complete one.
 RunFile::~RunFile() {
   try {
-    if (impl_) impl_->file.close();
+    if (impl_) {
+      impl_->file.close();
+      if (impl_->scratch_open) impl_->scratch.close();
+    }
   } catch (...) {
   }
+  std::remove(scratch_path().c_str());
 }
+
+std::string RunFile::scratch_path() const { return temp_path_ + ".frames"; }
 
 // HDF5 reports a full disk or an I/O error as an exception of its own: every write
 // turns it into WriteFailure naming the temporary file.
@@ -163,8 +175,13 @@ void write_frame_cracks(H5::Group& frame, const Simulation& sim) {
 void RunFile::write_frame(const Simulation& sim) {
   guarded([&] {
     char name[32];
-    std::snprintf(name, sizeof name, "/frames/%06zu", frames_.size());
-    H5::Group g = impl_->file.createGroup(name);
+    std::snprintf(name, sizeof name, "/frames/%06zu", frames_named_++);
+    if (!impl_->scratch_open) {
+      impl_->scratch = H5::H5File(scratch_path(), H5F_ACC_TRUNC);
+      impl_->scratch.createGroup("/frames");
+      impl_->scratch_open = true;
+    }
+    H5::Group g = impl_->scratch.createGroup(name);
     h5::describe(g, "", "the state at one sample (attributes step, time, n_particles, n_cracks)");
     h5::write_attribute<std::int64_t>(g, "step", sim.step_count());
     h5::write_attribute<double>(g, "time", sim.time());
@@ -241,12 +258,50 @@ void RunFile::write_bonds_and_cracks(const Simulation& sim) {
   });
 }
 
+void RunFile::drop_frames(const std::vector<std::size_t>& which) {
+  guarded([&] {
+    std::vector<FrameRecord> rest;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+      if (k < which.size() && which[k] == i) {
+        // Unlinked, its space goes back to the file's free-space manager and the
+        // frames written after it reuse it.
+        impl_->scratch.unlink(frames_[i].group);
+        ++k;
+      } else {
+        rest.push_back(std::move(frames_[i]));
+      }
+    }
+    frames_ = std::move(rest);
+  });
+}
+
 void RunFile::flush() {
-  guarded([&] { impl_->file.flush(H5F_SCOPE_GLOBAL); });
+  guarded([&] {
+    impl_->file.flush(H5F_SCOPE_GLOBAL);
+    if (impl_->scratch_open) impl_->scratch.flush(H5F_SCOPE_GLOBAL);
+  });
 }
 
 void RunFile::close() {
   if (!impl_) return;
+  // The frames kept, copied from the scratch file and numbered 000000 .. n-1 in order,
+  // whatever was dropped between them (H5Ocopy copies the compressed chunks as they are).
+  guarded([&] {
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+      char name[32];
+      std::snprintf(name, sizeof name, "/frames/%06zu", i);
+      if (H5Ocopy(impl_->scratch.getId(), frames_[i].group.c_str(), impl_->file.getId(), name, H5P_DEFAULT,
+                  H5P_DEFAULT) < 0)
+        throw H5::FileIException("RunFile::close", "copying frame " + frames_[i].group + " failed");
+      frames_[i].group = name;
+    }
+    if (impl_->scratch_open) {
+      impl_->scratch.close();
+      impl_->scratch_open = false;
+    }
+  });
+  std::remove(scratch_path().c_str());
   guarded([&] { impl_->file.close(); });
   impl_.reset();
   commit_temporary(path_);

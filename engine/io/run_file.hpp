@@ -53,6 +53,9 @@ class RunFile {
   // Appends the rows not yet written under /history (one dataset per named column).
   void append_history(const std::vector<SeriesInfo>& series, const std::vector<std::vector<double>>& columns);
   void write_frame(const Simulation& sim);
+  // Removes the frames at these indices of frames() (ascending); close() writes the rest
+  // as 000000 .. n-1 in order.
+  void drop_frames(const std::vector<std::size_t>& which);
   // Final tables: /bonds (every disc-disc pair with a bond: the ids and the bond's
   // columns) and /cracks.
   void write_bonds_and_cracks(const Simulation& sim);
@@ -68,6 +71,8 @@ class RunFile {
   std::string path_, temp_path_;
   std::size_t history_rows_ = 0;
   std::vector<FrameRecord> frames_;
+  std::size_t frames_named_ = 0;  // frames ever written: the next one's name
+  std::string scratch_path() const;
   template <class Body>
   void guarded(Body&& body);
 };

@@ -97,8 +97,9 @@ void write_piece(const std::string& path, VtpFormat format, std::int64_t points,
 
 void VtpSeries::write_frame(const Simulation& sim) {
   char discs[64], cracks[64];
-  std::snprintf(discs, sizeof discs, "discs_%06zu.vtp", entries_.size());
-  std::snprintf(cracks, sizeof cracks, "cracks_%06zu.vtp", entries_.size());
+  std::snprintf(discs, sizeof discs, "discs_%06zu.vtp", named_);
+  std::snprintf(cracks, sizeof cracks, "cracks_%06zu.vtp", named_);
+  ++named_;
   auto col = [&](const char* name) { return sim.column<Real>(Store::kParticles, name); };
   auto col32 = [&](const char* name) { return sim.column<Real32>(Store::kParticles, name); };
   const std::size_t n = static_cast<std::size_t>(sim.n_particles());
@@ -128,6 +129,21 @@ void VtpSeries::write_frame(const Simulation& sim) {
                  make_array("Lines", "offsets", 1, offsets)});
   }
   entries_.push_back({sim.time(), discs, cracks});
+}
+
+void VtpSeries::drop(const std::vector<std::size_t>& which) {
+  std::vector<Entry> rest;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    if (k < which.size() && which[k] == i) {
+      std::remove((folder_ + "/" + entries_[i].discs).c_str());
+      std::remove((folder_ + "/" + entries_[i].cracks).c_str());
+      ++k;
+    } else {
+      rest.push_back(entries_[i]);
+    }
+  }
+  entries_ = std::move(rest);
 }
 
 void VtpSeries::finish() const {

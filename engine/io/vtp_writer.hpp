@@ -18,6 +18,8 @@ class VtpSeries {
   explicit VtpSeries(std::string folder, VtpFormat format = VtpFormat::kBinary)
       : folder_(std::move(folder)), format_(format) {}
   void write_frame(const Simulation& sim);
+  // Removes the frames at these indices (ascending) and their files.
+  void drop(const std::vector<std::size_t>& which);
   void finish() const;  // writes series.pvd
   std::size_t frames() const { return entries_.size(); }
 
@@ -29,6 +31,7 @@ class VtpSeries {
   std::string folder_;
   VtpFormat format_;
   std::vector<Entry> entries_;
+  std::size_t named_ = 0;  // frames ever written: the next one's file number
 };
 
 }  // namespace bpm

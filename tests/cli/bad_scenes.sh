@@ -29,7 +29,7 @@ shape = "rectangle"
 width = true
 height = "6 mm"
 T
-expect negative_radius "$dir/negative_radius.toml:5: [specimen] particle_size = \"-0.27 mm\": is out of range" <<'T'
+expect negative_radius "$dir/negative_radius.toml:5: [specimen] particle_size = \"-0.27 mm\": must be > 0; give a value in (0, 1]" <<'T'
 [specimen]
 shape = "rectangle"
 width = "3 mm"
@@ -60,7 +60,7 @@ height = "6 mm"
 kind = "triaxial"
 T
 # Issue #16 item 1: an integer beyond 2^53 for a float key aborted (bad_optional_access).
-expect huge_integer "$dir/huge_integer.toml:5: [specimen] porosity = 10000000000000000: is out of range" <<'T'
+expect huge_integer "$dir/huge_integer.toml:5: [specimen] porosity = 10000000000000000: must be at most 1" <<'T'
 [specimen]
 shape = "rectangle"
 width = "3 mm"

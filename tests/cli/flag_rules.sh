@@ -17,13 +17,15 @@ height = "12 mm"'
 scene() {  # $1 specimen body, $2 test body, $3 run body, $4 output body
   printf '[specimen]\n%s\n[test]\nkind = "%s"\n%s\n[run]\n%s\n[output]\n%s\n' "$1" "${5:-ucs}" "$2" "$3" "$4"
 }
+# re TEXT: TEXT as an extended regular expression matching itself.
+re() { sed 's/[][\.*^$()+?{}|]/\\&/g' <<<"$1"; }
 # row FLAG_TEST FLAG VALUE RANGE_SHOWN  TABLE KEY SCENE_VALUE SCENE_RANGE
 row() {
   local test=$1 flag=$2 value=$3 shown=$4 table=$5 key=$6 svalue=$7 srange=$8
   local msg rc
   msg=$("$bin" "$test" "$flag" "$value" --out o 2>&1); rc=$?
-  if [[ $rc -ne 2 ]] || ! grep -qF -- "$flag = $value: is out of range; give a value in $shown" <<<"$msg" &&
-     ! grep -qF -- "$flag = $value: is out of range; give an integer in $shown" <<<"$msg"; then
+  if [[ $rc -ne 2 ]] || ! grep -qE -- "$(re "$flag = $value"): must be [^;]*; $(re "give a value in $shown")" <<<"$msg" &&
+     ! grep -qE -- "$(re "$flag = $value"): must be [^;]*; $(re "give an integer in $shown")" <<<"$msg"; then
     echo "FAIL flag $test $flag $value: rc $rc: $msg"; fails=$((fails + 1))
   fi
   local spec="$base_specimen" tst="" run="" out="" kind=ucs
@@ -39,7 +41,7 @@ diameter = "10 mm"'; kind=brazilian; }
   esac
   scene "$spec" "$tst" "$run" "$out" "$kind" > s.toml
   msg=$("$bin" check s.toml 2>&1); rc=$?
-  if [[ $rc -ne 2 ]] || ! grep -qF -- "[$table] $key = $svalue: is out of range; give " <<<"$msg" ||
+  if [[ $rc -ne 2 ]] || ! grep -qE -- "$(re "[$table] $key = $svalue"): must be [^;]*; give " <<<"$msg" ||
      ! grep -qF -- "$srange" <<<"$msg"; then
     echo "FAIL scene [$table] $key = $svalue: rc $rc: $msg"; fails=$((fails + 1))
   fi

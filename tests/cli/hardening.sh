@@ -114,7 +114,7 @@ with h5py.File(d + "/run.h5", "r") as f: f.visititems(visit)
 assert not bad, bad
 PY
 printf '[material]\npb_radius_multiplier = 1e-308\n[specimen]\nshape = "rectangle"\nwidth = "3 mm"\nheight = "6 mm"\n' > lam.toml
-expect "6 lambda 1e-308" 2 "[material] pb_radius_multiplier = 1e-308: is out of range" "$bin" check lam.toml
+expect "6 lambda 1e-308" 2 "[material] pb_radius_multiplier = 1e-308: must be >= 0.001; give a value in [0.001, 100]" "$bin" check lam.toml
 printf '[material]\ncontact_modulus = "1e-300 Pa"\n[specimen]\nshape = "rectangle"\nwidth = "3 mm"\nheight = "6 mm"\n' > mod.toml
 expect "6 extreme modulus" 2 "contact_modulus" "$bin" check mod.toml
 
@@ -140,7 +140,7 @@ expect "7 check a missing packing" 2 "nothere.csv: does not exist" "$bin" check 
 expect "8 check /dev/zero" 2 "is not a regular file" "$bin" check /dev/zero
 expect "8 tiny time-step factor (flag)" 2 "--timestep-factor" "$bin" ucs $small --timestep-factor 1e-5 --out o_tf
 printf '[specimen]\nshape = "rectangle"\nwidth = "3 mm"\nheight = "6 mm"\n[run]\ntimestep_factor = 1e-5\n' > tf.toml
-expect "8 tiny time-step factor (scene)" 2 "[run] timestep_factor = 1e-05: is out of range" "$bin" check tf.toml
+expect "8 tiny time-step factor (scene)" 2 "[run] timestep_factor = 1e-05: must be >= 0.001" "$bin" check tf.toml
 expect "8 tiny velocity" 2 "the test needs about" "$bin" ucs $small --velocity 1e-9 --out o_v
 packing_scene frames two.csv none "[output]
 frames_every = 9223372036854775807"
@@ -155,7 +155,7 @@ grep -q '"seed": 18446744073709551615,' o_smax/summary.json && ok "8 seed stored
 printf '0,0,0.001\n0.0005,0,0.001\n' > ov.csv; packing_scene ov ov.csv
 expect "9 overlapping packing" 2 "overlap by 1.5 of the smaller radius" "$bin" run ov.toml --out o_ov
 printf '[material]\ndensity = "1e-20 kg/m3"\n[specimen]\nshape = "rectangle"\nwidth = "3 mm"\nheight = "6 mm"\n' > dens.toml
-expect "9 tiny density" 2 "[material] density = \"1e-20 kg/m3\": is out of range" "$bin" run dens.toml --out o_dens --no-pictures
+expect "9 tiny density" 2 "[material] density = \"1e-20 kg/m3\": must be >= 1" "$bin" run dens.toml --out o_dens --no-pictures
 # A fixed step far below the stable one: refused by the step count it implies, naming the step.
 printf '[specimen]\nshape = "rectangle"\nwidth = "3 mm"\nheight = "6 mm"\n[run]\nfixed_timestep = 1e-300\n' > dt.toml
 expect "9 tiny fixed time step" 2 "the test needs about" "$bin" run dt.toml --out o_dt --no-pictures

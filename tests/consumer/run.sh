@@ -13,3 +13,9 @@ cmake -S "$here" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUI
 grep "bpm2d 0" "$work/configure.log"
 cmake --build "$work/build" > "$work/build.log"
 "$work/build/collision"
+# The C API from a plain C program built with pkg-config alone, run with no
+# LD_LIBRARY_PATH: the installed pkg-config file's rpath finds the library.
+pc=$(find "$work/prefix" -name bpm2d.pc)
+mkdir -p "$work/c"
+cc "$here/../capi/capi_test.c" -o "$work/c/capi_test" $(PKG_CONFIG_PATH=$(dirname "$pc") pkg-config --cflags --libs bpm2d)
+(cd "$work/c" && env -u LD_LIBRARY_PATH ./capi_test)

@@ -7,6 +7,7 @@ import os
 import pathlib
 import re
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -177,3 +178,32 @@ def test_a_periodic_cell_from_python_holds_the_stress_asked():
     assert c["lx"] < c0["lx"] and c["ly"] < c0["ly"]
     with pytest.raises(Exception, match="axis"):
         sim.set_cell_control("z", strain_rate=1.0)
+
+
+def test_shortcut_errors_name_the_keyword_not_the_flag(tmp_path):
+    # Issue #39 item 3: Python's spelling of each value in its messages; a negative size is
+    # refused, not read as "the default" (it once ran a 25 x 12 mm specimen).
+    with pytest.raises(ValueError, match=re.escape("width=-6: must be > 0 mm")):
+        bpm2d.ucs(width=-6, height=12, out=str(tmp_path / "neg"))
+    with pytest.raises(ValueError, match=re.escape("velocity=0: must be > 0 m/s")):
+        bpm2d.ucs(width=3, height=6, velocity=0, out=str(tmp_path / "v"))
+    with pytest.raises(ValueError, match=re.escape("threads=2000: must be at most 1024")):
+        bpm2d.ucs(width=3, height=6, threads=2000, out=str(tmp_path / "t"))
+    out = str(tmp_path / "twice")
+    bpm2d.ucs(width=3, height=6, seed=2, threads=1, out=out)
+    with pytest.raises(ValueError) as err:
+        bpm2d.ucs(width=3, height=6, seed=2, threads=1, out=out)
+    assert ("out = " + out) in str(err.value) and "overwrite=True" in str(err.value), str(err.value)
+    assert "--out" not in str(err.value) and "--overwrite" not in str(err.value), str(err.value)
+
+
+def test_a_python_without_numpy_is_told_at_import(tmp_path):
+    # Issue #39 item 8: numpy hidden from the import system; importing bpm2d says what is
+    # missing and how to get it, instead of failing later inside a call.
+    hide = tmp_path / "hide"
+    hide.mkdir()
+    (hide / "numpy.py").write_text("raise ImportError('numpy hidden for this test')\n")
+    env = dict(os.environ, PYTHONPATH=str(hide) + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    r = subprocess.run([sys.executable, "-c", "import bpm2d"], env=env, capture_output=True, text=True)
+    assert r.returncode != 0
+    assert "bpm2d needs numpy" in r.stderr and "python3-numpy" in r.stderr, r.stderr

@@ -23,8 +23,10 @@ inline CLI::Validator rule_flag(const std::string& flag, const scene::QuantityRu
         } catch (const std::exception&) {
           return flag + " = " + text + ": is not a number; give a number" + (unit.empty() ? "" : " in " + unit);
         }
+        const std::string shown = unit.empty() ? "" : " " + unit;
         if (!rule.admits(v * scale))
-          return flag + " = " + text + ": is out of range; " + rule.fix(scale, unit.empty() ? "" : (" " + unit).c_str());
+          return flag + " = " + text + ": " + rule.why(v * scale, scale, shown.c_str()) + "; " +
+                 rule.fix(scale, shown.c_str());
         return "";
       },
       rule.fix(scale, unit.empty() ? "" : (" " + unit).c_str()).substr(5));
@@ -41,7 +43,7 @@ inline CLI::Validator rule_flag(const std::string& flag, const scene::IntegerRul
         } catch (const std::exception&) {
           return flag + " = " + text + ": is not an integer; " + rule.fix();
         }
-        if (!rule.admits(v)) return flag + " = " + text + ": is out of range; " + rule.fix();
+        if (!rule.admits(v)) return flag + " = " + text + ": " + rule.why(v) + "; " + rule.fix();
         return "";
       },
       rule.fix().substr(5));

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <unistd.h>
 #include <memory>
 #include <sstream>
@@ -19,6 +20,13 @@
 namespace bpm::cli {
 namespace {
 
+// Help groups, in the order `--help` shows them: what is tested first, how it is
+// loaded, then the outputs and the run's resources.
+constexpr const char* kSpecimenGroup = "Specimen";
+constexpr const char* kLoadingGroup = "Loading and stop";
+constexpr const char* kOutputGroup = "Outputs";
+constexpr const char* kRunGroup = "Run";
+
 // Seeds in the full unsigned 64-bit range, checked on the text: CLI11 itself would wrap
 // -1 and clamp 2^64 to 2^64 - 1 without a word (issue #16 item 8).
 const CLI::Validator kSeedRange(
@@ -33,60 +41,112 @@ const CLI::Validator kSeedRange(
 CLI::Validator width_flag() { return rule_flag("--width", scene::rules::kWidth, 1e-3, "mm"); }
 CLI::Validator height_flag() { return rule_flag("--height", scene::rules::kHeight, 1e-3, "mm"); }
 
-void add_output_flags(CLI::App* cmd, RunOptions& o) {
-  cmd->add_option("--out", o.out_dir, "output folder (default out/<test>)");
-  cmd->add_flag("--overwrite", o.overwrite, "replace a previous run's outputs in --out (else refused)");
-  cmd->add_flag("--quiet", o.quiet, "no progress display or summary line");
-  cmd->add_option("--threads", o.threads, "threads (0: all cores; default: the scene's)")
-      ->check(rule_flag("--threads", scene::rules::kThreads));
-  cmd->add_flag("--vtp", o.vtp, "also write a VTP/PVD series for ParaView (binary appended arrays)");
-  cmd->add_flag("--vtp-ascii", o.vtp_ascii, "the VTP series with its arrays as text (implies --vtp)");
-  cmd->add_flag("--vdb", o.vdb, "also write run.vdb (OpenVDB points and crack density)");
-  cmd->add_flag("--no-pictures", o.no_pictures, "skip the PNG pictures");
-  cmd->add_option("--checkpoint", o.checkpoint, "write a checkpoint of the final state to this file");
-  cmd->add_option("--checkpoint-every", o.checkpoint_every,
-                  "also every N test steps a resumable checkpoint FILE_stepN.h5 beside --checkpoint (ucs, brazilian, "
-                  "free runs; bpm2d resume continues it)")
-      ->check(CLI::PositiveNumber);
+// --width and --height of a rectangle (`what`: "specimen", "box ..."), defaults shown.
+std::function<void(CLI::App*)> rectangle_flags(std::shared_ptr<ShortcutOptions> o, const std::string& what) {
+  return [o, what](CLI::App* cmd) {
+    cmd->add_option("--width", o->width_mm, what + " width, mm")
+        ->check(width_flag())
+        ->capture_default_str()
+        ->group(kSpecimenGroup);
+    cmd->add_option("--height", o->height_mm, what.substr(0, what.find(' ')) + " height, mm")
+        ->check(height_flag())
+        ->capture_default_str()
+        ->group(kSpecimenGroup);
+  };
 }
 
+void add_output_flags(CLI::App* cmd, RunOptions& o) {
+  cmd->add_option("--out", o.out_dir, "output folder (default out/<test>)")->group(kOutputGroup);
+  cmd->add_flag("--overwrite", o.overwrite, "replace a previous run's outputs in --out (else refused)")->group(kOutputGroup);
+  cmd->add_flag("--vtp", o.vtp, "also write a VTP/PVD series for ParaView (binary appended arrays)")->group(kOutputGroup);
+  cmd->add_flag("--vtp-ascii", o.vtp_ascii, "the VTP series with its arrays as text (implies --vtp)")->group(kOutputGroup);
+  cmd->add_flag("--vdb", o.vdb, "also write run.vdb (OpenVDB points and crack density)")->group(kOutputGroup);
+  cmd->add_flag("--no-pictures", o.no_pictures, "skip the PNG pictures")->group(kOutputGroup);
+  cmd->add_flag("--movie", o.movie, "also make movie.mp4 of the frames (movie.gif without ffmpeg; bpm2d movie)")
+      ->group(kOutputGroup);
+  cmd->add_option("--checkpoint", o.checkpoint, "write a checkpoint of the final state to this file")->group(kOutputGroup);
+  cmd->add_option("--checkpoint-every", o.checkpoint_every,
+                  "also every N test steps a resumable checkpoint FILE_stepN.h5 beside --checkpoint (ucs, brazilian, "
+                  "free runs; bpm2d resume continues it; default 0: none)")
+      ->check(CLI::PositiveNumber)
+      ->group(kOutputGroup);
+  cmd->add_option("--threads", o.threads, "threads (0: all cores; default: the scene's, 0 for a shortcut)")
+      ->check(rule_flag("--threads", scene::rules::kThreads))
+      ->group(kRunGroup);
+  cmd->add_flag("--quiet", o.quiet, "no progress display or summary line")->group(kRunGroup);
+  cmd->add_option_function<std::string>(
+         "--progress", [&o](const std::string& v) { o.progress = parse_progress_mode(v); },
+         "auto (a live line on a terminal, a plain line every 10 s otherwise), tty, plain or none")
+      ->check(CLI::IsMember({"auto", "tty", "plain", "none"}))
+      ->default_str("auto")
+      ->group(kRunGroup);
+}
+
+// A lab-test shortcut: `specimen_flags` adds the test's own specimen flags, first, so
+// `--help` lists what is tested before how.
 CLI::App* add_shortcut(CLI::App& app, const std::string& name, const std::string& test,
                        const std::string& help, std::shared_ptr<ShortcutOptions> o,
-                       std::shared_ptr<RunOptions> r, int& exit_code) {
+                       std::shared_ptr<RunOptions> r, int& exit_code,
+                       const std::function<void(CLI::App*)>& specimen_flags) {
   CLI::App* cmd = app.add_subcommand(name, help);
+  specimen_flags(cmd);
   cmd->add_option("--particle-size", o->particle_size_mm, "particle size, mm (Rmin unless --size-meaning)")
-      ->check(rule_flag("--particle-size", scene::rules::kParticleSize, 1e-3, "mm"));
-  cmd->add_option("--size-meaning", o->size_meaning, "rmin or mean-diameter")
-      ->check(CLI::IsMember({"rmin", "mean-diameter"}));
-  cmd->add_option("--velocity", o->velocity, "platen speed, m/s")->check(platen_velocity_flag());
-  cmd->add_option("--seed", o->seed, "random seed, 0 to 18446744073709551615")->check(kSeedRange);
-  cmd->add_option("--timestep-factor", o->timestep_factor, "safety factor on the stable step (0.8)")
-      ->check(rule_flag("--timestep-factor", scene::rules::kTimestepFactor));
-  cmd->add_flag("--constant-rate", o->constant_rate,
-                "platens at --velocity from the first step, as the paper (same as --loading constant)");
-  cmd->add_option("--loading", o->loading,
-                  "auto (default: quasi_static for a UCS of 3000 discs or more and a shear test of 1800 or more, constant otherwise), quasi_static (faster "
-                  "while the specimen is elastic, --velocity from the first cracks on) or constant")
-      ->check(CLI::IsMember({"auto", "quasi_static", "constant"}));
-  // Test settings and the material (defaults: the scene's, docs/scene-format.md).
+      ->check(rule_flag("--particle-size", scene::rules::kParticleSize, 1e-3, "mm"))
+      ->capture_default_str()
+      ->group(kSpecimenGroup);
+  cmd->add_option("--size-meaning", o->size_meaning, "what --particle-size is: rmin or mean-diameter")
+      ->check(CLI::IsMember({"rmin", "mean-diameter"}))
+      ->capture_default_str()
+      ->group(kSpecimenGroup);
+  cmd->add_option("--seed", o->seed, "random seed of the packing and strengths, 0 to 18446744073709551615")
+      ->check(kSeedRange)
+      ->capture_default_str()
+      ->group(kSpecimenGroup);
   cmd->add_option("--material", o->material_file, "TOML file with a [material] table (default: Table 1)")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--stop-fraction", o->stop_fraction, "stop below this fraction of the peak after it (0.8)")
-      ->check(rule_flag("--stop-fraction", scene::rules::kStopFraction));
-  if (test == "direct_shear")
-    cmd->add_option("--displacement-limit", o->displacement_limit_mm, "stop at this shear displacement, mm (4)")
-        ->check(rule_flag("--displacement-limit", scene::rules::kDisplacementLimit, 1e-3, "mm"));
-  else
-    cmd->add_option("--strain-limit", o->strain_limit, "stop at this axial strain (0.05)")
-        ->check(rule_flag("--strain-limit", scene::rules::kStrainLimit));
-  cmd->add_option("--history-every", o->history_every, "steps between history samples (100)")
-      ->check(rule_flag("--history-every", scene::rules::kHistoryEvery));
-  cmd->add_option("--frames", o->frames, "frames over the test (40)")
-      ->check(rule_flag("--frames", scene::rules::kFrames));
+      ->check(CLI::ExistingFile)
+      ->group(kSpecimenGroup);
   if (test != "direct_shear")
     cmd->add_option("--clump-fraction", o->clump_fraction,
-                    "fraction of the discs genesis replaces by clumps of two (0; the paper's Brazilian disc had clumps)")
-        ->check(rule_flag("--clump-fraction", scene::rules::kClumpFraction));
+                    "fraction of the discs genesis replaces by clumps of two (the paper's Brazilian disc had clumps)")
+        ->check(rule_flag("--clump-fraction", scene::rules::kClumpFraction))
+        ->capture_default_str()
+        ->group(kSpecimenGroup);
+  cmd->add_option("--velocity", o->velocity, "platen speed, m/s")
+      ->check(platen_velocity_flag())
+      ->capture_default_str()
+      ->group(kLoadingGroup);
+  cmd->add_option("--loading", o->loading,
+                  "auto (quasi_static for a UCS of 3000 discs or more and a shear test of 1800 or more, constant "
+                  "otherwise), quasi_static (faster while the specimen is elastic, --velocity from the first cracks "
+                  "on) or constant")
+      ->check(CLI::IsMember({"auto", "quasi_static", "constant"}))
+      ->capture_default_str()
+      ->group(kLoadingGroup);
+  cmd->add_flag("--constant-rate", o->constant_rate,
+                "platens at --velocity from the first step, as the paper (same as --loading constant)")
+      ->group(kLoadingGroup);
+  // Test settings (defaults: the scene's, docs/scene-format.md).
+  cmd->add_option("--stop-fraction", o->stop_fraction, "stop below this fraction of the peak after it (default 0.8)")
+      ->check(rule_flag("--stop-fraction", scene::rules::kStopFraction))
+      ->group(kLoadingGroup);
+  if (test == "direct_shear")
+    cmd->add_option("--displacement-limit", o->displacement_limit_mm, "stop at this shear displacement, mm (default 4)")
+        ->check(rule_flag("--displacement-limit", scene::rules::kDisplacementLimit, 1e-3, "mm"))
+        ->group(kLoadingGroup);
+  else
+    cmd->add_option("--strain-limit", o->strain_limit, "stop at this axial strain (default 0.05)")
+        ->check(rule_flag("--strain-limit", scene::rules::kStrainLimit))
+        ->group(kLoadingGroup);
+  cmd->add_option("--history-every", o->history_every, "steps between history samples (default 100)")
+      ->check(rule_flag("--history-every", scene::rules::kHistoryEvery))
+      ->group(kOutputGroup);
+  cmd->add_option("--frames", o->frames, "frames over the test (default 40)")
+      ->check(rule_flag("--frames", scene::rules::kFrames))
+      ->group(kOutputGroup);
+  cmd->add_option("--timestep-factor", o->timestep_factor, "safety factor on the stable time step")
+      ->check(rule_flag("--timestep-factor", scene::rules::kTimestepFactor))
+      ->capture_default_str()
+      ->group(kRunGroup);
   add_output_flags(cmd, *r);
   cmd->callback([o, r, test, &exit_code] {
     if (r->threads >= 0) o->threads = r->threads;
@@ -145,16 +205,38 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
     exit_code = 0;
   });
 
+  // The movie of a finished (or interrupted) run's folder.
+  auto movie_dir = std::make_shared<std::string>();
+  auto movie_out = std::make_shared<std::string>();
+  auto movie_color = std::make_shared<std::string>("displacement");
+  auto movie_fps = std::make_shared<int>(8);
+  CLI::App* movie = app.add_subcommand("movie", "Make a movie (MP4, or GIF without ffmpeg) of a run folder's frames");
+  movie->add_option("dir", *movie_dir, "a run's output folder (run.h5 and summary.json)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  movie->add_option("--out", *movie_out, "movie file, .mp4 or .gif (default DIR/movie.mp4, .gif without ffmpeg)");
+  movie->add_option("--color", *movie_color, "what colours the discs: displacement (since the first frame) or force")
+      ->check(CLI::IsMember({"displacement", "force"}))
+      ->capture_default_str();
+  movie->add_option("--fps", *movie_fps, "frames per second")->check(CLI::Range(1, 120))->capture_default_str();
+  movie->callback([movie_dir, movie_out, movie_color, movie_fps, &exit_code] {
+    std::vector<std::string> options = {"--color", *movie_color, "--fps", std::to_string(*movie_fps)};
+    if (!movie_out->empty()) options.insert(options.end(), {"--out", *movie_out});
+    const int rc = make_movie(*movie_dir, options, false);
+    exit_code = rc == 0 ? 0 : 1;
+  });
+
   auto ucs = std::make_shared<ShortcutOptions>();
-  CLI::App* u = add_shortcut(app, "ucs", "ucs", "UCS test of a Table-1 rectangle", ucs,
-                             std::make_shared<RunOptions>(), exit_code);
-  u->add_option("--width", ucs->width_mm, "specimen width, mm")->check(width_flag());
-  u->add_option("--height", ucs->height_mm, "specimen height, mm")->check(height_flag());
+  add_shortcut(app, "ucs", "ucs", "UCS test of a Table-1 rectangle", ucs, std::make_shared<RunOptions>(), exit_code,
+               rectangle_flags(ucs, "specimen"));
   auto bz = std::make_shared<ShortcutOptions>();
-  CLI::App* b = add_shortcut(app, "brazilian", "brazilian", "Brazilian test of a Table-1 disc", bz,
-                             std::make_shared<RunOptions>(), exit_code);
-  b->add_option("--diameter", bz->diameter_mm, "disc diameter, mm")
-      ->check(rule_flag("--diameter", scene::rules::kDiameter, 1e-3, "mm"));
+  add_shortcut(app, "brazilian", "brazilian", "Brazilian test of a Table-1 disc", bz, std::make_shared<RunOptions>(),
+               exit_code, [bz](CLI::App* cmd) {
+                 cmd->add_option("--diameter", bz->diameter_mm, "disc diameter, mm")
+                     ->check(rule_flag("--diameter", scene::rules::kDiameter, 1e-3, "mm"))
+                     ->capture_default_str()
+                     ->group(kSpecimenGroup);
+               });
   // The biaxial test: one confining stress in this process, or a set as separate
   // processes with the Mohr-Coulomb envelope of their peaks (biaxial_set.hpp).
   auto bx = std::make_shared<ShortcutOptions>();
@@ -162,21 +244,29 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
   auto bx_list = std::make_shared<std::vector<double>>(std::vector<double>{0});
   auto bx_jobs = std::make_shared<int>(0);
   CLI::App* x = add_shortcut(app, "biaxial", "biaxial", "Biaxial (confined compression) test of a Table-1 rectangle",
-                             bx, bx_run, exit_code);
-  x->add_option("--width", bx->width_mm, "specimen width, mm")->check(width_flag());
-  x->add_option("--height", bx->height_mm, "specimen height, mm")->check(height_flag());
+                             bx, bx_run, exit_code, [bx](CLI::App* cmd) {
+                               rectangle_flags(bx, "specimen")(cmd);
+                               cmd->add_flag("--periodic", bx->periodic,
+                                             "in a periodic cell of --width x --height (no platens, no side walls; "
+                                             "genesis in the cell)")
+                                   ->group(kSpecimenGroup);
+                             });
   x->add_option("--confining-stress", *bx_list,
-                "confining stress, MPa (0); a list (0,2,5,10) runs the set and fits a Mohr-Coulomb envelope")
+                "confining stress, MPa (default 0); a list (0,2,5,10) runs the set and fits a Mohr-Coulomb envelope")
       ->delimiter(',')
-      ->check(rule_flag("--confining-stress", scene::rules::kConfiningStress, 1e6, "MPa"));
-  x->add_flag("--periodic", bx->periodic,
-              "in a periodic cell of --width x --height (no platens, no side walls; genesis in the cell)");
+      ->check(rule_flag("--confining-stress", scene::rules::kConfiningStress, 1e6, "MPa"))
+      ->group(kLoadingGroup);
   auto bx_executor = std::make_shared<std::string>("local");
   x->add_option("--executor", *bx_executor,
                 "a set's runs: local (processes, --jobs at a time) or mpi (under mpirun -n K: rank 0 hands them to the "
                 "other ranks)")
-      ->check(CLI::IsMember({"local", "mpi"}));
-  x->add_option("--jobs", *bx_jobs, "runs of a set at once (0: one per core)")->check(CLI::NonNegativeNumber);
+      ->check(CLI::IsMember({"local", "mpi"}))
+      ->capture_default_str()
+      ->group(kRunGroup);
+  x->add_option("--jobs", *bx_jobs, "runs of a set at once (0: one per core)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str()
+      ->group(kRunGroup);
   x->callback([bx, bx_run, bx_list, bx_jobs, bx_executor, &exit_code] {
     if (bx_run->threads >= 0) bx->threads = bx_run->threads;
     if (bx_list->size() == 1) {
@@ -195,12 +285,13 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
   sh->particle_size_mm = 0.47;
   sh->width_mm = 75;
   sh->height_mm = 100;
-  CLI::App* s = add_shortcut(app, "shear", "direct_shear", "Direct shear of the notched 75 x 100 mm box",
-                             sh, std::make_shared<RunOptions>(), exit_code);
+  CLI::App* s = add_shortcut(app, "shear", "direct_shear", "Direct shear of the notched 75 x 100 mm box", sh,
+                             std::make_shared<RunOptions>(), exit_code,
+                             rectangle_flags(sh, "box (notches width/2 by 0.2 height)"));
   s->add_option("--normal-stress", sh->normal_stress_mpa, "normal stress, MPa")
-      ->check(rule_flag("--normal-stress", scene::rules::kNormalStress, 1e6, "MPa"));
-  s->add_option("--width", sh->width_mm, "box width, mm (75; notches width/2 by 0.2 height)")->check(width_flag());
-  s->add_option("--height", sh->height_mm, "box height, mm (100)")->check(height_flag());
+      ->check(rule_flag("--normal-stress", scene::rules::kNormalStress, 1e6, "MPa"))
+      ->capture_default_str()
+      ->group(kLoadingGroup);
 }
 
 }  // namespace bpm::cli

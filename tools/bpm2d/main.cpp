@@ -1,6 +1,7 @@
 // The bpm2d command. Exit codes: 0 success, 1 a run that failed (or was
 // interrupted), 2 bad input.
 #include <CLI/CLI.hpp>
+#include <H5public.h>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -19,11 +20,32 @@
 #include "tools/scene/keys_table.hpp"
 #include "tools/scene/run_scene.hpp"
 #include "study_command.hpp"
+#include "suggest.hpp"
+
+#ifndef BPM_BUILD_OPTIONS
+#define BPM_BUILD_OPTIONS "unknown (built outside this tree's CMakeLists.txt)"
+#endif
+
+namespace {
+#if defined(__clang__)
+constexpr const char* kCompiler = "clang " __clang_version__;
+#elif defined(__GNUC__)
+constexpr const char* kCompiler = "g++ " __VERSION__;
+#else
+constexpr const char* kCompiler = "unknown";
+#endif
+#ifdef BPM_HAS_MPI
+constexpr const char* kMpi = "built (--executor mpi)";
+#else
+constexpr const char* kMpi = "not built (install libopenmpi-dev and rebuild)";
+#endif
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"bpm2d: 2D bonded-particle simulation of rock and concrete lab tests"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("bpm2d ") + bpm::kVersion + " (" + bpm::git_sha() + ")");
+  app.set_version_flag("--version", std::string("bpm2d ") + bpm::kVersion + " (" + bpm::git_sha() + ")",
+                       "print the version and exit (after any command too)");
   int exit_code = 0;
   bpm::cli::add_demo_command(app);
   bpm::cli::add_scene_commands(app, exit_code);
@@ -37,13 +59,28 @@ int main(int argc, char** argv) {
       std::fputs(bpm::scene::material_keys_table().c_str(), stdout);
       return;
     }
-    std::printf("bpm2d %s\nreal type: %s\nthreads available: %d\n", bpm::kVersion,
-                sizeof(bpm::Real) == 8 ? "double" : "float", bpm::available_cores());
+    unsigned h5_major = 0, h5_minor = 0, h5_release = 0;
+    H5get_libversion(&h5_major, &h5_minor, &h5_release);
+    std::printf("bpm2d %s\ngit sha: %s\ncompiler: %s\nreal type: %s\nthreads available: %d\n", bpm::kVersion,
+                bpm::git_sha(), kCompiler, sizeof(bpm::Real) == 8 ? "double" : "float", bpm::available_cores());
+    std::printf("build: %s\nMPI executor: %s\nHDF5: %u.%u.%u\n", BPM_BUILD_OPTIONS, kMpi, h5_major, h5_minor,
+                h5_release);
     std::printf("step loop isa: %s (built for: %s)\n", bpm::kernel_isa(), bpm::kernel_isas_built().c_str());
     std::printf("contact laws: %s\nbonded laws: %s\n", bpm::ContactModels::names().c_str(),
                 bpm::BondModels::names().c_str());
   });
   bpm::cli::install_interrupt_handler();
+  // `--version` after any command, as the README lists it among the common flags.
+  const std::string version = std::string("bpm2d ") + bpm::kVersion + " (" + bpm::git_sha() + ")";
+  for (int i = 1; i < argc && std::string(argv[i]) != "--"; ++i)
+    if (std::string(argv[i]) == "--version") {
+      std::printf("%s\n", version.c_str());
+      return 0;
+    }
+  if (const std::string bad = bpm::cli::unknown_argument(app, argc, argv); !bad.empty()) {
+    std::fprintf(stderr, "bpm2d: error: %s\n", bad.c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

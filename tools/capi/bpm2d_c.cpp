@@ -196,8 +196,10 @@ bpm_status bpm_add_wall(bpm_sim* sim, const char* name, double x0, double y0, do
 bpm_status bpm_build_rectangle(bpm_sim* sim, double width, double height, double rmin, uint64_t seed) {
   if (!sim) return null_argument("bpm_build_rectangle", "sim");
   return guarded("bpm_build_rectangle", [&] {
-    if (!(width > 0) || !(height > 0))
-      bpm::fail_value("rectangle width", width, "and height must be positive", "give metres, e.g. 0.006 x 0.012");
+    // Each argument by its own name in this face's spelling (issue #39 item 3).
+    if (!(width > 0)) bpm::fail_value("width", width, "must be > 0 m", "give metres, e.g. 0.006");
+    if (!(height > 0)) bpm::fail_value("height", height, "must be > 0 m", "give metres, e.g. 0.012");
+    if (!(rmin > 0)) bpm::fail_value("rmin", rmin, "must be > 0 m", "give metres, e.g. 0.27e-3");
     bpm::GenesisSpec g;
     g.shape = bpm::Shape::rectangle(width, height);
     g.rmin = static_cast<bpm::Real>(rmin);

@@ -8,6 +8,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@
 #include "specimens/lab_tests.hpp"
 #include "tools/scene/run_scene.hpp"
 #include "tools/scene/shortcuts.hpp"
+#include "tools/scene/units.hpp"
+#include "tools/scene/value_rules.hpp"
 
 namespace py = pybind11;
 using namespace bpm;
@@ -100,6 +103,7 @@ py::dict lab_result_dict(const LabResult& r) {
 py::dict run_scene_dict(const scene::Scene& s, const std::string& out, int threads, bool pictures, bool quiet,
                         bool overwrite) {
   cli::RunOptions o;
+  o.spelling = {"out", "overwrite=True"};  // the keywords, in messages
   o.overwrite = overwrite;
   o.out_dir = out;
   o.threads = threads;
@@ -136,6 +140,16 @@ Settings settings_from(const py::kwargs& kw) {
 }  // namespace
 
 PYBIND11_MODULE(bpm2d, m) {
+  // Histories and columns come back as numpy arrays: a Python without numpy is told so
+  // at import, not by a failure deep in the first call (issue #39 item 8).
+  try {
+    py::module_::import("numpy");
+  } catch (const py::error_already_set&) {
+    const std::string exe = py::str(py::module_::import("sys").attr("executable"));
+    throw py::import_error("bpm2d needs numpy, and this Python (" + exe +
+                           ") cannot import it: install it (apt-get install python3-numpy, or pip install numpy), "
+                           "or use a Python that has it, such as Debian's /usr/bin/python3");
+  }
   m.doc() = "bpm2d: 2D bonded-particle simulation of rock and concrete lab tests";
   m.attr("__version__") = kVersion;
   py::register_exception<RunFailure>(m, "RunFailure", PyExc_RuntimeError);
@@ -442,17 +456,34 @@ PYBIND11_MODULE(bpm2d, m) {
       py::arg("pictures") = false, py::arg("quiet") = true, py::arg("overwrite") = false,
       "runs a scene file (or text) as `bpm2d run` does; returns summary.json as a dict");
   auto shortcut = [](const std::string& test) {
-    return [test](double width, double height, double diameter, double particle_size, double velocity,
-                  std::uint64_t seed, int threads, double timestep_factor, double normal_stress,
-                  double confining_stress, const std::string& out, bool pictures, const std::string& loading,
-                  bool overwrite) {
+    return [test](std::optional<double> width, std::optional<double> height, double diameter,
+                  std::optional<double> particle_size, double velocity, std::uint64_t seed, int threads,
+                  double timestep_factor, double normal_stress, double confining_stress, const std::string& out,
+                  bool pictures, const std::string& loading, bool overwrite) {
+      // Each keyword checked by the scene's own rule and named as Python spells it
+      // (issue #39 item 3): width=-6 is refused, never read as "the default".
+      auto check = [](const char* keyword, double v, const scene::QuantityRule& rule, double scale, const char* unit) {
+        if (!rule.admits(v * scale))
+          throw Error(std::string(keyword) + "=" + scene::exact_number(v) + ": " + rule.why(v * scale, scale, unit) +
+                      "; " + rule.fix(scale, unit));
+      };
       cli::ShortcutOptions o;
       if (test != "direct_shear") o.loading = loading_name(parse_loading(loading));
       if (test == "direct_shear") o.width_mm = 75, o.height_mm = 100, o.particle_size_mm = 0.47;
-      if (width > 0) o.width_mm = width;
-      if (height > 0) o.height_mm = height;
+      if (width) check("width", *width, scene::rules::kWidth, 1e-3, " mm"), o.width_mm = *width;
+      if (height) check("height", *height, scene::rules::kHeight, 1e-3, " mm"), o.height_mm = *height;
+      check("diameter", diameter, scene::rules::kDiameter, 1e-3, " mm");
       o.diameter_mm = diameter;
-      if (particle_size > 0) o.particle_size_mm = particle_size;
+      if (particle_size)
+        check("particle_size", *particle_size, scene::rules::kParticleSize, 1e-3, " mm"),
+            o.particle_size_mm = *particle_size;
+      check("velocity", velocity, scene::rules::kPlatenVelocity, 1, " m/s");
+      check("timestep_factor", timestep_factor, scene::rules::kTimestepFactor, 1, "");
+      check("normal_stress", normal_stress, scene::rules::kNormalStress, 1e6, " MPa");
+      check("confining_stress", confining_stress, scene::rules::kConfiningStress, 1e6, " MPa");
+      if (!scene::rules::kThreads.admits(threads))
+        throw Error("threads=" + std::to_string(threads) + ": " + scene::rules::kThreads.why(threads) + "; " +
+                    scene::rules::kThreads.fix());
       o.velocity = velocity, o.seed = seed, o.threads = threads, o.timestep_factor = timestep_factor;
       o.normal_stress_mpa = normal_stress;
       o.confining_stress_mpa = confining_stress;
@@ -464,8 +495,9 @@ PYBIND11_MODULE(bpm2d, m) {
   const char* shortcut_doc = "the bpm2d command's shortcut of the same name (sizes in mm, stresses in MPa); "
                              "returns summary.json as a dict";
   for (const char* test : {"ucs", "brazilian", "biaxial", "direct_shear"})
-    m.def(std::string(test) == "direct_shear" ? "shear" : test, shortcut(test), py::arg("width") = 0,
-          py::arg("height") = 0, py::arg("diameter") = 54, py::arg("particle_size") = 0, py::arg("velocity") = 0.016,
+    m.def(std::string(test) == "direct_shear" ? "shear" : test, shortcut(test), py::arg("width") = py::none(),
+          py::arg("height") = py::none(), py::arg("diameter") = 54, py::arg("particle_size") = py::none(),
+          py::arg("velocity") = 0.016,
           py::arg("seed") = 1, py::arg("threads") = 0, py::arg("timestep_factor") = 0.8,
           py::arg("normal_stress") = 8, py::arg("confining_stress") = 0, py::arg("out") = "", py::arg("pictures") = false,
           py::arg("loading") = "auto", py::arg("overwrite") = false, shortcut_doc);

@@ -43,21 +43,23 @@ std::vector<std::string> previous_run_outputs(const std::string& dir) {
   return found;
 }
 
-OutputFolder::OutputFolder(const std::string& dir, bool overwrite) : dir_(dir), lock_path_(dir + "/" + kLockName) {
+OutputFolder::OutputFolder(const std::string& dir, bool overwrite, const OutputSpelling& spelling)
+    : dir_(dir), lock_path_(dir + "/" + kLockName) {
+  const std::string out = spelling.out;
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir, ec))
-    throw Error("--out = " + dir + ": cannot be created (" + (ec ? ec.message() : "not a folder") +
+    throw Error(out + " = " + dir + ": cannot be created (" + (ec ? ec.message() : "not a folder") +
                 "); give a writable folder");
   lock_fd_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (lock_fd_ < 0)
-    throw Error("--out = " + dir + ": cannot be written (" + std::strerror(errno) + "); give a writable folder");
+    throw Error(out + " = " + dir + ": cannot be written (" + std::strerror(errno) + "); give a writable folder");
   if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
     char pid[32] = {};
     const ssize_t got = ::pread(lock_fd_, pid, sizeof pid - 1, 0);
     ::close(lock_fd_);
     lock_fd_ = -1;
-    throw Error("--out = " + dir + ": another bpm2d run" +
+    throw Error(out + " = " + dir + ": another bpm2d run" +
                 (got > 0 ? " (pid " + std::string(pid, std::strcspn(pid, "\n")) + ")" : std::string()) +
                 " is writing there; wait for it to end or give another folder");
   }
@@ -70,13 +72,13 @@ OutputFolder::OutputFolder(const std::string& dir, bool overwrite) : dir_(dir), 
     ::close(lock_fd_);
     lock_fd_ = -1;
     ::unlink(lock_path_.c_str());
-    throw Error("--out = " + dir + ": holds a previous run (" + old.front() +
+    throw Error(out + " = " + dir + ": holds a previous run (" + old.front() +
                 (old.size() > 1 ? " and " + std::to_string(old.size() - 1) + " more" : std::string()) +
-                "); give a new folder, or --overwrite to replace that run");
+                "); give a new folder, or " + spelling.overwrite + " to replace that run");
   }
   for (const std::string& name : old) {
     fs::remove(fs::path(dir) / name, ec);
-    if (ec) throw Error("--out = " + dir + ": cannot remove the previous run's " + name + " (" + ec.message() + ")");
+    if (ec) throw Error(out + " = " + dir + ": cannot remove the previous run's " + name + " (" + ec.message() + ")");
   }
 }
 

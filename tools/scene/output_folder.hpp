@@ -8,10 +8,17 @@
 
 namespace bpm::cli {
 
+// How a face spells the folder and the overwrite switch in its messages: the command's
+// flags, or Python's keywords ("out", "overwrite=True").
+struct OutputSpelling {
+  std::string out = "--out", overwrite = "--overwrite";
+};
+
 class OutputFolder {
  public:
-  // Throws bpm::Error (exit 2) naming --out, what is in the way and the fix.
-  OutputFolder(const std::string& dir, bool overwrite);
+  // Throws bpm::Error (exit 2) naming the folder as `spelling` does, what is in the way
+  // and the fix.
+  OutputFolder(const std::string& dir, bool overwrite, const OutputSpelling& spelling = {});
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;

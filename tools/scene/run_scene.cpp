@@ -28,6 +28,7 @@
 #include "specimens/periodic_biaxial.hpp"
 #include "tools/scene/finite_outputs.hpp"
 #include "tools/scene/output_folder.hpp"
+#include "tools/scene/frame_schedule.hpp"
 #include "tools/scene/progress.hpp"
 #include "tools/scene/run_checkpoint.hpp"
 #include "tools/scene/scripts.hpp"
@@ -67,11 +68,12 @@ std::vector<std::int64_t> add_packed_discs(Simulation& sim, const std::vector<Pa
 }
 
 // Builds the specimen: genesis from the scene, or discs read from a packing file.
-GenesisReport build(Simulation& sim, const scene::Scene& s, Index mat) {
+GenesisReport build(Simulation& sim, const scene::Scene& s, Index mat, ProgressMode progress) {
   if (s.shape != "file") {
     GenesisSpec g = s.genesis;
     g.shape = s.target_shape();
-    return build_specimen(sim, g, mat);
+    PhaseTicker ticker(progress, "genesis");
+    return build_specimen(sim, g, mat, [&ticker](const char* stage) { ticker.stage(stage); });
   }
   GenesisReport r;
   const auto t0 = std::chrono::steady_clock::now();
@@ -105,6 +107,18 @@ void run_pictures(const std::string& dir, bool quiet) {
   if (rc == 3) throw WriteFailure(dir + "/*.png.tmp", "plot_run.py could not write the pictures");
   if (rc != 0) std::fprintf(stderr, "bpm2d: warning: pictures were not made (%s failed)\n", script.c_str());
 }
+
+}  // namespace
+
+int make_movie(const std::string& dir, const std::vector<std::string>& options, bool quiet) {
+  const std::string script = find_tool_script("make_movie.py");
+  if (script.empty()) throw RunFailure("the movie was not made (make_movie.py not found; set BPM2D_DATA_DIR)");
+  std::vector<std::string> argv = {tool_python(), script, dir};
+  argv.insert(argv.end(), options.begin(), options.end());
+  return run_program(argv, quiet);
+}
+
+namespace {
 
 std::int64_t saturating_add(std::int64_t a, std::int64_t b) {
   return b > 0 && a > INT64_MAX - b ? INT64_MAX : a + b;
@@ -168,7 +182,7 @@ void apply_run_options(scene::Scene& s, const RunOptions& opt, bool resume) {
 
 int run_scene(scene::Scene s, const RunOptions& opt) {
   apply_run_options(s, opt, false);
-  const OutputFolder folder(opt.out_dir.empty() ? "out/" + s.test : opt.out_dir, opt.overwrite);
+  const OutputFolder folder(opt.out_dir.empty() ? "out/" + s.test : opt.out_dir, opt.overwrite, opt.spelling);
   const std::string& dir = folder.path();
 
   // Genesis runs without gravity (it would empty the vessel once its walls go);
@@ -184,7 +198,7 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   if (!opt.quiet) std::fprintf(stderr, "bpm2d: building the specimen (%s)...\n", s.shape.c_str());
   GenesisReport g;
   try {
-    g = build(sim, s, mat);
+    g = build(sim, s, mat, resolve_progress(opt.progress, opt.quiet));
   } catch (const WriteFailure&) {
     throw;
   } catch (const RunFailure& e) {
@@ -216,7 +230,7 @@ int resume_run(const std::string& checkpoint, const RunOptions& opt) {
   ResumePoint at = read_resume_point(checkpoint, opt.threads);
   scene::Scene s = scene::parse_scene(at.scene_text, at.scene_file);
   apply_run_options(s, opt, true);
-  const OutputFolder folder(opt.out_dir.empty() ? "out/" + s.test : opt.out_dir, opt.overwrite);
+  const OutputFolder folder(opt.out_dir.empty() ? "out/" + s.test : opt.out_dir, opt.overwrite, opt.spelling);
   if (!opt.quiet)
     std::fprintf(stderr, "bpm2d: resuming the %s test at step %lld from %s\n", s.test.c_str(),
                  static_cast<long long>(at.sim.step_count()), checkpoint.c_str());
@@ -227,7 +241,7 @@ namespace {
 
 int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, const std::string& dir,
              const RunOptions& opt, const ResumePoint* resume) {
-  const bool tty = isatty(fileno(stderr)) && !opt.quiet;
+  const ProgressMode progress_mode = resolve_progress(opt.progress, opt.quiet);
   const bool mid_test_checkpoints = opt.checkpoint_every > 0 || opt.pause_after >= 0;
 
   const double dt = resume ? resume->timestep : sim.timestep();
@@ -262,15 +276,46 @@ int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, con
     file.write_frame(m);
     if (s.output.vtp) vtp.write_frame(m);
   };
-  write_frame(sim);
   const std::int64_t estimate =
       std::isfinite(estimate_steps) ? static_cast<std::int64_t>(std::clamp(estimate_steps, 1.0, 1e15)) : 1;
-  const std::int64_t frames_every =
+  // Frames: `frames_every` steps apart when the scene says so (all kept); else exactly
+  // `frames`, thinned from candidates by what happens (frame_schedule.hpp). The first
+  // candidates come 8x denser than `frames` over the estimated length and a crack interval
+  // of a 32nd of the bonds per frame, because a test often ends at a quarter of the
+  // estimate (a UCS) or a tenth (a Brazilian disc), and exactly `frames` needs as many
+  // candidates.
+  // A resumed run continues its interval; its run.h5 holds the frames of its own part.
+  const bool fixed_frames = s.output.frames_every > 0;
+  const std::int64_t wanted = std::max<std::int64_t>(s.output.frames, 2);
+  const std::int64_t first_every =
       resume ? resume->frames_every
-      : s.output.frames_every > 0 ? s.output.frames_every
-                                  : std::max<std::int64_t>(1, estimate / std::max<std::int64_t>(s.output.frames, 1));
-  std::int64_t next_frame = resume ? resume->next_frame : saturating_add(sim.step_count(), frames_every);
-  Progress progress(tty, s.test, s.test == "direct_shear" ? s.shear.stop_fraction : s.platen.stop_fraction,
+      : fixed_frames ? s.output.frames_every
+                     : std::max<std::int64_t>(1, estimate / (4 * wanted));
+  const std::int64_t crack_every =
+      fixed_frames ? (std::int64_t(1) << 60) : std::max<std::int64_t>(1, sim.intact_bonds() / (16 * wanted));
+  FrameSchedule schedule(fixed_frames ? (std::int64_t(1) << 40) : wanted, first_every, crack_every);
+  const std::string progress_column = s.test == "direct_shear" ? "shear_displacement"
+                                      : s.test == "none"       ? ""
+                                                               : "axial_strain";
+  auto frame_candidate = [&](const Simulation& m, const History& h) {
+    double p = double(m.step_count());
+    if (!progress_column.empty() && h.rows() > 0 && h.has(progress_column)) p = h.column(progress_column).back();
+    return FrameCandidate{m.step_count(), p, double(m.cracks().size())};
+  };
+  auto drop = [&](const std::vector<std::size_t>& which) {
+    if (which.empty()) return;
+    file.drop_frames(which);
+    if (s.output.vtp) vtp.drop(which);
+  };
+  // Writes the frame and hands it to the schedule (one frame per step: the final frame
+  // of a test that ended on a frame step is that frame).
+  auto take_frame = [&](const Simulation& m, const History& h) {
+    const std::size_t before = file.frames().size();
+    write_frame(m);
+    if (file.frames().size() > before) drop(schedule.add(frame_candidate(m, h)));
+  };
+  take_frame(sim, resume ? resume->test.history : History());
+  Progress progress(progress_mode, s.test, s.test == "direct_shear" ? s.shear.stop_fraction : s.platen.stop_fraction,
                     s.test == "direct_shear" ? s.shear.displacement_limit : s.platen.strain_limit);
   const auto t0 = std::chrono::steady_clock::now();
   const std::int64_t step0 = resume ? resume->run_step0 : sim.step_count();
@@ -284,12 +329,11 @@ int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, con
     const std::string bad = copy_finite_rows(h, sampled);
     if (!bad.empty() && non_finite.empty()) non_finite = "history column " + bad;
     if (!non_finite.empty()) return false;
-    if (m.step_count() >= next_frame) {
+    if (schedule.due(m.step_count(), static_cast<std::int64_t>(m.cracks().size()))) {
       // History goes to the file with each frame (HDF5 appends cost more than a
       // sample), so an interrupted or failed run still keeps all but its last rows.
       file.append_history(history_series(sampled), sampled.columns());
-      write_frame(m);
-      next_frame = saturating_add(m.step_count(), frames_every);
+      take_frame(m, h);
       file.flush();
     }
     progress.update(m, h);
@@ -309,7 +353,7 @@ int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, con
     return SampleAction::kSave;
   };
   checkpoints.save = [&](const Simulation& m, const TestState& state) {
-    const RunState run{s.text, s.file, step0, frames_every, next_frame, dt, g};
+    const RunState run{s.text, s.file, step0, schedule.every_steps(), schedule.next_step(), dt, g};
     const bool pause = opt.pause_after >= 0 && m.step_count() - invocation_step0 >= opt.pause_after;
     const std::string path = pause ? opt.checkpoint : step_checkpoint_path(opt.checkpoint, m.step_count());
     const CheckpointExtras extras = checkpoint_extras(run, state);
@@ -390,7 +434,9 @@ int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, con
   // failure) and the final state only when the run completed or was interrupted.
   copy_finite_rows(result.history, sampled);
   file.append_history(history_series(sampled), sampled.columns());
-  if (status == "completed" || status == "interrupted" || status == "paused") write_frame(sim);
+  if (status == "completed" || status == "interrupted" || status == "paused") take_frame(sim, sampled);
+  // Dropped before the last tables are written, so that those reuse the frames' space.
+  drop(schedule.finish());
   if (crack_table_finite) file.write_bonds_and_cracks(sim);
   file.close();
   write_xdmf(dir + "/run.xmf", "run.h5", file);
@@ -436,7 +482,10 @@ int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, con
   add_quality_warnings(out, s, g);
   write_summary_json(dir + "/summary.json", out);
   if (opt.summary) *opt.summary = out;
-  if (s.output.pictures && (status == "completed" || status == "interrupted")) run_pictures(dir, opt.quiet);
+  // A failed run's pictures too: they say so across them (tools/plot_run.py).
+  if (s.output.pictures && !file.frames().empty()) run_pictures(dir, opt.quiet);
+  if (opt.movie && !file.frames().empty() && make_movie(dir, {}, opt.quiet) != 0)
+    std::fprintf(stderr, "bpm2d: warning: the movie was not made (make_movie.py failed)\n");
 
   if (!opt.quiet || code != 0) {
     const double peak = summary_value(out, "peak_stress_pa");

@@ -4,8 +4,11 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "engine/io/summary_json.hpp"
+#include "tools/scene/output_folder.hpp"
+#include "tools/scene/progress.hpp"
 #include "tools/scene/scene.hpp"
 
 namespace bpm::cli {
@@ -13,6 +16,9 @@ namespace bpm::cli {
 struct RunOptions {
   std::string out_dir;
   bool quiet = false;
+  ProgressMode progress = ProgressMode::kAuto;  // --progress (quiet: none)
+  OutputSpelling spelling;                       // how messages name out_dir and overwrite
+  bool movie = false;                            // --movie: movie.mp4 (or .gif) of the frames
   int threads = -1;  // -1: the scene's
   bool vtp = false, vdb = false, no_pictures = false;
   bool vtp_ascii = false;  // VTP as text (implies vtp)
@@ -36,6 +42,10 @@ int run_scene(scene::Scene scene, const RunOptions& opt);
 // the same scene and protocol, its history kept, to the test's stop or opt.pause_after
 // steps; a resumed test ends with the straight run's summary.json.
 int resume_run(const std::string& checkpoint, const RunOptions& opt);
+
+// The movie of a run folder (tools/make_movie.py with `options`); returns its exit code.
+// Throws RunFailure when the script is not installed.
+int make_movie(const std::string& dir, const std::vector<std::string>& options, bool quiet);
 
 // SIGINT, SIGTERM and SIGHUP: the run stops at the next history sample, closes its
 // files and writes summary.json "interrupted".

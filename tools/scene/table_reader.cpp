@@ -80,7 +80,7 @@ double TableReader::quantity(const std::string& key, Kind kind, double fallback,
              (kind == Kind::kNone ? "" : std::string(", a number in SI or a string with ") + kind_units(kind)));
   }
   const QuantityRule rule{key.c_str(), kind, lo, hi, lo_open};
-  if (!rule.admits(v)) fail(key, show(*n), "is out of range", rule.fix());
+  if (!rule.admits(v)) fail(key, show(*n), rule.why(v), rule.fix());
   return v;
 }
 
@@ -97,7 +97,7 @@ std::int64_t TableReader::integer(const std::string& key, std::int64_t fallback,
   if (!n->is_integer()) fail(key, show(*n), "has the wrong type", "give an integer");
   const std::int64_t v = n->value<std::int64_t>().value();
   const IntegerRule rule{key.c_str(), lo, hi};
-  if (!rule.admits(v)) fail(key, show(*n), "is out of range", rule.fix());
+  if (!rule.admits(v)) fail(key, show(*n), rule.why(v), rule.fix());
   return v;
 }
 

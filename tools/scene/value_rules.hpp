@@ -25,6 +25,15 @@ struct QuantityRule {
   bool lo_open;
 
   bool admits(double v) const { return (lo_open ? v > lo : v >= lo) && v <= hi; }
+  // Why v is refused, in the words a user acts on: "must be > 0 mm", "must be at most
+  // 100000 mm", "is not a number" (the bounds divided by `scale`, shown in `unit`).
+  std::string why(double v, double scale = 1, const char* unit = "") const {
+    std::ostringstream os;
+    if (v != v) return "is not a number";
+    if (lo_open ? !(v > lo) : !(v >= lo)) os << "must be " << (lo_open ? "> " : ">= ") << lo / scale << unit;
+    else os << "must be at most " << hi / scale << unit;
+    return os.str();
+  }
   // "give a value in (0, 100]", the bounds divided by `scale` (1e-3: shown in mm).
   std::string fix(double scale = 1, const char* unit = "") const {
     std::ostringstream os;
@@ -38,6 +47,9 @@ struct IntegerRule {
   std::int64_t lo, hi;
 
   bool admits(std::int64_t v) const { return v >= lo && v <= hi; }
+  std::string why(std::int64_t v) const {
+    return v < lo ? "must be >= " + std::to_string(lo) : "must be at most " + std::to_string(hi);
+  }
   std::string fix() const { return "give an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]"; }
 };
 
