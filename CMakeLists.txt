@@ -122,6 +122,12 @@ if(BPM_NATIVE)
   endif()
 endif()
 
+# Code that runs once per run or per sample (the command line, the scene reader, the
+# OpenVDB export) builds at -O1 in a Release build: it is template-heavy (CLI11, toml++,
+# nlohmann::json, OpenVDB) and a third of its compile time goes to -O3's optimisation of
+# code no run spends time in; the set-up then fits in 4 minutes on 2 cores (issue #39).
+set(BPM_COLD_CODE_OPTIONS $<$<CONFIG:Release>:-O1>)
+
 # Header-only kernels: no dependencies, so they compile for host and device alike. The
 # Real type is part of the interface: a consumer compiles with the library's.
 add_library(bpm_kernels INTERFACE)

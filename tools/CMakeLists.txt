@@ -16,6 +16,7 @@ add_library(bpm_scene STATIC
   scene/units.cpp
   scene/keys_table.cpp)
 target_link_libraries(bpm_scene PUBLIC bpm_specimens bpm_io tomlplusplus::tomlplusplus PRIVATE bpm_options)
+target_compile_options(bpm_scene PRIVATE ${BPM_COLD_CODE_OPTIONS})  # CMakeLists.txt: cold code
 target_compile_definitions(bpm_scene PRIVATE BPM_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/bpm2d")
 target_link_libraries(bpm_scene PRIVATE ${CMAKE_DL_LIBS})
 # The build tree's own share/bpm2d (found relative to bin/bpm2d and python/, as installed).
@@ -45,6 +46,7 @@ if(BPM_BUILD_TOOLS)
     bpm2d/suggest.cpp)
   target_link_libraries(bpm2d PRIVATE bpm_scene bpm_io CLI11::CLI11 nlohmann_json::nlohmann_json bpm_options
                                       hdf5::hdf5_cpp hdf5::hdf5)
+  target_compile_options(bpm2d PRIVATE ${BPM_COLD_CODE_OPTIONS})
   # The MPI executor (`--executor mpi`, tools/bpm2d/executor_mpi.cpp) where OpenMPI's
   # development files are installed (tools/setup.sh installs them).
   find_package(MPI COMPONENTS C QUIET)

@@ -35,5 +35,5 @@ endif()
 # OpenVDB registers attribute types across its shared library by RTTI: the translation
 # unit that instantiates its templates must keep default visibility (hidden: a crash).
 if(BPM_WITH_VDB)
-  set_source_files_properties(vdb_export.cpp PROPERTIES COMPILE_OPTIONS "-fvisibility=default")
+  set_source_files_properties(vdb_export.cpp PROPERTIES COMPILE_OPTIONS "-fvisibility=default;${BPM_COLD_CODE_OPTIONS}")
 endif()
