@@ -12,6 +12,7 @@
 #include <numeric>
 
 #include "engine/error.hpp"
+#include "tools/scene/progress.hpp"
 #include "tools/scene/scripts.hpp"
 
 namespace bpm::cli {
@@ -97,8 +98,23 @@ ExecutorKind parse_executor(const std::string& name) {
 bool executor_leads(ExecutorKind kind) { return kind == ExecutorKind::kLocal || detail::mpi_leads(); }
 
 ExecutorResult execute(const std::vector<ExecutorRun>& runs, int jobs, ExecutorKind kind, const RunEnded& ended) {
-  if (kind == ExecutorKind::kMpi) return detail::run_mpi(runs, jobs, ended);
-  return {run_local(runs, jobs, ended), false};
+  // A plain line every ~10 s while runs go on (issue #39 item 6): the callers' own lines
+  // come only when a run ends, and one case of a study can take minutes.
+  const std::size_t total = std::count_if(runs.begin(), runs.end(), [](const ExecutorRun& r) { return !r.skip; });
+  const bool leads = executor_leads(kind);
+  PhaseTicker ticker(leads && total > 0 ? ProgressMode::kPlain : ProgressMode::kNone, "runs", /*announce=*/false);
+  std::size_t finished = 0;
+  auto progress = [total, &finished] {
+    return std::to_string(finished) + " of " + std::to_string(total) + " finished";
+  };
+  ticker.stage(progress());
+  const RunEnded counted = [&](std::size_t k, const ExecutorOutcome& r) {
+    if (!r.skipped) ++finished;
+    ticker.stage(progress());
+    if (ended) ended(k, r);
+  };
+  if (kind == ExecutorKind::kMpi) return detail::run_mpi(runs, jobs, counted);
+  return {run_local(runs, jobs, counted), false};
 }
 
 #ifndef BPM_HAS_MPI

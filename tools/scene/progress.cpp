@@ -29,7 +29,8 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 }
 }  // namespace
 
-PhaseTicker::PhaseTicker(ProgressMode mode, std::string phase) : mode_(mode), phase_(std::move(phase)) {
+PhaseTicker::PhaseTicker(ProgressMode mode, std::string phase, bool announce)
+    : mode_(mode), announce_(announce), phase_(std::move(phase)) {
   if (mode_ != ProgressMode::kTty && mode_ != ProgressMode::kPlain) return;
   thread_ = std::thread([this] {
     std::unique_lock lock(mutex_);
@@ -48,7 +49,7 @@ void PhaseTicker::stage(const std::string& name) {
   std::lock_guard lock(mutex_);
   stage_ = name;
   stage_start_ = std::chrono::steady_clock::now();
-  print_locked(true);
+  if (announce_ || mode_ == ProgressMode::kTty) print_locked(true);
 }
 
 void PhaseTicker::print_locked(bool new_stage) {

@@ -28,7 +28,8 @@ inline constexpr double kPlainEverySeconds = 10;
 // line each second on a terminal, a plain line at each stage and every ~10 s.
 class PhaseTicker {
  public:
-  PhaseTicker(ProgressMode mode, std::string phase);
+  // announce: a plain line at each new stage too (else only every ~10 s).
+  PhaseTicker(ProgressMode mode, std::string phase, bool announce = true);
   ~PhaseTicker();
   PhaseTicker(const PhaseTicker&) = delete;
   PhaseTicker& operator=(const PhaseTicker&) = delete;
@@ -38,6 +39,7 @@ class PhaseTicker {
  private:
   void print_locked(bool new_stage);
   ProgressMode mode_;
+  bool announce_;
   std::string phase_, stage_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), stage_start_ = start_;
   std::mutex mutex_;
