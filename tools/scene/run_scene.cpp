@@ -280,10 +280,10 @@ int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, con
       std::isfinite(estimate_steps) ? static_cast<std::int64_t>(std::clamp(estimate_steps, 1.0, 1e15)) : 1;
   // Frames: `frames_every` steps apart when the scene says so (all kept); else exactly
   // `frames`, thinned from candidates by what happens (frame_schedule.hpp). The first
-  // candidates come 8x denser than `frames` over the estimated length and a crack interval
-  // of a 32nd of the bonds per frame, because a test often ends at a quarter of the
-  // estimate (a UCS) or a tenth (a Brazilian disc), and exactly `frames` needs as many
-  // candidates.
+  // candidates come 4x denser than `frames` over the estimated length, and one every
+  // bonds / (16 frames) cracks: a test often ends at a quarter of the estimate (a UCS) or
+  // sooner (a Brazilian disc, whose cracks then fill the count), and exactly `frames`
+  // needs as many candidates. Denser costs a frame write each (bench/results/new_user_39).
   // A resumed run continues its interval; its run.h5 holds the frames of its own part.
   const bool fixed_frames = s.output.frames_every > 0;
   const std::int64_t wanted = std::max<std::int64_t>(s.output.frames, 2);
