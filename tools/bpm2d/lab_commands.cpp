@@ -41,14 +41,16 @@ const CLI::Validator kSeedRange(
 CLI::Validator width_flag() { return rule_flag("--width", scene::rules::kWidth, 1e-3, "mm"); }
 CLI::Validator height_flag() { return rule_flag("--height", scene::rules::kHeight, 1e-3, "mm"); }
 
-// --width and --height of a rectangle (`what`: "specimen", "box ..."), defaults shown.
-std::function<void(CLI::App*)> rectangle_flags(std::shared_ptr<ShortcutOptions> o, const std::string& what) {
-  return [o, what](CLI::App* cmd) {
-    cmd->add_option("--width", o->width_mm, what + " width, mm")
+// --width and --height of a rectangle (`what`: "specimen", "box"; `note` after the
+// width's help), defaults shown.
+std::function<void(CLI::App*)> rectangle_flags(std::shared_ptr<ShortcutOptions> o, const std::string& what,
+                                               const std::string& note = "") {
+  return [o, what, note](CLI::App* cmd) {
+    cmd->add_option("--width", o->width_mm, what + " width, mm" + note)
         ->check(width_flag())
         ->capture_default_str()
         ->group(kSpecimenGroup);
-    cmd->add_option("--height", o->height_mm, what.substr(0, what.find(' ')) + " height, mm")
+    cmd->add_option("--height", o->height_mm, what + " height, mm")
         ->check(height_flag())
         ->capture_default_str()
         ->group(kSpecimenGroup);
@@ -287,7 +289,7 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
   sh->height_mm = 100;
   CLI::App* s = add_shortcut(app, "shear", "direct_shear", "Direct shear of the notched 75 x 100 mm box", sh,
                              std::make_shared<RunOptions>(), exit_code,
-                             rectangle_flags(sh, "box (notches width/2 by 0.2 height)"));
+                             rectangle_flags(sh, "box", " (notches width/2 by 0.2 height)"));
   s->add_option("--normal-stress", sh->normal_stress_mpa, "normal stress, MPa")
       ->check(rule_flag("--normal-stress", scene::rules::kNormalStress, 1e6, "MPa"))
       ->capture_default_str()
