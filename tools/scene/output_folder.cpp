@@ -4,8 +4,8 @@
 #include <sys/file.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -43,15 +43,42 @@ std::vector<std::string> previous_run_outputs(const std::string& dir) {
   return found;
 }
 
+namespace {
+
+// The root and the kernel's own trees are never an output place (issue #38 item 9:
+// `--out /` and `--out /dev` wrote there).
+bool is_system_folder(const fs::path& p) {
+  std::error_code ec;
+  const fs::path c = fs::weakly_canonical(fs::absolute(p, ec), ec);
+  if (ec) return false;
+  if (c == "/") return true;
+  for (const char* top : {"/dev", "/proc", "/sys"}) {
+    const fs::path t(top);
+    if (c == t) return true;
+    auto [a, b] = std::mismatch(t.begin(), t.end(), c.begin(), c.end());
+    if (a == t.end()) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 OutputFolder::OutputFolder(const std::string& dir, bool overwrite, const OutputSpelling& spelling)
     : dir_(dir), lock_path_(dir + "/" + kLockName) {
   const std::string out = spelling.out;
+  if (is_system_folder(dir))
+    throw Error(out + " = " + dir + ": is a system folder (/, /dev, /proc, /sys); give a folder of your own");
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir, ec))
     throw Error(out + " = " + dir + ": cannot be created (" + (ec ? ec.message() : "not a folder") +
                 "); give a writable folder");
-  lock_fd_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  // Never through a symbolic link: a planted link would have the pid written into its
+  // target (issue #38 item 9).
+  lock_fd_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+  if (lock_fd_ < 0 && errno == ELOOP)
+    throw Error(out + " = " + dir + ": its lock file " + kLockName +
+                " is a symbolic link, which bpm2d does not follow; remove it (rm " + lock_path_ + ")");
   if (lock_fd_ < 0)
     throw Error(out + " = " + dir + ": cannot be written (" + std::strerror(errno) + "); give a writable folder");
   if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
@@ -98,6 +125,12 @@ void check_writable_file_path(const std::string& flag, const std::string& path) 
     throw Error(flag + " = " + path + ": folder " + folder.string() + " cannot be written (" + std::strerror(errno) +
                 "); give a writable path");
   if (fs::is_directory(p, ec)) throw Error(flag + " = " + path + ": is a folder; give a file name");
+  // Only a regular file is ever replaced: `--checkpoint /dev/null` turned the device
+  // node into a file (issue #38 item 9).
+  if (fs::exists(p, ec) && !fs::is_regular_file(p, ec))
+    throw Error(flag + " = " + path + ": is not a regular file (a device, a pipe or a socket); give a file name");
+  if (is_system_folder(folder))
+    throw Error(flag + " = " + path + ": is in a system folder (/, /dev, /proc, /sys); give a path of your own");
 }
 
 }  // namespace bpm::cli

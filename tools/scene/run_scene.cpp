@@ -166,6 +166,14 @@ void check_checkpoint_options(const scene::Scene& s, const RunOptions& opt, bool
     throw Error("--steps " + std::to_string(opt.pause_after) +
                 ": a paused run needs somewhere to save its state; give --checkpoint FILE (or --until-stop)");
   if (!opt.checkpoint.empty()) check_writable_file_path("--checkpoint", opt.checkpoint);
+  // Never over one of the run's own inputs (issue #38 item 9: `--checkpoint scene.toml`
+  // overwrote the scene).
+  std::error_code ec;
+  for (const std::string& input : {s.file, s.packing_file, s.bonds_file})
+    if (!opt.checkpoint.empty() && !input.empty() && std::filesystem::exists(input, ec) &&
+        std::filesystem::equivalent(opt.checkpoint, input, ec))
+      throw Error("--checkpoint = " + opt.checkpoint + ": is " + input +
+                  ", an input of this run; give another file name");
 }
 
 // The command line's overrides of a scene (threads, extra outputs), then the checks on
