@@ -11,7 +11,6 @@ under a temporary name first and renamed when complete.
 """
 import argparse
 import json
-import math
 import os
 import shutil
 import subprocess
@@ -131,7 +130,6 @@ def main():
                 fig.suptitle(title, fontsize=8)
                 fig.tight_layout()
                 png = os.path.join(tmp, "frame_%05d.png" % k)
-                # Even pixel sizes: H.264 in yuv420p needs them.
                 fig.savefig(png, dpi=100)
                 plt.close(fig)
                 pngs.append(png)
@@ -141,6 +139,7 @@ def main():
                 frames = [Image.open(p) for p in pngs]
                 frames[0].save(part, save_all=True, append_images=frames[1:], duration=int(1000 / a.fps), loop=0)
             else:
+                # pad: even pixel sizes, which H.264 in yuv420p needs.
                 cmd = [ffmpeg, "-loglevel", "error", "-y", "-framerate", str(a.fps), "-i",
                        os.path.join(tmp, "frame_%05d.png"), "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
                        "-c:v", "libx264", "-pix_fmt", "yuv420p", part]

@@ -264,8 +264,8 @@ void RunFile::drop_frames(const std::vector<std::size_t>& which) {
     std::size_t k = 0;
     for (std::size_t i = 0; i < frames_.size(); ++i) {
       if (k < which.size() && which[k] == i) {
-        // Unlinked, its space goes back to the file's free-space manager and the
-        // frames written after it reuse it.
+        // Unlinked from the scratch file, whose size does not matter: it is removed at
+        // close(), after the kept frames are copied out.
         impl_->scratch.unlink(frames_[i].group);
         ++k;
       } else {

@@ -77,7 +77,7 @@ start=$(date +%s.%N)
 "$bin" ucs --out p --no-pictures 2> p.err &
 pid=$!
 first=""
-while kill -0 $pid 2>/dev/null || [[ -z $first ]]; do
+while :; do  # until the first plain line, or the run's end
   if grep -q "^bpm2d: genesis: " p.err 2>/dev/null; then first=$(date +%s.%N); break; fi
   kill -0 $pid 2>/dev/null || break
   sleep 0.2

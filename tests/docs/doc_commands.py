@@ -75,7 +75,7 @@ def main():
     if not os.path.exists(os.path.join(WORK, "specimens")):
         os.symlink(os.path.join(ROOT, "specimens"), os.path.join(WORK, "specimens"))
     ci = open(os.path.join(ROOT, ".ci/run")).read()
-    log, ran, checked, outputs, pythons = [], 0, 0, [], []
+    log, ran, checked, skipped, outputs, pythons = [], 0, 0, 0, [], []
     for page in PAGES:
         for kind, lines in blocks(open(os.path.join(ROOT, page)).read()):
             if kind == "output":
@@ -90,7 +90,7 @@ def main():
                 if not cmd:
                     continue
                 if cmd.startswith("git clone"):
-                    checked += 1
+                    skipped += 1
                     continue
                 if cmd.startswith("bash tools/setup.sh"):
                     # The set-up and the test command are what CI runs; the part of a line
@@ -122,7 +122,8 @@ def main():
             fail("%s: its python block failed: %s" % (page, r.stderr[-600:]))
         ran += 1
     figures()
-    print("doc commands: %d run, %d checked against .ci/run; %d failures" % (ran, checked, len(failures)))
+    print("doc commands: %d run, %d checked against .ci/run, %d not run (git clone); %d failures" %
+          (ran, checked, skipped, len(failures)))
     sys.exit(1 if failures else 0)
 
 

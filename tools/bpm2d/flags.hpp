@@ -24,9 +24,7 @@ inline CLI::Validator rule_flag(const std::string& flag, const scene::QuantityRu
           return flag + " = " + text + ": is not a number; give a number" + (unit.empty() ? "" : " in " + unit);
         }
         const std::string shown = unit.empty() ? "" : " " + unit;
-        if (!rule.admits(v * scale))
-          return flag + " = " + text + ": " + rule.why(v * scale, scale, shown.c_str()) + "; " +
-                 rule.fix(scale, shown.c_str());
+        if (!rule.admits(v * scale)) return rule.refusal(flag + " = " + text, v * scale, scale, shown.c_str());
         return "";
       },
       rule.fix(scale, unit.empty() ? "" : (" " + unit).c_str()).substr(5));
@@ -43,7 +41,7 @@ inline CLI::Validator rule_flag(const std::string& flag, const scene::IntegerRul
         } catch (const std::exception&) {
           return flag + " = " + text + ": is not an integer; " + rule.fix();
         }
-        if (!rule.admits(v)) return flag + " = " + text + ": " + rule.why(v) + "; " + rule.fix();
+        if (!rule.admits(v)) return rule.refusal(flag + " = " + text, v);
         return "";
       },
       rule.fix().substr(5));

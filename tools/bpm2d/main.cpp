@@ -44,8 +44,8 @@ constexpr const char* kMpi = "not built (install libopenmpi-dev and rebuild)";
 int main(int argc, char** argv) {
   CLI::App app{"bpm2d: 2D bonded-particle simulation of rock and concrete lab tests"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("bpm2d ") + bpm::kVersion + " (" + bpm::git_sha() + ")",
-                       "print the version and exit (after any command too)");
+  const std::string version = std::string("bpm2d ") + bpm::kVersion + " (" + bpm::git_sha() + ")";
+  app.set_version_flag("--version", version, "print the version and exit (after any command too)");
   int exit_code = 0;
   bpm::cli::add_demo_command(app);
   bpm::cli::add_scene_commands(app, exit_code);
@@ -71,7 +71,6 @@ int main(int argc, char** argv) {
   });
   bpm::cli::install_interrupt_handler();
   // `--version` after any command, as the README lists it among the common flags.
-  const std::string version = std::string("bpm2d ") + bpm::kVersion + " (" + bpm::git_sha() + ")";
   for (int i = 1; i < argc && std::string(argv[i]) != "--"; ++i)
     if (std::string(argv[i]) == "--version") {
       std::printf("%s\n", version.c_str());

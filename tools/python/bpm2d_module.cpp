@@ -464,8 +464,7 @@ PYBIND11_MODULE(bpm2d, m) {
       // (issue #39 item 3): width=-6 is refused, never read as "the default".
       auto check = [](const char* keyword, double v, const scene::QuantityRule& rule, double scale, const char* unit) {
         if (!rule.admits(v * scale))
-          throw Error(std::string(keyword) + "=" + scene::exact_number(v) + ": " + rule.why(v * scale, scale, unit) +
-                      "; " + rule.fix(scale, unit));
+          throw Error(rule.refusal(std::string(keyword) + "=" + scene::exact_number(v), v * scale, scale, unit));
       };
       cli::ShortcutOptions o;
       if (test != "direct_shear") o.loading = loading_name(parse_loading(loading));
@@ -482,8 +481,7 @@ PYBIND11_MODULE(bpm2d, m) {
       check("normal_stress", normal_stress, scene::rules::kNormalStress, 1e6, " MPa");
       check("confining_stress", confining_stress, scene::rules::kConfiningStress, 1e6, " MPa");
       if (!scene::rules::kThreads.admits(threads))
-        throw Error("threads=" + std::to_string(threads) + ": " + scene::rules::kThreads.why(threads) + "; " +
-                    scene::rules::kThreads.fix());
+        throw Error(scene::rules::kThreads.refusal("threads=" + std::to_string(threads), threads));
       o.velocity = velocity, o.seed = seed, o.threads = threads, o.timestep_factor = timestep_factor;
       o.normal_stress_mpa = normal_stress;
       o.confining_stress_mpa = confining_stress;

@@ -34,6 +34,11 @@ struct QuantityRule {
     else os << "must be at most " << hi / scale << unit;
     return os.str();
   }
+  // "NAME = TEXT: must be > 0 mm; give a value in (0, 100000] mm": `named` is how the face
+  // spells the value ("--width = -6", "width=-6"), v its SI value.
+  std::string refusal(const std::string& named, double v, double scale = 1, const char* unit = "") const {
+    return named + ": " + why(v, scale, unit) + "; " + fix(scale, unit);
+  }
   // "give a value in (0, 100]", the bounds divided by `scale` (1e-3: shown in mm).
   std::string fix(double scale = 1, const char* unit = "") const {
     std::ostringstream os;
@@ -50,6 +55,7 @@ struct IntegerRule {
   std::string why(std::int64_t v) const {
     return v < lo ? "must be >= " + std::to_string(lo) : "must be at most " + std::to_string(hi);
   }
+  std::string refusal(const std::string& named, std::int64_t v) const { return named + ": " + why(v) + "; " + fix(); }
   std::string fix() const { return "give an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]"; }
 };
 
