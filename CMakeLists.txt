@@ -151,7 +151,7 @@ endif()
 
 set(BPM_PUBLIC_ENGINE_HEADERS
   engine/column_types.hpp engine/error.hpp engine/fields.hpp engine/isa.hpp engine/material.hpp
-  engine/simulation.hpp engine/types.hpp engine/version.hpp)
+  engine/simulation.hpp engine/stop_request.hpp engine/types.hpp engine/version.hpp)
 set(BPM_PUBLIC_IO_HEADERS
   engine/io/checkpoint.hpp engine/io/packing_file.hpp engine/io/run_file.hpp
   engine/io/summary_json.hpp engine/io/vdb_export.hpp engine/io/vtp_writer.hpp)

@@ -20,6 +20,7 @@ set(BPM_ENGINE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/neighbor_search.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/particle_store.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/simulation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/stop_request.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/simulation_columns.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/simulation_walls.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bond_install.cpp

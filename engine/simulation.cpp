@@ -1,5 +1,7 @@
 #include "engine/simulation.hpp"
 
+#include "engine/stop_request.hpp"
+
 #include <sched.h>
 
 #include <thread>
@@ -55,7 +57,8 @@ void validate_settings(const Settings& s) {
   require_non_negative("skin", s.skin, "give metres, or 0 for 0.2 * smallest radius");
   if (!finite(s.gravity_x) || !finite(s.gravity_y))
     fail_value("gravity", s.gravity_x, "must be finite", "give m/s2, e.g. 0 -9.81");
-  if (s.threads < 0) fail_value("threads", s.threads, "must not be negative", "use 0 for all cores");
+  if (s.threads < 0 || s.threads > kMaxThreads)
+    fail_value("threads", s.threads, "must be in [0, " + std::to_string(kMaxThreads) + "]", "use 0 for all cores");
   if (s.reorder_every < 0)
     fail_value("reorder_every", s.reorder_every, "must not be negative", "use 20, or 0 for never");
 }
@@ -258,14 +261,21 @@ Index Simulation::install_bonds(const BondInstallOptions& opt) {
 }
 
 void Simulation::step(std::int64_t n) {
-  if (!before_step_ && !after_step_) {
-    bpm::step(*world_, n);
-    return;
-  }
-  for (std::int64_t k = 0; k < n; ++k) {
-    if (before_step_) before_step_(*this);
-    bpm::step(*world_, 1);
-    if (after_step_) after_step_(*this);
+  // In chunks, so that a requested stop is seen within kStopPollSteps steps
+  // (engine/stop_request.hpp); the steps themselves are those of one call.
+  for (std::int64_t done = 0; done < n;) {
+    poll_stop("a run of steps");
+    const std::int64_t chunk = std::min(kStopPollSteps, n - done);
+    if (!before_step_ && !after_step_) {
+      bpm::step(*world_, chunk);
+    } else {
+      for (std::int64_t k = 0; k < chunk; ++k) {
+        if (before_step_) before_step_(*this);
+        bpm::step(*world_, 1);
+        if (after_step_) after_step_(*this);
+      }
+    }
+    done += chunk;
   }
 }
 
@@ -378,7 +388,8 @@ void Simulation::set_velocity(std::int64_t id, Real vx, Real vy, Real omega) {
 }
 
 void Simulation::set_threads(int threads) {
-  if (threads < 0) fail_value("threads", threads, "must not be negative", "use 0 for all cores");
+  if (threads < 0 || threads > kMaxThreads)
+    fail_value("threads", threads, "must be in [0, " + std::to_string(kMaxThreads) + "]", "use 0 for all cores");
   const int n = threads > 0 ? threads : available_cores();
   world_->settings.threads = n;
   world_->backend = Backend(n);

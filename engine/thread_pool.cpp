@@ -1,5 +1,10 @@
 #include "engine/thread_pool.hpp"
 
+#include <string>
+#include <system_error>
+
+#include "engine/error.hpp"
+
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #define BPM_PAUSE() _mm_pause()
@@ -20,7 +25,20 @@ constexpr int kSpinBeforeYield = 4000;
 }  // namespace
 
 ThreadPool::ThreadPool(int threads) : cursors_(threads < 1 ? 1 : threads) {
-  for (int k = 1; k < threads; ++k) workers_.emplace_back([this, k] { worker(k); });
+  // A thread the system will not start (a process or memory limit) ends the pool's
+  // construction: the workers already started are stopped and joined first, as a vector
+  // of joinable threads would otherwise terminate the process (issue #38 item 4).
+  try {
+    for (int k = 1; k < threads; ++k) workers_.emplace_back([this, k] { worker(k); });
+  } catch (const std::system_error& e) {
+    stop_.store(true, std::memory_order_relaxed);  // as the destructor, which does not run here
+    epoch_.fetch_add(2, std::memory_order_release);
+    epoch_.notify_all();
+    for (std::thread& t : workers_) t.join();
+    throw RunFailure("threads = " + std::to_string(threads) + ": the system would not start thread " +
+                     std::to_string(workers_.size() + 1) + " (" + e.what() +
+                     "); give fewer threads or raise the process limits (ulimit -u, ulimit -v)");
+  }
 }
 
 ThreadPool::~ThreadPool() {

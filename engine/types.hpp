@@ -10,6 +10,10 @@
 
 namespace bpm {
 
+// The most threads a run may ask for (the scene's rule, tools/scene/value_rules.hpp, is
+// the same): beyond it a thread pool is a resource exhaustion, not a speed-up.
+inline constexpr int kMaxThreads = 1024;
+
 struct Settings {
   Real thickness = 1.0;         // out-of-plane thickness t, m (PFC2D default)
   Real damping = 0.7;           // local damping alpha

@@ -108,6 +108,23 @@ void PlatenLoop::restore(const TestState& st) {
   gauge.restore(st);
 }
 
+// What a checkpoint's platen-test state names must exist in its engine state (issue #38
+// item 6: a loading_mode of 77 or a wall index past the walls resumed).
+void check_restored(const Simulation& sim, const PlatenLoop& L) {
+  const auto fail = [](const std::string& name, double v, const std::string& problem) {
+    fail_test_state(name, v, problem);
+  };
+  if (L.loading_mode < 0 || L.loading_mode > static_cast<Index>(Loading::kQuasiStatic))
+    fail("loading_mode", L.loading_mode, "must be 0 (auto), 1 (constant) or 2 (quasi-static)");
+  for (const auto& [name, w] : {std::pair{"top", L.top}, {"bottom", L.bottom}})
+    if (w < 0 || w >= sim.n_walls() || w == (name[0] == 't' ? L.bottom : L.top))
+      fail(name, w, "names no platen among the checkpoint's " + std::to_string(sim.n_walls()) + " walls");
+  for (const auto* side : {&L.left, &L.right})
+    for (std::int64_t id : *side)
+      if (id < 0 || sim.index_of(id) < 0) fail(side == &L.left ? "left" : "right", double(id), "names no disc");
+  if (!(L.width > 0 && L.height > 0)) fail("width", L.width, "must be positive, with height");
+}
+
 LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind kind,
                           const SampleObserver& observe, const TestCheckpoints* checkpoints) {
   validate_platen(s);
@@ -130,6 +147,7 @@ LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind k
     if (from->test != test)
       throw Error("checkpoint: holds a " + from->test + " test, not a " + test + " test; resume it with its own scene");
     L.restore(*from);
+    check_restored(sim, L);
     r.history = from->history;
     loading.mode = static_cast<Loading>(L.loading_mode);
   } else {

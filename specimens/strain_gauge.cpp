@@ -127,6 +127,9 @@ void StrainGauge::restore(const TestState& st, const std::string& prefix) {
   box_ = {box[0], box[1], box[2], box[3]};
   if (bonded_.size() != ids_.size() || x0_.size() != ids_.size() || y0_.size() != ids_.size())
     throw Error("checkpoint: the test's strain gauge lists differ in length; give a checkpoint written whole");
+  for (const std::vector<double>* v : std::initializer_list<const std::vector<double>*>{&x0_, &y0_, &box})
+    for (double d : *v)
+      if (!std::isfinite(d)) fail_test_state(prefix + "x0/y0/box", d, "is not finite");
 }
 
 }  // namespace bpm

@@ -33,6 +33,11 @@ std::vector<std::string> split_names(const std::string& text) {
   return out;
 }
 
+void fail_test_state(const std::string& name, double v, const std::string& problem) {
+  fail_value("checkpoint test state " + name, v, problem,
+             "the file is damaged or was edited; resume from another checkpoint written by bpm2d");
+}
+
 double TestState::number(const std::string& name) const { return find(numbers, name, test); }
 const std::vector<std::int64_t>& TestState::list(const std::string& name) const { return find(lists, name, test); }
 

@@ -3,7 +3,9 @@
 // the resumed run ends bit for bit as the straight one). Numbers are exact doubles
 // (counts and indices far below 2^53), lists hold disc ids, the history its rows so far.
 #pragma once
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <functional>
 #include <string>
 #include <type_traits>
@@ -36,12 +38,31 @@ void put_fields(TestState& st, const std::string& prefix, const S& s) {
   });
 }
 
+// A checkpoint's test state is input (issue #38 item 6): every number finite, and one
+// meant for an integer field whole and inside its type, before it is converted.
+[[noreturn]] void fail_test_state(const std::string& name, double v, const std::string& problem);
+
 template <class S>
 void get_fields(const TestState& st, const std::string& prefix, S& s) {
   for_each_field(s, [&](const Field<S>& f, auto& v) {
     using T = std::decay_t<decltype(v)>;
-    if constexpr (std::is_same_v<T, bool>) v = st.number(prefix + f.name) != 0;
-    else if constexpr (!std::is_same_v<T, std::string>) v = static_cast<T>(st.number(prefix + f.name));
+    if constexpr (!std::is_same_v<T, std::string>) {
+      const double x = st.number(prefix + f.name);
+      if (!std::isfinite(x)) fail_test_state(prefix + f.name, x, "is not finite");
+      if constexpr (std::is_same_v<T, bool>) {
+        if (x != 0 && x != 1) fail_test_state(prefix + f.name, x, "must be 0 or 1");
+        v = x != 0;
+      } else if constexpr (std::is_integral_v<T>) {
+        // Both bounds exact in a double: the lowest is a power of two, max + 1 one too.
+        const double lo = static_cast<double>(std::numeric_limits<T>::lowest());
+        const double hi = 2.0 * static_cast<double>(std::numeric_limits<T>::max() / 2 + 1);
+        if (x != std::floor(x) || x < lo || x >= hi)
+          fail_test_state(prefix + f.name, x, "must be a whole number in the field's range");
+        v = static_cast<T>(x);
+      } else {
+        v = static_cast<T>(x);
+      }
+    }
   });
 }
 
@@ -91,9 +112,12 @@ TestState read_test_state(const Extras& x, const std::string& where) {
   const std::size_t rows = cols.empty() ? 0 : cols[0]->size();
   for (std::size_t r = 0; r < rows; ++r) {
     std::vector<double> row;
-    for (const auto* c : cols) {
+    for (const auto*& c : cols) {
       if (c->size() != rows)
         throw Error("checkpoint " + where + ": its history columns differ in length; give a checkpoint written whole");
+      // The runner writes only finite history rows (tools/scene/finite_outputs.hpp), so
+      // a checkpoint's are finite too: anything else is damage, kept out of run.h5.
+      if (!std::isfinite((*c)[r])) fail_test_state("history " + names[&c - cols.data()], (*c)[r], "is not finite");
       row.push_back((*c)[r]);
     }
     t.history.add(row);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/error.hpp"
+#include "engine/stop_request.hpp"
 #include "kernels/periodic_box.hpp"
 #include "kernels/rng.hpp"
 #include "kernels/segment_wall.hpp"
@@ -86,6 +87,7 @@ void place_discs(const VesselSpec& s, const std::vector<Real>& radius, bool peri
   py.assign(n, 0);
   std::uint64_t draw = 0;
   for (Index k = 0; k < n; ++k) {
+    if ((k & 4095) == 0) poll_stop("the placement of the discs");  // a stop request (engine/stop_request.hpp)
     const Real r = radius[k] * scale;
     const Real margin = periodic ? 0 : r;
     bool placed = false;
@@ -145,8 +147,10 @@ void expand_to_full_size(Simulation& sim, const VesselSpec& s) {
 void add_discs(Simulation& sim, const VesselSpec& s, const std::vector<Real>& radius, const std::vector<Real>& px,
                const std::vector<Real>& py) {
   sim.set_friction(s.material, 0);
-  for (std::size_t k = 0; k < radius.size(); ++k)
+  for (std::size_t k = 0; k < radius.size(); ++k) {
+    if ((k & 4095) == 0) poll_stop("the placement of the discs");
     sim.add_particle({.x = px[k], .y = py[k], .radius = radius[k] * s.placement_scale, .material = s.material});
+  }
 }
 
 }  // namespace

@@ -62,7 +62,7 @@ catch_discover_tests(bpm_validation PROPERTIES LABELS validation)
 
 # The command line end to end: outputs readable by h5py, bad scenes exit 2 naming
 # key and line, Ctrl-C leaves a readable run.h5, the hardening regressions of issue #16.
-foreach(script calibrate check_outputs bad_scenes doc_commands docs_keys facade_only hardening interrupt flag_rules lab_flags movie new_user packing_files paths resume scene_keys study_quick)
+foreach(script calibrate check_outputs bad_scenes doc_commands docs_keys facade_only hardening hardening2 interrupt flag_rules lab_flags movie new_user packing_files paths resume scene_keys study_quick)
   add_test(NAME cli_${script}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.sh $<TARGET_FILE:bpm2d>
                    ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR})

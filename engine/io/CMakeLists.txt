@@ -7,6 +7,8 @@ else()
 endif()
 set(BPM_IO_SOURCES_NO_VDB
   ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_checks.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/h5_limits.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/h5_registry.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/output_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/packing_file.cpp
@@ -17,6 +19,8 @@ set(BPM_IO_SOURCES_NO_VDB
 set(BPM_IO_SOURCES_NO_VDB ${BPM_IO_SOURCES_NO_VDB} PARENT_SCOPE)
 add_library(bpm_io STATIC
   checkpoint.cpp
+  checkpoint_checks.cpp
+  h5_limits.cpp
   h5_registry.cpp
   output_file.cpp
   packing_file.cpp

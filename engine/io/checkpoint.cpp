@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "engine/error.hpp"
+#include "engine/io/checkpoint_checks.hpp"
 #include "engine/io/h5_registry.hpp"
 #include "engine/io/output_file.hpp"
 #include "engine/engine_access.hpp"
@@ -201,6 +202,10 @@ Simulation load_checkpoint(const std::string& path, int threads, bool convert_re
                   ": was written by a build with another Real type; restart with that build, or load with convert_real");
     Settings s;
     h5::read_fields(f.openGroup("/settings"), s);
+    if (s.threads < 0 || s.threads > kMaxThreads)
+      fail_value("checkpoint file = " + path + ": settings threads", s.threads,
+                 "must be in [0, " + std::to_string(kMaxThreads) + "]",
+                 "the file is damaged or was edited; resume from another checkpoint written by bpm2d");
     if (threads > 0) s.threads = threads;
     Simulation sim(s);
     World& w = EngineAccess::world(sim);
@@ -211,7 +216,7 @@ Simulation load_checkpoint(const std::string& path, int threads, bool convert_re
     if (particles.nameExists("fx_ext")) w.particles.enable_external_forces();  // bound to the kernels' view
     if (particles.nameExists("clump")) w.particles.enable_clumps();
     h5::read_table_columns(particles, w.particles.columns(), kColumnState, "checkpoint /particles");
-    w.particles.restore_ids(h5::read_attribute<std::int64_t>(particles, "next_id"));
+    const auto next_id = h5::read_attribute<std::int64_t>(particles, "next_id");
     h5::read_table_columns(f.openGroup("/contacts"), w.contacts.columns(), kColumnState, "checkpoint /contacts");
     h5::read_table_columns(f.openGroup("/wall_contacts"), w.wall_contacts.columns(), kColumnState,
                            "checkpoint /wall_contacts");
@@ -222,15 +227,27 @@ Simulation load_checkpoint(const std::string& path, int threads, bool convert_re
       h5::read_table_columns(f.openGroup("/clumps"), w.clumps.columns(), kColumnState, "checkpoint /clumps");
       h5::read_table_columns(f.openGroup("/clump_members"), w.clumps.member_columns(), kColumnState,
                              "checkpoint /clump_members");
-      const ClumpMemberView& cm = w.clumps.members();
-      for (Index e = 0; e < cm.n; ++e) cm.particle[e] = w.particles.index_of(cm.id[e]);
     }
     if (f.nameExists("/cell")) h5::read_fields(f.openGroup("/cell"), w.cell);
+    // Everything read is input: checked whole before anything is derived from it.
+    check_loaded_world(w, next_id, path);
+    w.particles.restore_ids(next_id);
+    const ClumpMemberView& cm = w.clumps.members();
+    for (Index e = 0; e < cm.n; ++e) cm.particle[e] = w.particles.index_of(cm.id[e]);
+    // A checkpoint taken before the first step: the first step prepares the run.
+    if (w.step == 0 && w.dt == 0) return sim;
     restore(w);
     return sim;
   } catch (const H5::Exception& e) {
     throw Error("checkpoint file = " + path + ": cannot be read (" + e.getDetailMsg() +
                 "); give a checkpoint written by bpm2d");
+  } catch (const Error& e) {
+    // The facade's own checks (settings, materials) name a program's call; here the
+    // value came from the file.
+    const std::string what = e.what();
+    if (what.rfind("checkpoint file = ", 0) == 0) throw;
+    throw Error("checkpoint file = " + path + ": " + what +
+                " (the value is the file's: it is damaged or was edited; resume from another checkpoint)");
   }
 }
 

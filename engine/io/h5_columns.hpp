@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/io/h5_limits.hpp"
+
 namespace bpm::h5 {
 
 template <class T>
@@ -61,11 +63,9 @@ void write_vector(H5::Group& g, const std::string& name, const Vec& v, bool comp
 template <class T>
 std::vector<T> read_vector(const H5::Group& g, const std::string& name) {
   H5::DataSet ds = g.openDataSet(name);
-  hsize_t n = 0;
-  // One dimension, checked first: getSimpleExtentDims writes one size per dimension.
-  if (ds.getSpace().getSimpleExtentNdims() != 1)
-    throw H5::DataSetIException("read_vector", "dataset " + name + " is not one-dimensional");
-  ds.getSpace().getSimpleExtentDims(&n);
+  // One dimension and a believable extent, checked before the allocation (h5_limits.hpp).
+  const std::string group = g.getObjName();
+  const std::size_t n = bounded_rows(ds, (group == "/" ? "" : group) + "/" + name, sizeof(T));
   std::vector<T> out(n);
   if (n > 0) ds.read(out.data(), type_of<T>());
   return out;

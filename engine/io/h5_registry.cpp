@@ -93,11 +93,8 @@ std::size_t read_registry_column(const H5::Group& g, AnyColumn& c) {
   if (!g.nameExists(c.name()))
     throw Error("checkpoint dataset " + where + ": is missing; give a checkpoint written whole by this bpm2d");
   H5::DataSet ds = g.openDataSet(c.name());
-  H5::DataSpace space = ds.getSpace();
-  if (space.getSimpleExtentNdims() != 1)
-    throw Error("dataset " + where + ": is not one-dimensional; give one value per row");
-  hsize_t n = 0;
-  space.getSimpleExtentDims(&n);
+  const H5::DataSpace space = ds.getSpace();
+  const hsize_t n = bounded_rows(ds, where, element_size(c.type()));
   c.resize(n);
   if (n == 0) return 0;
   if (c.type() == ColumnType::kString) {

@@ -1,6 +1,8 @@
 #include "packing_file.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -22,24 +24,77 @@ bool ends_with(const std::string& s, const std::string& tail) {
 // Bounds on what a packing may hold (issue #16 items 1 and 7): lab specimens in metres.
 constexpr double kMaxCoordinate = 1e4;  // m
 constexpr double kMaxRadius = 10;       // m
+constexpr double kMaxClumpNumber = 2147483648.0;  // 1 + the largest clump index (Index)
+
+// A line's fields: split at commas when it has any (every field then non-empty: "1,,2"
+// or a trailing comma is a mistake, not a dropped value), else at blanks.
+std::vector<std::string> split_fields(const std::string& line, const std::string& where) {
+  std::vector<std::string> out;
+  const auto trim = [](const std::string& f) {
+    const auto a = f.find_first_not_of(" \t"), b = f.find_last_not_of(" \t");
+    return a == std::string::npos ? std::string() : f.substr(a, b - a + 1);
+  };
+  if (line.find(',') == std::string::npos) {
+    std::istringstream ls(line);
+    for (std::string f; ls >> f;) out.push_back(f);
+    return out;
+  }
+  for (std::size_t at = 0;;) {
+    const std::size_t comma = line.find(',', at);
+    out.push_back(trim(line.substr(at, comma == std::string::npos ? std::string::npos : comma - at)));
+    if (out.back().empty())
+      throw Error(where + ": field " + std::to_string(out.size()) +
+                  " is empty; give a value between every two commas (no trailing comma)");
+    if (comma == std::string::npos) return out;
+    at = comma + 1;
+  }
+}
 
 // A header is a first line of names ("x,y,radius"): every field starts with a letter.
 // Any other line that does not parse is an error, never a dropped disc.
-bool is_header(const std::string& line) {
-  std::istringstream ls(line);
-  std::string field;
-  bool any = false;
-  while (ls >> field) {
-    if (!std::isalpha(static_cast<unsigned char>(field[0]))) return false;
-    any = true;
-  }
-  return any;
+bool is_header(const std::vector<std::string>& fields) {
+  for (const std::string& f : fields)
+    if (!std::isalpha(static_cast<unsigned char>(f[0]))) return false;
+  return !fields.empty();
 }
 
-// Calls row(stream, line number) for every non-empty, non-comment line but a header,
-// commas read as spaces. Only regular files are read (a device such as /dev/zero never ends).
+std::string joined(const std::vector<std::string>& names) {
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
+
+// The file's columns, from its header matched by name against `names` (the first
+// `required` must appear; issue #38 item 12: "radius,x,y" was read as x, y, radius and
+// "x,y,r" was taken).
+std::vector<int> column_order(const std::vector<std::string>& header, const std::vector<std::string>& names,
+                              std::size_t required, const std::string& where) {
+  std::vector<int> order;
+  std::vector<bool> seen(names.size(), false);
+  for (const std::string& h : header) {
+    std::string lower = h;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const auto it = std::find(names.begin(), names.end(), lower);
+    if (it == names.end())
+      throw Error(where + ": header column \"" + h + "\" is not one of " + joined(names) + "; name the columns so");
+    const auto k = static_cast<std::size_t>(it - names.begin());
+    if (seen[k]) throw Error(where + ": header column \"" + h + "\" is given twice; name each column once");
+    seen[k] = true;
+    order.push_back(static_cast<int>(k));
+  }
+  for (std::size_t k = 0; k < required; ++k)
+    if (!seen[k]) throw Error(where + ": the header has no column \"" + names[k] + "\"; name the columns " + joined(names));
+  return order;
+}
+
+// Calls row(values, given, where) for every non-empty, non-comment line but a header:
+// values by column of `names` (the first `required` mandatory), each field a whole
+// number token ("1.5abc" is refused). A header fixes the columns and their count;
+// without one, the columns are `names` in order, the optional ones at the end. Only
+// regular files are read (a device such as /dev/zero never ends).
 template <class Row>
-void for_each_csv_row(const std::string& path, const std::string& field, Row&& row) {
+void for_each_csv_row(const std::string& path, const std::string& field, const std::vector<std::string>& names,
+                      std::size_t required, Row&& row) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw Error(field + " = " + path + ": " +
@@ -49,27 +104,43 @@ void for_each_csv_row(const std::string& path, const std::string& field, Row&& r
   if (!in) throw Error(field + " = " + path + ": cannot be opened; check the path and its permissions");
   std::string line;
   int number = 0;
-  bool first = true;
+  bool first = true, headed = false;
+  std::vector<int> order;
+  for (std::size_t k = 0; k < names.size(); ++k) order.push_back(static_cast<int>(k));
+  std::vector<double> values(names.size());
+  std::vector<bool> given(names.size());
   while (std::getline(in, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
-    for (char& c : line)
-      if (c == ',') c = ' ';
-    const bool header = first && is_header(line);
+    const std::string where = path + ":" + std::to_string(number);
+    const std::vector<std::string> fields = split_fields(line, where);
+    if (first && is_header(fields)) {
+      order = column_order(fields, names, required, where);
+      first = false;
+      headed = true;
+      continue;
+    }
     first = false;
-    if (header) continue;
-    std::istringstream ls(line);
-    row(ls, number);
+    const bool count_ok = headed ? fields.size() == order.size() : fields.size() >= required && fields.size() <= names.size();
+    if (!count_ok)
+      throw Error(where + ": has " + std::to_string(fields.size()) + " fields; expected " +
+                  (headed ? std::to_string(order.size()) + ", as the header names"
+                          : joined(names) + " (the first " + std::to_string(required) + " required)") +
+                  "; fix that line (a header may only be line 1)");
+    std::fill(given.begin(), given.end(), false);
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      const std::string& f = fields[k];
+      char* end = nullptr;
+      const double v = std::strtod(f.c_str(), &end);
+      if (end == f.c_str() || *end != '\0')
+        throw Error(where + ": " + names[order[k]] + " = " + f + ": is not a number; give " + joined(names) +
+                    " as numbers (a header may only be line 1)");
+      values[order[k]] = v;
+      given[order[k]] = true;
+    }
+    row(values, given, where);
   }
-}
-
-// Nothing may follow the fields of a row.
-void expect_end(std::istringstream& ls, const std::string& path, int number, const std::string& fields) {
-  std::string extra;
-  if (ls >> extra)
-    throw Error(path + ":" + std::to_string(number) + ": '" + extra + "' after " + fields +
-                "; a row holds only those fields");
 }
 
 std::string fmt(double v) {
@@ -136,17 +207,13 @@ void check_clumps(const std::vector<PackedDisc>& discs, const std::string& path)
 
 std::vector<PackedDisc> read_csv(const std::string& path) {
   std::vector<PackedDisc> out;
-  for_each_csv_row(path, "packing_file", [&](std::istringstream& ls, int number) {
-    PackedDisc d;
-    const std::string where = path + ":" + std::to_string(number);
-    if (!(ls >> d.x >> d.y >> d.radius))
-      throw Error(where + ": expected numbers x, y, radius[, fixed]; fix that line (a header may only be line 1)");
-    std::string fixed;
-    if (ls >> fixed) {
-      if (fixed != "0" && fixed != "1") throw Error(where + ": fixed = " + fixed + ": must be 0 or 1");
-      d.fixed = fixed == "1";
+  for_each_csv_row(path, "packing_file", {"x", "y", "radius", "fixed"}, 3,
+                   [&](const std::vector<double>& v, const std::vector<bool>& given, const std::string& where) {
+    PackedDisc d{v[0], v[1], v[2]};
+    if (given[3]) {
+      if (v[3] != 0 && v[3] != 1) fail_value(where + ": fixed", v[3], "must be 0 or 1", "give 1 for a fixed disc");
+      d.fixed = v[3] == 1;
     }
-    expect_end(ls, path, number, "x, y, radius, fixed");
     check_disc(d, where);
     out.push_back(d);
   });
@@ -162,19 +229,26 @@ std::vector<PackedDisc> read_h5(const std::string& path, const std::string& grou
     H5::Group g = f.openGroup(group);
     const auto x = h5::read_vector<double>(g, "x"), y = h5::read_vector<double>(g, "y");
     const auto r = h5::read_vector<double>(g, "radius");
-    std::vector<std::int64_t> fixed, clump;
-    if (g.nameExists("fixed")) fixed = h5::read_vector<std::int64_t>(g, "fixed");
-    if (g.nameExists("clump")) clump = h5::read_vector<std::int64_t>(g, "clump");
+    // Read as numbers and checked to be integers in range (issue #38 item 12: HDF5's
+    // conversion to an integer type took fixed = 0.5 or clump = 1.5 by truncation).
+    std::vector<double> fixed, clump;
+    if (g.nameExists("fixed")) fixed = h5::read_vector<double>(g, "fixed");
+    if (g.nameExists("clump")) clump = h5::read_vector<double>(g, "clump");
     if (x.size() != y.size() || x.size() != r.size() || (!fixed.empty() && fixed.size() != x.size()) ||
         (!clump.empty() && clump.size() != x.size()))
       throw Error("packing_file = " + path + ": datasets x, y, radius (and fixed, clump) in " + group +
                   " differ in length; give one value per disc in each");
     std::vector<PackedDisc> out(x.size());
     for (std::size_t k = 0; k < x.size(); ++k) {
-      out[k] = {x[k], y[k], r[k], !fixed.empty() && fixed[k] != 0, clump.empty() ? 0 : clump[k]};
       const std::string where = "packing_file = " + path + ": " + group + " disc " + std::to_string(k);
+      if (!fixed.empty() && fixed[k] != 0 && fixed[k] != 1)
+        fail_value(where + ": fixed", fixed[k], "must be 0 or 1", "give 1 for a fixed disc, 0 for a free one");
+      if (!clump.empty() && !(clump[k] >= 0 && clump[k] <= kMaxClumpNumber && clump[k] == std::floor(clump[k])))
+        fail_value(where + ": clump", clump[k], "must be a whole number in [0, 2^31]",
+                   "give 0 (no clump) or 1 + a clump index");
+      out[k] = {x[k], y[k], r[k], !fixed.empty() && fixed[k] == 1,
+                clump.empty() ? 0 : static_cast<std::int64_t>(clump[k])};
       check_disc(out[k], where);
-      if (out[k].clump < 0) fail_value(where + ": clump", out[k].clump, "is negative", "give 0 (no clump) or 1 + a clump index");
       if (out[k].clump != 0 && out[k].fixed)
         fail_value(where + ": fixed", 1, "a clump member cannot be fixed", "give fixed 0 to clump members");
     }
@@ -202,15 +276,16 @@ std::vector<PackedDisc> read_packing(const std::string& path, const std::string&
 
 std::vector<std::pair<std::int64_t, std::int64_t>> read_bond_pairs(const std::string& path) {
   std::vector<std::pair<std::int64_t, std::int64_t>> out;
-  for_each_csv_row(path, "bonds file", [&](std::istringstream& ls, int number) {
-    std::int64_t a = 0, b = 0;
-    if (!(ls >> a >> b))
-      throw Error(path + ":" + std::to_string(number) +
-                  ": expected two disc numbers a, b; fix that line (a header may only be line 1)");
-    expect_end(ls, path, number, "a, b");
-    if (a < 0 || b < 0 || a == b)
-      throw Error(path + ":" + std::to_string(number) + ": pair " + std::to_string(a) + ", " +
-                  std::to_string(b) + ": must be two different non-negative disc numbers");
+  for_each_csv_row(path, "bonds file", {"a", "b"}, 2,
+                   [&](const std::vector<double>& v, const std::vector<bool>&, const std::string& where) {
+    for (int k = 0; k < 2; ++k)
+      if (!(v[k] >= 0 && v[k] <= 2147483647.0 && v[k] == std::floor(v[k])))
+        fail_value(where + ": " + (k ? "b" : "a"), v[k], "must be a disc number, a whole number from 0",
+                   "number the packing's rows from 0");
+    const auto a = static_cast<std::int64_t>(v[0]), b = static_cast<std::int64_t>(v[1]);
+    if (a == b)
+      throw Error(where + ": pair " + std::to_string(a) + ", " + std::to_string(b) +
+                  ": must be two different non-negative disc numbers");
     out.emplace_back(a, b);
   });
   if (out.empty())

@@ -1,6 +1,10 @@
 #include "engine/io/run_file.hpp"
 
+#include <algorithm>
 #include <bit>
+#include <cstring>
+#include <map>
+#include <set>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -232,23 +236,64 @@ void RunFile::write_bonds_and_cracks(const Simulation& sim) {
     for (std::size_t k = 0; k < state.size() && finite; ++k)
       if (state[k] != kBondNone) bonded.push_back(static_cast<Index>(k));
     std::vector<std::int64_t> ida, idb;
+    std::set<std::pair<std::int64_t, std::int64_t>> in_store;
     for (Index k : bonded) {
       ida.push_back(ids[ci[k]]);
       idb.push_back(ids[cj[k]]);
+      in_store.insert(std::minmax(ids[ci[k]], ids[cj[k]]));
     }
+    // A bond broken in tension whose discs then drift apart leaves the contact list at
+    // the next neighbour rebuild (issue #38 item 10: the main job's /bonds lacked 121 of
+    // its bonds). Its break is in the crack table, so every bond is listed: those still
+    // in the store with their columns, then the separated ones in crack order with the
+    // state of their last crack and zeros in the law's columns (a broken bond carries
+    // nothing; its strengths are not kept).
+    std::vector<std::int32_t> separated_state;
+    std::map<std::pair<std::int64_t, std::int64_t>, std::size_t> separated_row;
+    if (finite)
+      for (const Crack& c : sim.cracks()) {
+        const auto key = std::minmax(c.id_a, c.id_b);
+        if (in_store.count(key)) continue;
+        const std::int32_t st = c.type == 0 ? kBondBrokenTension : kBondBrokenShear;
+        if (const auto it = separated_row.find(key); it != separated_row.end()) {
+          separated_state[it->second] = st;
+          continue;
+        }
+        separated_row[key] = separated_state.size();
+        separated_state.push_back(st);
+        ida.push_back(c.id_a);
+        idb.push_back(c.id_b);
+      }
+    const std::size_t n_store = bonded.size(), n_rows = ida.size();
     H5::Group b = impl_->file.createGroup("/bonds");
-    h5::describe(b, "", "every disc pair that was bonded, at the end of the run (state: 1 intact, 2 broken in tension, 3 in shear)");
+    h5::describe(b, "", "every bond installed, with its state at the end of the run (1 intact, 2 broken in tension, "
+                        "3 in shear); rows with separated = 1 broke and left the contact list, their law columns read 0");
     if (!finite) h5::write_string_attribute(b, "omitted", "bond forces were not finite when the run failed");
     write_described(b, "id_a", ida, "", "first disc id");
     write_described(b, "id_b", idb, "", "second disc id");
-    for (const ColumnInfo& c : sim.columns(Store::kContacts))
-      if (bond_columns.find(c.name)) h5::write_column_data(b, c, sim.column_data(Store::kContacts, c.name), &bonded);
+    std::vector<std::uint8_t> separated(n_rows, 0);
+    std::fill(separated.begin() + static_cast<std::ptrdiff_t>(n_store), separated.end(), 1);
+    write_described(b, "separated", separated, "",
+                    "1: broke and its discs moved apart, the pair is no longer a contact (law columns 0)");
+    for (const ColumnInfo& c : sim.columns(Store::kContacts)) {
+      if (!bond_columns.find(c.name)) continue;
+      const ColumnData data = sim.column_data(Store::kContacts, c.name);
+      const std::size_t size = c.type == ColumnType::kFloat32 || c.type == ColumnType::kInt32 ? 4
+                               : c.type == ColumnType::kUInt8                                 ? 1
+                                                                                              : 8;
+      std::vector<unsigned char> bytes(n_rows * size, 0);
+      for (std::size_t r = 0; r < n_store; ++r)
+        std::memcpy(&bytes[r * size], static_cast<const unsigned char*>(data.data) + bonded[r] * size, size);
+      if (c.name == "bond_state")
+        for (std::size_t r = n_store; r < n_rows; ++r) std::memcpy(&bytes[r * size], &separated_state[r - n_store], size);
+      h5::write_column_data(b, c, {c.type, bytes.data(), n_rows});
+    }
     bool element_bits = false;
     for (const ColumnInfo& c : sim.columns(Store::kContacts)) element_bits = element_bits || c.name == "fj_element_bits";
     if (element_bits) {  // a flat joint's elements (kernels/flat_joint.hpp)
       const auto bits = sim.column<std::int32_t>(Store::kContacts, "fj_element_bits");
-      std::vector<std::int32_t> n;
-      for (Index k : bonded) n.push_back(std::popcount(static_cast<std::uint32_t>(bits[k] & 0xff)));
+      std::vector<std::int32_t> n(n_rows, 0);
+      for (std::size_t r = 0; r < n_store; ++r) n[r] = std::popcount(static_cast<std::uint32_t>(bits[bonded[r]] & 0xff));
       write_described(b, "bonded_elements", n, "", "flat joint: how many of its elements are bonded");
     }
     H5::Group cr = impl_->file.createGroup("/cracks");

@@ -46,7 +46,7 @@ with h5py.File('p2d.h5', 'w') as f:
     f['x'] = np.zeros((3, 2)); f['y'] = np.zeros((3, 2)); f['radius'] = np.full((3, 2), 1e-3)
 "
 packing_scene p2d p2d.h5
-expect "2 2-D HDF5 packing" 2 "dataset x is not one-dimensional" "$bin" run p2d.toml --out o_p2d
+expect "2 2-D HDF5 packing" 2 "dataset /x: is not one-dimensional" "$bin" run p2d.toml --out o_p2d
 
 # 3. Shell injection through --out: the pictures run by argument vector, not a shell.
 packing_scene inj far2.csv
@@ -121,18 +121,18 @@ expect "6 extreme modulus" 2 "contact_modulus" "$bin" check mod.toml
 # 7. Silent acceptance: a first line that is not names, trailing fields, bad bond ids,
 # a missing packing in `check`.
 printf '0,0,0.001 junk\n0.002,0,0.001\n' > head.csv; packing_scene head head.csv
-expect "7 first line not a header" 2 "head.csv:1: fixed = junk: must be 0 or 1" "$bin" run head.toml --out o_head
+expect "7 first line not a header" 2 "head.csv:1: radius = 0.001 junk: is not a number" "$bin" run head.toml --out o_head
 printf '0,0,abc\n0.002,0,0.001\n' > head2.csv; packing_scene head2 head2.csv
-expect "7 first line that does not parse" 2 "head2.csv:1: expected numbers x, y, radius" "$bin" check head2.toml
+expect "7 first line that does not parse" 2 "head2.csv:1: radius = abc: is not a number" "$bin" check head2.toml
 printf 'x,y,radius\n0,0,0.001\n0.002,0,0.001,1,zz\n' > tail.csv; packing_scene tail tail.csv
-expect "7 trailing garbage" 2 "tail.csv:3: 'zz' after x, y, radius, fixed" "$bin" check tail.toml
+expect "7 trailing garbage" 2 "tail.csv:3: has 5 fields; expected 3, as the header names" "$bin" check tail.toml
 printf 'a,b\n' > nobonds.csv; packing_scene nob tail.csv none "[bonds]
 mode = \"file\"
 file = \"nobonds.csv\""
 printf 'x,y,radius\n0,0,0.001\n0.002,0,0.001\n' > two.csv; sed -i 's/tail.csv/two.csv/' nob.toml
 expect "7 bonds file without pairs" 2 "nobonds.csv: holds no pair" "$bin" run nob.toml --out o_nob
 printf 'a,b\nq,r\n' > badids.csv; sed 's/nobonds.csv/badids.csv/' nob.toml > badids.toml
-expect "7 bonds file of bad ids" 2 "badids.csv:2: expected two disc numbers" "$bin" run badids.toml --out o_badids
+expect "7 bonds file of bad ids" 2 "badids.csv:2: a = q: is not a number" "$bin" run badids.toml --out o_badids
 packing_scene missing nothere.csv
 expect "7 check a missing packing" 2 "nothere.csv: does not exist" "$bin" check missing.toml
 

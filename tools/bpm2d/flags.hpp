@@ -38,6 +38,8 @@ inline CLI::Validator rule_flag(const std::string& flag, const scene::IntegerRul
           std::size_t used = 0;
           v = std::stoll(text, &used);
           if (used != text.size()) throw std::invalid_argument(text);
+        } catch (const std::out_of_range&) {
+          return flag + " = " + text + ": is beyond the 64-bit integers; " + rule.fix();
         } catch (const std::exception&) {
           return flag + " = " + text + ": is not an integer; " + rule.fix();
         }

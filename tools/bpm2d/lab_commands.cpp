@@ -1,6 +1,7 @@
 #include "lab_commands.hpp"
 #include "flags.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -70,7 +71,7 @@ void add_output_flags(CLI::App* cmd, RunOptions& o) {
   cmd->add_option("--checkpoint-every", o.checkpoint_every,
                   "also every N test steps a resumable checkpoint FILE_stepN.h5 beside --checkpoint (ucs, brazilian, "
                   "free runs; bpm2d resume continues it; default 0: none)")
-      ->check(CLI::PositiveNumber)
+      ->check(rule_flag("--checkpoint-every", scene::IntegerRule{"checkpoint_every", 1, 1000000000000000}))
       ->group(kOutputGroup);
   cmd->add_option("--threads", o.threads, "threads (0: all cores; default: the scene's, 0 for a shortcut)")
       ->check(rule_flag("--threads", scene::rules::kThreads))
@@ -198,12 +199,16 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
       specimen = std::to_string(read_packing(s.packing_file, s.packing_group).size()) + " discs from " + s.packing_file;
       if (s.bonds == "file") specimen += ", " + std::to_string(read_bond_pairs(s.bonds_file).size()) + " bond pairs";
     } else {
-      char buf[96];
-      std::snprintf(buf, sizeof buf, "particle size %.4g mm (rmin %.4g mm)", s.particle_size * 1e3, s.genesis.rmin * 1e3);
+      // What the run would hold: discs from the packing density, memory at the ~600 B
+      // per disc the refusal uses (tools/scene/scene.cpp refuse_absurd_size).
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "particle size %.4g mm (rmin %.4g mm), about %.3g discs (~%.3g MB)",
+                    s.particle_size * 1e3, s.genesis.rmin * 1e3, s.estimated_discs, s.estimated_discs * 600 / 1e6);
       specimen = buf;
     }
     std::printf("%s: valid: test %s, shape %s, %s, bonds %s, seed %llu\n", check_path->c_str(), s.test.c_str(),
                 s.shape.c_str(), specimen.c_str(), s.bonds.c_str(), static_cast<unsigned long long>(s.settings.seed));
+    for (const std::string& w : s.warnings) std::fprintf(stderr, "bpm2d: warning: %s\n", w.c_str());
     exit_code = 0;
   });
 
@@ -270,6 +275,12 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->group(kRunGroup);
   x->callback([bx, bx_run, bx_list, bx_jobs, bx_executor, &exit_code] {
+    // Each stress once (issue #38 item 11: "1,1" failed after running both).
+    std::vector<double> sorted = *bx_list;
+    std::sort(sorted.begin(), sorted.end());
+    if (const auto dup = std::adjacent_find(sorted.begin(), sorted.end()); dup != sorted.end())
+      throw Error("--confining-stress: " + scene::exact_number(*dup) +
+                  " MPa is given twice; give each confining stress once");
     if (bx_run->threads >= 0) bx->threads = bx_run->threads;
     if (bx_list->size() == 1) {
       bx->confining_stress_mpa = bx_list->front();

@@ -2,7 +2,10 @@
 // interrupted), 2 bad input.
 #include <CLI/CLI.hpp>
 #include <H5public.h>
+#include <csignal>
 #include <cstdio>
+#include <new>
+#include <system_error>
 #include <cstdlib>
 #include <memory>
 #include <string>
@@ -70,12 +73,30 @@ int main(int argc, char** argv) {
                 bpm::BondModels::names().c_str());
   });
   bpm::cli::install_interrupt_handler();
+  // Past a file-size limit (ulimit -f) a write then fails with EFBIG, reported as a
+  // failed write, instead of the default action of SIGXFSZ killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   // `--version` after any command, as the README lists it among the common flags.
   for (int i = 1; i < argc && std::string(argv[i]) != "--"; ++i)
     if (std::string(argv[i]) == "--version") {
       std::printf("%s\n", version.c_str());
       return 0;
     }
+  // A list flag's empty item is a mistake, not a dropped value (issue #38 item 11:
+  // `--confining-stress 1,,2` ran 1 and 2); CLI11 drops empty items silently.
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const std::string flag = "--confining-stress";
+    const bool joined = a.rfind(flag + "=", 0) == 0;
+    if (a != flag && !joined) continue;
+    const std::string list = joined ? a.substr(flag.size() + 1) : i + 1 < argc ? argv[i + 1] : "";
+    if (list.find(",,") != std::string::npos || (!list.empty() && (list.front() == ',' || list.back() == ',')))
+      {
+        std::fprintf(stderr, "bpm2d: error: %s = %s: has an empty item; give stresses separated by single commas\n",
+                     flag.c_str(), list.c_str());
+        return 2;
+      }
+  }
   if (const std::string bad = bpm::cli::unknown_argument(app, argc, argv); !bad.empty()) {
     std::fprintf(stderr, "bpm2d: error: %s\n", bad.c_str());
     return 2;
@@ -98,6 +119,17 @@ int main(int argc, char** argv) {
   } catch (const bpm::Error& e) {
     std::fprintf(stderr, "bpm2d: error: %s\n", e.what());
     return 2;
+  } catch (const std::bad_alloc&) {
+    // Resource limits are the machine's answer, not bad input (issue #38 item 4).
+    std::fprintf(stderr, "bpm2d: run failed: out of memory; free memory, raise the limit (ulimit -v) or run a "
+                         "smaller model (bpm2d check estimates a scene's memory)\n");
+    std::fflush(nullptr);
+    std::_Exit(1);
+  } catch (const std::system_error& e) {
+    std::fprintf(stderr, "bpm2d: run failed: the system refused a resource (%s); raise the process limits "
+                         "(ulimit) or give fewer --threads\n", e.what());
+    std::fflush(nullptr);
+    std::_Exit(1);
   }
   return exit_code;
 }

@@ -125,6 +125,11 @@ void check_writable_file_path(const std::string& flag, const std::string& path) 
     throw Error(flag + " = " + path + ": folder " + folder.string() + " cannot be written (" + std::strerror(errno) +
                 "); give a writable path");
   if (fs::is_directory(p, ec)) throw Error(flag + " = " + path + ": is a folder; give a file name");
+  // Past NAME_MAX the file cannot be made (issue #38 item 14: the whole test ran, then
+  // "disk full"); the step checkpoints add "_step000000000" to it.
+  if (p.filename().string().size() + 14 > 255)
+    throw Error(flag + " = " + path + ": its file name is " + std::to_string(p.filename().string().size()) +
+                " characters, more than 241 (a file name holds 255, and step checkpoints add 14); give a shorter name");
   // Only a regular file is ever replaced: `--checkpoint /dev/null` turned the device
   // node into a file (issue #38 item 9).
   if (fs::exists(p, ec) && !fs::is_regular_file(p, ec))

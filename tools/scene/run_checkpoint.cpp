@@ -1,5 +1,6 @@
 #include "tools/scene/run_checkpoint.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -9,6 +10,11 @@ namespace bpm::cli {
 namespace {
 
 constexpr const char* kFormat = "bpm2d-run-state 1";
+
+[[noreturn]] void bad(const std::string& path, const std::string& name, double v, const std::string& problem) {
+  fail_value("checkpoint file = " + path + ": run state " + name, v, problem,
+             "the file is damaged or was edited; resume from another checkpoint written by bpm2d");
+}
 
 }  // namespace
 
@@ -49,13 +55,31 @@ ResumePoint read_resume_point(const std::string& path, int threads) {
   if (x.text("format") != kFormat)
     throw Error("checkpoint " + path + ": its run state is \"" + x.text("format") + "\", this bpm2d reads \"" +
                 kFormat + "\"; resume it with the bpm2d that wrote it");
+  // The run state is input too (issue #38 item 6): every number finite, the counts
+  // whole and in range, before any is converted.
+  for (const auto& [name, v] : x.numbers)
+    if (!std::isfinite(v)) bad(path, name, v, "is not finite");
+  const auto count = [&](const char* name, double lo) {
+    const double v = x.number(name);
+    if (v != std::floor(v) || v < lo || v > 9.0e15) bad(path, name, v, "must be a whole number from " + std::to_string(int(lo)));
+    return static_cast<std::int64_t>(v);
+  };
   ResumePoint at(load_checkpoint(path, threads > 0 ? threads : 0));
   at.scene_text = x.text("scene_text");
   at.scene_file = x.text("scene_file");
   at.timestep = x.number("run.timestep");
-  at.run_step0 = static_cast<std::int64_t>(x.number("run.step0"));
-  at.frames_every = static_cast<std::int64_t>(x.number("run.frames_every"));
-  at.next_frame = static_cast<std::int64_t>(x.number("run.next_frame"));
+  if (!(at.timestep > 0)) bad(path, "run.timestep", at.timestep, "must be a positive step");
+  at.run_step0 = count("run.step0", 0);
+  if (at.run_step0 > at.sim.step_count())
+    bad(path, "run.step0", double(at.run_step0), "is past the checkpoint's step " + std::to_string(at.sim.step_count()));
+  at.frames_every = count("run.frames_every", 1);
+  at.next_frame = count("run.next_frame", 0);
+  for (const char* name : {"genesis.expected_count", "genesis.packed_count", "genesis.particles", "genesis.floaters_left",
+                           "genesis.bonds", "genesis.steps", "genesis.clumps"})
+    if (x.has_number(name)) count(name, 0);
+  for (const auto& [name, v] : x.series)
+    for (double d : v)
+      if (!std::isfinite(d)) bad(path, "series " + name, d, "is not finite");
   GenesisReport& g = at.genesis;
   g.expected_count = static_cast<Index>(x.number("genesis.expected_count"));
   g.packed_count = static_cast<Index>(x.number("genesis.packed_count"));

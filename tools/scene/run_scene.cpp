@@ -22,6 +22,7 @@
 #include "tools/scene/run_quality.hpp"
 #include "engine/io/vdb_export.hpp"
 #include "engine/io/vtp_writer.hpp"
+#include "engine/stop_request.hpp"
 #include "engine/version.hpp"
 #include "specimens/history_columns.hpp"
 #include "specimens/measure.hpp"
@@ -38,7 +39,10 @@ namespace {
 
 // The signal that asked the run to stop (SIGINT, SIGTERM, SIGHUP), 0 while none did.
 std::atomic<int> g_signal{0};
-void on_signal(int sig) { g_signal = sig; }
+void on_signal(int sig) {
+  g_signal = sig;
+  request_stop();  // the steps and long loops of genesis and holds see it too
+}
 
 // The discs of a packing file, in its row order; the discs that share a clump number
 // become one rigid clump at rest (docs/physics.md "Clumps": its mass and inertia from
@@ -190,6 +194,7 @@ void apply_run_options(scene::Scene& s, const RunOptions& opt, bool resume) {
 
 int run_scene(scene::Scene s, const RunOptions& opt) {
   apply_run_options(s, opt, false);
+  for (const std::string& w : s.warnings) std::fprintf(stderr, "bpm2d: warning: %s\n", w.c_str());
   const OutputFolder folder(opt.out_dir.empty() ? "out/" + s.test : opt.out_dir, opt.overwrite, opt.spelling);
   const std::string& dir = folder.path();
 
@@ -209,6 +214,9 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
     g = build(sim, s, mat, resolve_progress(opt.progress, opt.quiet));
   } catch (const WriteFailure&) {
     throw;
+  } catch (const Interrupted&) {
+    write_early_summary(dir, s, "interrupted", "interrupted during genesis", sim);
+    return interrupt_exit_code();
   } catch (const RunFailure& e) {
     std::fprintf(stderr, "bpm2d: genesis failed: %s\n", e.what());
     write_early_summary(dir, s, "failed", std::string("genesis failed: ") + e.what(), sim);
@@ -236,7 +244,19 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
 
 int resume_run(const std::string& checkpoint, const RunOptions& opt) {
   ResumePoint at = read_resume_point(checkpoint, opt.threads);
-  scene::Scene s = scene::parse_scene(at.scene_text, at.scene_file);
+  scene::Scene s = [&] {
+    try {
+      return scene::parse_scene(at.scene_text, at.scene_file);
+    } catch (const Error& e) {
+      throw Error("checkpoint file = " + checkpoint + ": its scene text does not read (" + e.what() +
+                  "); the file is damaged or was edited: resume from another checkpoint");
+    }
+  }();
+  // The scene and the test state must be of one test (issue #38 item 6: a scene text
+  // swapped for another kind resumed as that kind).
+  if (s.test != at.test.test)
+    throw Error("checkpoint file = " + checkpoint + ": its scene is a " + s.test + " test but its test state is of a " +
+                at.test.test + " test; the file is damaged or was edited: resume from another checkpoint");
   apply_run_options(s, opt, true);
   const OutputFolder folder(opt.out_dir.empty() ? "out/" + s.test : opt.out_dir, opt.overwrite, opt.spelling);
   if (!opt.quiet)
@@ -373,6 +393,7 @@ int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, con
   LabResult result;
   std::string status = "completed", failure;
   int code = 0;
+  bool stopped = false;  // a stop requested by a signal or an embedding program
   try {
     if (s.test == "ucs") result = run_ucs(sim, s.platen, observe, cp);
     else if (s.test == "brazilian") result = run_brazilian(sim, s.platen, observe, cp);
@@ -410,9 +431,20 @@ int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, con
     }
   } catch (const WriteFailure&) {
     throw;
+  } catch (const Interrupted&) {
+    // Stopped inside a run of steps (a hold, a long sample); the history holds the rows
+    // sampled before.
+    result.completed = false;
+    stopped = true;
   } catch (const RunFailure& err) {
     status = "failed";
     failure = err.what();
+    code = 1;
+  } catch (const std::bad_alloc&) {
+    // The test's state is dropped with the failed step; what was sampled still gets
+    // its summary and history (issue #38 item 4).
+    status = "failed";
+    failure = "out of memory; free memory, raise the limit (ulimit -v) or run a smaller model";
     code = 1;
   }
   progress.finish();
@@ -427,10 +459,10 @@ int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, con
                 "); nothing non-finite is written, so the run is not trusted: check the material's moduli, "
                 "the specimen's size against its particle size, and the time step";
       code = 1;
-    } else if (g_signal) {
+    } else if (g_signal || stopped) {
       status = "interrupted";
-      failure = "interrupted by signal " + std::to_string(g_signal.load());
-      code = interrupt_exit_code();
+      failure = g_signal ? "interrupted by signal " + std::to_string(g_signal.load()) : "interrupted (a stop request)";
+      code = g_signal ? interrupt_exit_code() : 1;
     } else if (paused) {
       status = "paused";
       failure = "paused after " + std::to_string(opt.pause_after) + " steps; its state is in " + opt.checkpoint +
@@ -491,9 +523,16 @@ int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, con
   write_summary_json(dir + "/summary.json", out);
   if (opt.summary) *opt.summary = out;
   // A failed run's pictures too: they say so across them (tools/plot_run.py).
-  if (s.output.pictures && !file.frames().empty()) run_pictures(dir, opt.quiet);
-  if (opt.movie && !file.frames().empty() && make_movie(dir, {}, opt.quiet) != 0)
+  if (s.output.pictures && !file.frames().empty() && !g_signal) run_pictures(dir, opt.quiet);
+  if (opt.movie && !file.frames().empty() && !g_signal && make_movie(dir, {}, opt.quiet) != 0)
     std::fprintf(stderr, "bpm2d: warning: the movie was not made (make_movie.py failed)\n");
+  // A signal while the pictures were made (issue #38 item 5: exit 0, "completed"): the
+  // results are whole, the pictures may not be, and the exit code says so.
+  if (g_signal && code == 0) {
+    code = interrupt_exit_code();
+    failure = "interrupted by signal " + std::to_string(g_signal.load()) + " while making the pictures; the results in " +
+              dir + " are complete, the pictures may not be (tools/plot_run.py " + dir + " makes them again)";
+  }
 
   if (!opt.quiet || code != 0) {
     const double peak = summary_value(out, "peak_stress_pa");

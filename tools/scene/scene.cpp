@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -82,6 +84,15 @@ void read_specimen(TableReader t, Scene& s) {
     s.fixed_vx = t.quantity("fixed_vx", Kind::kVelocity, 0, -100, 100);
     s.fixed_vy = t.quantity("fixed_vy", Kind::kVelocity, 0, -100, 100);
   }
+  // A lab specimen of a metre or more from a bare number is likely millimetres meant as
+  // metres (issue #38 item 5: width = 25 sat in genesis at 2.3 GB): said, not refused.
+  for (const auto& [key, v] : {std::pair{"width", s.width}, {"height", s.height}, {"diameter", s.diameter}})
+    if (t.is_bare_number(key) && v >= 1) {
+      std::ostringstream os;
+      os << s.file << ": [specimen] " << key << " = " << v << " is read as " << v
+         << " m (a bare number is SI); write \"" << v << " mm\" if you meant millimetres";
+      s.warnings.push_back(os.str());
+    }
   if (s.shape != "file") {
     s.particle_size = t.quantity(rules::kParticleSize, s.particle_size);
     const std::string meaning = t.text("size_meaning", "rmin", {"rmin", "mean_diameter"});
@@ -194,10 +205,22 @@ void read_walls(const toml::array* walls, Scene& s) {
     TableReader t(node.as_table(), name, s.file);
     SceneWall w;
     w.init.name = t.text("name", name);
-    w.init.x0 = t.required_quantity("x0", Kind::kLength);
-    w.init.y0 = t.required_quantity("y0", Kind::kLength);
-    w.init.x1 = t.required_quantity("x1", Kind::kLength);
-    w.init.y1 = t.required_quantity("y1", Kind::kLength);
+    // A wall's name becomes run.h5 group and history column names (issue #38 item 14: a
+    // "/" made the run fail as "disk full"): letters, digits, '_', '-' and '.'.
+    const bool plain = !w.init.name.empty() && w.init.name.size() <= 64 &&
+                       std::all_of(w.init.name.begin(), w.init.name.end(), [](char c) {
+                         return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+                       });
+    if (!plain)
+      t.fail("name", "\"" + w.init.name + "\"", "is not a plain name",
+             "use up to 64 letters, digits, '_', '-' or '.' (it names the wall's run.h5 columns)");
+    w.init.x0 = t.required_quantity("x0", Kind::kLength, -1e4, 1e4);
+    w.init.y0 = t.required_quantity("y0", Kind::kLength, -1e4, 1e4);
+    w.init.x1 = t.required_quantity("x1", Kind::kLength, -1e4, 1e4);
+    w.init.y1 = t.required_quantity("y1", Kind::kLength, -1e4, 1e4);
+    if (w.init.x0 == w.init.x1 && w.init.y0 == w.init.y1)
+      t.fail("x1", std::to_string(w.init.x1), "makes a wall of zero length (its ends coincide)",
+             "give two different ends x0, y0 and x1, y1");
     w.init.vx = t.quantity("vx", Kind::kVelocity, 0);
     w.init.vy = t.quantity("vy", Kind::kVelocity, 0);
     w.init.friction = t.quantity("friction", Kind::kNone, 0, 0, 1e6);
@@ -274,10 +297,11 @@ Shape Scene::target_shape() const {
 
 // A specimen that cannot fit in this machine's memory is refused before genesis starts,
 // with what its particle size implies (issue #16 item 1: "0.01 um" ended in bad_alloc).
-void refuse_absurd_size(const Scene& s, double area) {
+void refuse_absurd_size(Scene& s, double area) {
   const GenesisSpec& g = s.genesis;
   const double r_mean = 0.5 * g.rmin * (1 + g.size_ratio);
   const double discs = area * (1 - g.porosity) / (M_PI * r_mean * r_mean);
+  s.estimated_discs = discs;
   constexpr double kBytesPerDisc = 600;  // stores plus the neighbour search (bench --memory)
   const double ram = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
   if (discs * kBytesPerDisc > ram) {

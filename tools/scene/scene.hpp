@@ -36,6 +36,10 @@ struct OutputSpec {
 
 struct Scene {
   std::string file;   // where it came from ("<flags>" for CLI shortcuts)
+  // What reads as meant otherwise (a bare length of metres where millimetres are
+  // likely): printed by check and run, never fatal.
+  std::vector<std::string> warnings;
+  double estimated_discs = 0;  // of a generated specimen (0 for a packing file)
   std::string text;   // the scene as text, stored in run.h5 /parameters
   Material material = table1_concrete();
   std::string shape = "rectangle";  // rectangle | disc | notched_shear_box | polygon | file

@@ -62,6 +62,11 @@ double toml_number(const toml::node& n) {
   return n.as_floating_point()->get();
 }
 
+bool TableReader::is_bare_number(const std::string& key) const {
+  const toml::node* n = table_ ? table_->get(key) : nullptr;
+  return n && (n->is_integer() || n->is_floating_point());
+}
+
 double TableReader::quantity(const std::string& key, Kind kind, double fallback, double lo,
                              double hi, bool lo_open) {
   const toml::node* n = node(key);

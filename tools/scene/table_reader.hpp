@@ -37,6 +37,8 @@ class TableReader {
   std::string text(const std::string& key, const std::string& fallback,
                    const std::vector<std::string>& allowed = {});
   std::string required_text(const std::string& key, const std::vector<std::string>& allowed = {});
+  // Whether the key holds a bare number (no unit string: read as SI).
+  bool is_bare_number(const std::string& key) const;
   const toml::table* subtable(const std::string& key);
   const toml::array* array(const std::string& key);
   void finish() const;
