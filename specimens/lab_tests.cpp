@@ -125,6 +125,17 @@ void check_restored(const Simulation& sim, const PlatenLoop& L) {
   if (!(L.width > 0 && L.height > 0)) fail("width", L.width, "must be positive, with height");
 }
 
+}  // namespace
+
+void check_resumable(const Simulation& sim, const TestState& state) {
+  if (state.test != "ucs" && state.test != "brazilian") return;
+  PlatenLoop L;
+  L.restore(state);
+  check_restored(sim, L);
+}
+
+namespace {
+
 LabResult run_platen_test(Simulation& sim, const PlatenTestSpec& s, PlatenKind kind,
                           const SampleObserver& observe, const TestCheckpoints* checkpoints) {
   validate_platen(s);

@@ -39,6 +39,11 @@ struct PlatenTestSpec {
 // separation; lateral strain from the discs along the two sides; the gauge strains and
 // the moduli and crack thresholds read off them (specimens/gauge_report.hpp).
 // checkpoints: a resume state and when to save one (specimens/test_state.hpp).
+// Checks a checkpoint's saved state of a platen test (ucs, brazilian) against the
+// simulation it was saved with, as resuming would read it, before anything is run or
+// written; throws bpm::Error naming the field. Other tests' states pass.
+void check_resumable(const Simulation& sim, const TestState& state);
+
 LabResult run_ucs(Simulation& sim, const PlatenTestSpec& spec, const SampleObserver& observe = {},
                   const TestCheckpoints* checkpoints = nullptr);
 

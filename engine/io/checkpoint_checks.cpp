@@ -92,9 +92,13 @@ std::vector<std::uint8_t> check_particles(const World& w, std::int64_t next, con
     if (p.material[k] < 0 || p.material[k] >= static_cast<Index>(w.materials.size()))
       c.fail("particles/material", k, p.material[k],
              "names no material (there are " + std::to_string(w.materials.size()) + ")");
-    if (p.flags[k] > 1) c.fail("particles/flags", k, int(p.flags[k]), "must be 0 or 1 (bit 0: fixed)");
+    if (p.flags[k] & ~(kFlagFixed | kFlagClump))
+      c.fail("particles/flags", k, int(p.flags[k]), "holds bits other than 0 (fixed) and 1 (clump member)");
+    const bool member = p.clump && p.clump[k] != 0;
     if (p.clump && (p.clump[k] < 0 || p.clump[k] > w.clumps.size()))
       c.fail("particles/clump", k, p.clump[k], "names no clump (there are " + std::to_string(w.clumps.size()) + ")");
+    if (member != ((p.flags[k] & kFlagClump) != 0))
+      c.fail("particles/flags", k, int(p.flags[k]), "disagrees with the disc's clump column on its membership");
   }
   return seen;
 }

@@ -1,5 +1,10 @@
 #include "engine/io/output_file.hpp"
 
+#include <sys/statvfs.h>
+
+#include <cstdio>
+#include <filesystem>
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -9,6 +14,26 @@
 #include <filesystem>
 
 namespace bpm {
+
+std::string write_failure_message(const std::string& path, const std::string& why) {
+  // The injected failure stands in for a full disk (the tests' tmpfs substitute).
+  const bool injected = why.rfind("injected", 0) == 0;
+  std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (folder.empty()) folder = ".";
+  struct statvfs st {};
+  constexpr double kRoomyBytes = 64e6;  // more than any single output of a lab run needs
+  if (!injected && ::statvfs(folder.c_str(), &st) == 0) {
+    const double free_bytes = double(st.f_bavail) * double(st.f_frsize);
+    if (free_bytes > kRoomyBytes) {
+      char mb[32];
+      std::snprintf(mb, sizeof mb, "%.0f", free_bytes / 1e6);
+      return "write failed: " + path + " (" + why + ") with " + mb +
+             " MB free on that disk, so not for lack of space: a file-size limit (ulimit -f), a quota or too little "
+             "memory (ulimit -v) is the likely cause";
+    }
+  }
+  return "disk full / write failed: " + path + " (" + why + "); free space on that disk or give another --out";
+}
 
 void check_injected_write_failure(const std::string& path) {
   const char* name = std::getenv("BPM2D_INJECT_WRITE_FAILURE");

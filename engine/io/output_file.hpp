@@ -10,13 +10,16 @@
 
 namespace bpm {
 
+// "disk full / write failed: PATH (WHY); ..." when PATH's disk has little room left,
+// else "write failed: ..." naming the free space and the likelier causes (a file-size
+// limit, a quota, memory: issue #38, where a memory limit read as a full disk).
+std::string write_failure_message(const std::string& path, const std::string& why);
+
 // A run that could not write one of its outputs (exit code 1).
 class WriteFailure : public RunFailure {
  public:
   WriteFailure(const std::string& path, const std::string& why)
-      : RunFailure("disk full / write failed: " + path + " (" + why +
-                   "); free space on that disk or give another --out"),
-        path_(path) {}
+      : RunFailure(write_failure_message(path, why)), path_(path) {}
   const std::string& path() const { return path_; }
 
  private:

@@ -7,6 +7,7 @@
 #include <set>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -333,6 +334,12 @@ void RunFile::close() {
   // The frames kept, copied from the scratch file and numbered 000000 .. n-1 in order,
   // whatever was dropped between them (H5Ocopy copies the compressed chunks as they are).
   guarded([&] {
+    // HDF5 1.10's H5Ocopy crashes (SIGSEGV in H5FL_blk_free) when an allocation fails
+    // inside it, as under a tight `ulimit -v`: headroom for it is reserved first, so that
+    // case is a failed write instead (issue #38 item 4).
+    constexpr std::size_t kCopyHeadroom = std::size_t{64} << 20;
+    if (void* probe = std::malloc(kCopyHeadroom)) std::free(probe);
+    else throw H5::FileIException("RunFile::close", "too little memory left to copy the frames (64 MB)");
     for (std::size_t i = 0; i < frames_.size(); ++i) {
       char name[32];
       std::snprintf(name, sizeof name, "/frames/%06zu", i);

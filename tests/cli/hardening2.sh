@@ -189,8 +189,16 @@ fi
 
 # 4. Resource limits: a file-size limit is a failed write, not SIGXFSZ.
 expect "4 ulimit -f" 1 "write failed" bash -c "ulimit -f 100; exec '$bin' ucs $small --out o_fsize"
-# (ulimit -v is not a regression here: below ~130 MB the process cannot start, as
-# liblog4cplus, loaded with OpenVDB, starts a thread in its load-time constructor.)
+# A memory limit (ulimit -v, KiB): exit 0 or a diagnosed exit 1 at every size, never an
+# abort (OpenVDB's log4cplus started a thread before main) or a crash inside HDF5.
+crashes=""
+for v in 60000 80000 100000 120000 140000 160000 200000; do
+  bash -c "ulimit -v $v; exec '$bin' ucs $small --out o_vmem_$v" > vmem.log 2>&1; rc=$?
+  if [[ $rc -ne 0 && $rc -ne 1 ]] || grep -q "terminate called" vmem.log; then crashes+=" $v:$rc"; fi
+done
+bash -c "ulimit -v 60000; exec '$bin' check named.toml" > vmem.log 2>&1; rc=$?
+[[ $rc -eq 0 ]] || crashes+=" check:$rc"
+[[ -z $crashes ]] && ok "4 ulimit -v 60000-200000: no abort, no crash" || bad "4 ulimit -v:$crashes"
 
 # 5. Signals in long phases: a hold of 5e7 steps stops on SIGTERM within seconds.
 cat > hold.toml <<'T'
@@ -272,6 +280,15 @@ sed 's|name = "a/b"|name = "floor"|; s|x1 = 0.003|x1 = 0|; s|y1 = -0.001|y1 = -0
 expect "14 zero-length wall" 2 "zero length" "$bin" check wall0.toml
 long=$(printf 'c%.0s' $(seq 300)).h5
 expect "14 300-character checkpoint name" 2 "--checkpoint" "$bin" ucs $small --checkpoint "$long" --out o14
+
+# 9/14. Two runs on one --checkpoint path: the second is refused up front.
+timeout 120 "$bin" run hold.toml --out o_hold2 --quiet --no-pictures --checkpoint shared_ck.h5 >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 600); do [[ -e o_hold2/run.h5.tmp ]] && break; sleep 0.1; done
+expect "14 two runs on one --checkpoint" 2 "another bpm2d run (pid" \
+  "$bin" ucs $small --checkpoint shared_ck.h5 --out o14b
+kill -TERM $pid; wait $pid
+[[ ! -e .shared_ck.h5.lock ]] && ok "14 the checkpoint's lock is gone after the run" || bad "14 stale checkpoint lock"
 
 echo "hardening II: $pass passed, $fails failed"
 exit $((fails > 0))

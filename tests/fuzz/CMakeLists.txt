@@ -1,11 +1,22 @@
-# The input fuzzer (issue #16). With BPM_FUZZ (clang, tools/fuzz.sh) the libFuzzer
-# binary; with the tests, a replay of the checked-in regressions through the same
-# function, in the default ctest run.
+# The input fuzzers (issues #16 and #38). With BPM_FUZZ (clang, tools/fuzz.sh) the
+# libFuzzer binaries: the text inputs (scene, CSV packing and bonds) and the two HDF5
+# inputs (packing, checkpoint, with a structure-aware mutator); with the tests, a replay
+# of the checked-in regressions and seeds through the same functions, in the default
+# ctest run.
+set(_hdf5_targets packing checkpoint)
 if(BPM_FUZZ)
   add_executable(bpm2d-fuzz-inputs fuzz_inputs.cpp)
   target_link_libraries(bpm2d-fuzz-inputs PRIVATE bpm_scene bpm_io)
   target_include_directories(bpm2d-fuzz-inputs PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_options(bpm2d-fuzz-inputs PRIVATE -fsanitize=fuzzer)
+  foreach(t ${_hdf5_targets})
+    string(TOUPPER ${t} _T)
+    add_executable(bpm2d-fuzz-${t} fuzz_hdf5.cpp)
+    target_compile_definitions(bpm2d-fuzz-${t} PRIVATE BPM_FUZZ_TARGET_${_T} BPM_FUZZ_CUSTOM_MUTATOR)
+    target_link_libraries(bpm2d-fuzz-${t} PRIVATE bpm_scene bpm_io hdf5::hdf5)
+    target_include_directories(bpm2d-fuzz-${t} PRIVATE ${PROJECT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
+    target_link_options(bpm2d-fuzz-${t} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
 if(BPM_BUILD_TESTS)
   add_executable(bpm2d-fuzz-replay fuzz_inputs.cpp replay_main.cpp)
@@ -13,4 +24,13 @@ if(BPM_BUILD_TESTS)
   target_include_directories(bpm2d-fuzz-replay PRIVATE ${PROJECT_SOURCE_DIR})
   file(GLOB _regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/*)
   add_test(NAME fuzz_regressions COMMAND bpm2d-fuzz-replay ${_regressions})
+  foreach(t ${_hdf5_targets})
+    string(TOUPPER ${t} _T)
+    add_executable(bpm2d-fuzz-replay-${t} fuzz_hdf5.cpp replay_main.cpp)
+    target_compile_definitions(bpm2d-fuzz-replay-${t} PRIVATE BPM_FUZZ_TARGET_${_T})
+    target_link_libraries(bpm2d-fuzz-replay-${t} PRIVATE bpm_scene bpm_io bpm_options hdf5::hdf5)
+    target_include_directories(bpm2d-fuzz-replay-${t} PRIVATE ${PROJECT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
+    file(GLOB _inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus_${t}/* ${CMAKE_CURRENT_SOURCE_DIR}/regressions_${t}/*)
+    add_test(NAME fuzz_replay_${t} COMMAND bpm2d-fuzz-replay-${t} ${_inputs})
+  endforeach()
 endif()

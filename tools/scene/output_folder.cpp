@@ -61,7 +61,43 @@ bool is_system_folder(const fs::path& p) {
   return false;
 }
 
+// Opens and locks `lock_path` for this process (never through a symbolic link: a planted
+// link would have the pid written into its target, issue #38 item 9) and writes the pid
+// in it; throws bpm::Error "FIELD = VALUE: ..." when another run holds it.
+int claim_lock(const std::string& lock_path, const std::string& field, const std::string& value, const char* what) {
+  const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+  if (fd < 0 && errno == ELOOP)
+    throw Error(field + " = " + value + ": its lock file " + fs::path(lock_path).filename().string() +
+                " is a symbolic link, which bpm2d does not follow; remove it (rm " + lock_path + ")");
+  if (fd < 0)
+    throw Error(field + " = " + value + ": cannot be written (" + std::strerror(errno) + "); give a writable " + what);
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    char pid[32] = {};
+    const ssize_t got = ::pread(fd, pid, sizeof pid - 1, 0);
+    ::close(fd);
+    throw Error(field + " = " + value + ": another bpm2d run" +
+                (got > 0 ? " (pid " + std::string(pid, std::strcspn(pid, "\n")) + ")" : std::string()) +
+                " is writing there; wait for it to end or give another " + what);
+  }
+  const std::string me = std::to_string(::getpid()) + "\n";
+  // The pid is only for another run's message; the lock holds whether or not it is written.
+  if (::ftruncate(fd, 0) == 0) (void)!::pwrite(fd, me.data(), me.size(), 0);
+  return fd;
+}
+
 }  // namespace
+
+PathClaim::PathClaim(const std::string& flag, const std::string& path) {
+  const fs::path p = fs::absolute(path);
+  lock_path_ = (p.parent_path() / ("." + p.filename().string() + ".lock")).string();
+  lock_fd_ = claim_lock(lock_path_, flag, path, "file");
+}
+
+PathClaim::~PathClaim() {
+  if (lock_fd_ < 0) return;
+  ::unlink(lock_path_.c_str());
+  ::close(lock_fd_);
+}
 
 OutputFolder::OutputFolder(const std::string& dir, bool overwrite, const OutputSpelling& spelling)
     : dir_(dir), lock_path_(dir + "/" + kLockName) {
@@ -73,26 +109,7 @@ OutputFolder::OutputFolder(const std::string& dir, bool overwrite, const OutputS
   if (ec || !fs::is_directory(dir, ec))
     throw Error(out + " = " + dir + ": cannot be created (" + (ec ? ec.message() : "not a folder") +
                 "); give a writable folder");
-  // Never through a symbolic link: a planted link would have the pid written into its
-  // target (issue #38 item 9).
-  lock_fd_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
-  if (lock_fd_ < 0 && errno == ELOOP)
-    throw Error(out + " = " + dir + ": its lock file " + kLockName +
-                " is a symbolic link, which bpm2d does not follow; remove it (rm " + lock_path_ + ")");
-  if (lock_fd_ < 0)
-    throw Error(out + " = " + dir + ": cannot be written (" + std::strerror(errno) + "); give a writable folder");
-  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
-    char pid[32] = {};
-    const ssize_t got = ::pread(lock_fd_, pid, sizeof pid - 1, 0);
-    ::close(lock_fd_);
-    lock_fd_ = -1;
-    throw Error(out + " = " + dir + ": another bpm2d run" +
-                (got > 0 ? " (pid " + std::string(pid, std::strcspn(pid, "\n")) + ")" : std::string()) +
-                " is writing there; wait for it to end or give another folder");
-  }
-  const std::string me = std::to_string(::getpid()) + "\n";
-  // The pid is only for another run's message; the lock holds whether or not it is written.
-  if (::ftruncate(lock_fd_, 0) == 0) (void)!::pwrite(lock_fd_, me.data(), me.size(), 0);
+  lock_fd_ = claim_lock(lock_path_, out, dir, "folder");
   const std::vector<std::string> old = previous_run_outputs(dir);
   if (old.empty()) return;
   if (!overwrite) {

@@ -29,6 +29,21 @@ class OutputFolder {
   int lock_fd_ = -1;
 };
 
+// A file a run will write (its --checkpoint), claimed by a lock file beside it
+// (.NAME.lock) for the run's length: a second run given the same path is refused up
+// front (issue #38 item 14: both ran, and the second ended "disk full").
+class PathClaim {
+ public:
+  PathClaim(const std::string& flag, const std::string& path);  // throws bpm::Error (exit 2)
+  ~PathClaim();
+  PathClaim(const PathClaim&) = delete;
+  PathClaim& operator=(const PathClaim&) = delete;
+
+ private:
+  std::string lock_path_;
+  int lock_fd_ = -1;
+};
+
 // The files a run writes into its folder that are there now (final and temporary
 // names), relative to the folder.
 std::vector<std::string> previous_run_outputs(const std::string& dir);

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "engine/error.hpp"
@@ -25,6 +26,7 @@
 #include "engine/stop_request.hpp"
 #include "engine/version.hpp"
 #include "specimens/history_columns.hpp"
+#include "specimens/lab_tests.hpp"
 #include "specimens/measure.hpp"
 #include "specimens/periodic_biaxial.hpp"
 #include "tools/scene/finite_outputs.hpp"
@@ -197,6 +199,8 @@ int run_scene(scene::Scene s, const RunOptions& opt) {
   for (const std::string& w : s.warnings) std::fprintf(stderr, "bpm2d: warning: %s\n", w.c_str());
   const OutputFolder folder(opt.out_dir.empty() ? "out/" + s.test : opt.out_dir, opt.overwrite, opt.spelling);
   const std::string& dir = folder.path();
+  std::optional<PathClaim> checkpoint_claim;
+  if (!opt.checkpoint.empty()) checkpoint_claim.emplace("--checkpoint", opt.checkpoint);
 
   // Genesis runs without gravity (it would empty the vessel once its walls go);
   // the scene's gravity acts from the test on.
@@ -252,6 +256,11 @@ int resume_run(const std::string& checkpoint, const RunOptions& opt) {
                   "); the file is damaged or was edited: resume from another checkpoint");
     }
   }();
+  try {
+    check_resumable(at.sim, at.test);
+  } catch (const Error& e) {
+    throw Error("checkpoint file = " + checkpoint + ": " + e.what());
+  }
   // The scene and the test state must be of one test (issue #38 item 6: a scene text
   // swapped for another kind resumed as that kind).
   if (s.test != at.test.test)
@@ -259,6 +268,8 @@ int resume_run(const std::string& checkpoint, const RunOptions& opt) {
                 at.test.test + " test; the file is damaged or was edited: resume from another checkpoint");
   apply_run_options(s, opt, true);
   const OutputFolder folder(opt.out_dir.empty() ? "out/" + s.test : opt.out_dir, opt.overwrite, opt.spelling);
+  std::optional<PathClaim> checkpoint_claim;
+  if (!opt.checkpoint.empty()) checkpoint_claim.emplace("--checkpoint", opt.checkpoint);
   if (!opt.quiet)
     std::fprintf(stderr, "bpm2d: resuming the %s test at step %lld from %s\n", s.test.c_str(),
                  static_cast<long long>(at.sim.step_count()), checkpoint.c_str());
