@@ -25,11 +25,19 @@ cmake --build build-fuzz --target bpm2d-fuzz-inputs bpm2d-fuzz-packing bpm2d-fuz
 rm -rf build-fuzz/corpus* build-fuzz/findings && mkdir -p build-fuzz/corpus build-fuzz/findings
 cp specimens/scenes/*.toml tests/fuzz/corpus/* build-fuzz/corpus/
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp
 status=0
+# HDF5 itself allocates what a damaged file's headers claim (a local heap of 2.7 GB in a
+# 4 KB file) and fails on the short read that follows, touching little of it: such an
+# allocation is what glibc's malloc would grant or refuse (allocator_may_return_null),
+# not a finding; what bpm2d's own reads may allocate is bounded (engine/io/h5_limits.hpp),
+# and the memory actually used stays under -rss_limit_mb.
 fuzz() {  # fuzz TARGET CORPUS MAX_LEN
   local rc=0
   mkdir -p "build-fuzz/findings/$1"
-  build-fuzz/bin/bpm2d-fuzz-$1 "$2" -max_total_time="$seconds" -max_len="$3" -rss_limit_mb=2048 -timeout=20 \
+  ASAN_OPTIONS=$ASAN_OPTIONS:allocator_may_return_null=1 \
+  build-fuzz/bin/bpm2d-fuzz-$1 "$2" -max_total_time="$seconds" -max_len="$3" -rss_limit_mb=2048 \
+    -malloc_limit_mb=1048576 -timeout=20 \
     -print_final_stats=1 -artifact_prefix="build-fuzz/findings/$1/" > "build-fuzz/fuzz-$1.log" 2>&1 || rc=$?
   grep -E "^#[0-9]+ +(INITED|DONE)" "build-fuzz/fuzz-$1.log" | sed "s/^/$1: /" || true
   if [[ $rc -ne 0 ]]; then
@@ -46,3 +54,4 @@ for t in packing checkpoint; do
 done
 [[ $status -eq 0 ]] || exit 1
 build-fuzz/bin/bpm2d-fuzz-inputs tests/fuzz/regressions/*
+for t in packing checkpoint; do build-fuzz/bin/bpm2d-fuzz-$t "tests/fuzz/regressions_$t"/* "tests/fuzz/corpus_$t"/*; done

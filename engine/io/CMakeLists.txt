@@ -9,6 +9,7 @@ set(BPM_IO_SOURCES_NO_VDB
   ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_checks.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/h5_limits.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/h5_preflight.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/h5_registry.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/output_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/packing_file.cpp
@@ -21,6 +22,7 @@ add_library(bpm_io STATIC
   checkpoint.cpp
   checkpoint_checks.cpp
   h5_limits.cpp
+  h5_preflight.cpp
   h5_registry.cpp
   output_file.cpp
   packing_file.cpp

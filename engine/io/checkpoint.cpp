@@ -5,6 +5,7 @@
 
 #include "engine/error.hpp"
 #include "engine/io/checkpoint_checks.hpp"
+#include "engine/io/h5_preflight.hpp"
 #include "engine/io/h5_registry.hpp"
 #include "engine/io/output_file.hpp"
 #include "engine/engine_access.hpp"
@@ -12,6 +13,9 @@
 
 namespace bpm {
 namespace {
+
+CheckpointExtras read_extras(const std::string& path);
+Simulation read_checkpoint(const std::string& path, int threads, bool convert_real);
 
 // 2: columns and fields generated from the registries (format 1 listed them by hand).
 constexpr std::int64_t kCheckpointVersion = 2;
@@ -100,6 +104,14 @@ void check_extras_names(const CheckpointExtras& x) {
 }  // namespace
 
 CheckpointExtras load_checkpoint_extras(const std::string& path) {
+  // Parsed first in a child: HDF5 itself may crash on a damaged file (h5_preflight.hpp).
+  h5::preflight("checkpoint file", path, [&] { read_extras(path); });
+  return read_extras(path);
+}
+
+namespace {
+
+CheckpointExtras read_extras(const std::string& path) {
   CheckpointExtras x;
   try {
     H5::Exception::dontPrint();
@@ -127,6 +139,8 @@ CheckpointExtras load_checkpoint_extras(const std::string& path) {
   }
   return x;
 }
+
+}  // namespace
 
 void save_checkpoint(const Simulation& sim, const std::string& path, const CheckpointExtras* extras) {
   // Writing reads the columns only, through a copy's non-const handles (the HDF5 writer
@@ -187,6 +201,15 @@ void save_checkpoint(const Simulation& sim, const std::string& path, const Check
 }
 
 Simulation load_checkpoint(const std::string& path, int threads, bool convert_real) {
+  // Parsed first in a child, on one thread: HDF5 itself may crash on a damaged file
+  // (h5_preflight.hpp).
+  h5::preflight("checkpoint file", path, [&] { read_checkpoint(path, 1, convert_real); });
+  return read_checkpoint(path, threads, convert_real);
+}
+
+namespace {
+
+Simulation read_checkpoint(const std::string& path, int threads, bool convert_real) {
   try {
     H5::Exception::dontPrint();
     H5::H5File f(path, H5F_ACC_RDONLY);
@@ -250,5 +273,7 @@ Simulation load_checkpoint(const std::string& path, int threads, bool convert_re
                 " (the value is the file's: it is damaged or was edited; resume from another checkpoint)");
   }
 }
+
+}  // namespace
 
 }  // namespace bpm

@@ -1,6 +1,7 @@
 #include "engine/io/h5_registry.hpp"
 
 #include <cstring>
+#include <fstream>
 
 #include "engine/error.hpp"
 
@@ -27,6 +28,35 @@ std::size_t element_size(ColumnType t) {
     case ColumnType::kString: return sizeof(std::string);
   }
   return 8;
+}
+
+// The strings of a column live in the file's global heap, uncompressed, so together they
+// cannot be longer than the file; a damaged heap reference claimed gigabytes, which HDF5
+// allocated and cleared before failing (found by the checkpoint fuzzer). HDF5 has no call
+// that sums the lengths without reading the strings, so they are read from the dataset's
+// raw references: bpm2d writes string columns contiguous, each element a 4-byte length
+// and a heap ID (engine/io/h5_columns.hpp write_column).
+void check_string_lengths(const H5::DataSet& ds, const std::string& where, hsize_t n) {
+  const haddr_t offset = H5Dget_offset(ds.getId());
+  const hsize_t stored = ds.getStorageSize();
+  if (offset == HADDR_UNDEF || stored != n * 16)
+    throw Error("dataset " + where + ": is not a contiguous column of string references as bpm2d writes them; the "
+                "file is damaged, give one written whole by bpm2d");
+  std::ifstream in(ds.getFileName(), std::ios::binary);
+  std::vector<unsigned char> raw(stored);
+  in.seekg(static_cast<std::streamoff>(offset));
+  if (!in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(stored)))
+    throw Error("dataset " + where + ": its data lies past the end of the file; the file is damaged");
+  in.seekg(0, std::ios::end);
+  const auto file_bytes = static_cast<std::uint64_t>(in.tellg());
+  std::uint64_t claimed = 0;
+  for (hsize_t k = 0; k < n; ++k) {
+    const unsigned char* e = &raw[k * 16];  // little-endian length first
+    claimed += std::uint64_t(e[0]) | std::uint64_t(e[1]) << 8 | std::uint64_t(e[2]) << 16 | std::uint64_t(e[3]) << 24;
+  }
+  if (claimed > file_bytes)
+    throw Error("dataset " + where + ": its strings claim " + std::to_string(claimed) + " bytes in a file of " +
+                std::to_string(file_bytes) + "; the file is damaged, give one written whole by bpm2d");
 }
 
 }  // namespace
@@ -98,8 +128,12 @@ std::size_t read_registry_column(const H5::Group& g, AnyColumn& c) {
   c.resize(n);
   if (n == 0) return 0;
   if (c.type() == ColumnType::kString) {
-    std::vector<char*> ptrs(n, nullptr);
     const H5::DataType t = file_type(c.type());
+    // The strings live in the file's global heap, uncompressed: together they cannot be
+    // longer than the file. A damaged heap entry claimed gigabytes, which HDF5 allocated
+    // and cleared before failing (found by the checkpoint fuzzer).
+    check_string_lengths(ds, where, n);
+    std::vector<char*> ptrs(n, nullptr);
     ds.read(ptrs.data(), t);
     auto* s = static_cast<std::string*>(c.data());
     for (hsize_t k = 0; k < n; ++k) s[k] = ptrs[k] ? ptrs[k] : "";

@@ -12,6 +12,7 @@
 #include "engine/error.hpp"
 #include "engine/instability.hpp"
 #include "h5_columns.hpp"
+#include "h5_preflight.hpp"
 #include "kernels/det_math.hpp"
 
 namespace bpm {
@@ -269,6 +270,8 @@ std::vector<PackedDisc> read_packing(const std::string& path, const std::string&
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
       throw Error("packing_file = " + path + ": is not a regular file (or does not exist); give an HDF5 file");
+    // Parsed first in a child: HDF5 itself may crash on a damaged file (h5_preflight.hpp).
+    h5::preflight("packing_file", path, [&] { read_h5(path, group); });
     return read_h5(path, group);
   }
   return read_csv(path);

@@ -7,6 +7,9 @@
 // structure, so the readers' checks would go untested without these.
 #pragma once
 #include <hdf5.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
@@ -15,6 +18,12 @@
 #include <random>
 #include <string>
 #include <vector>
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#include <sanitizer/common_interface_defs.h>
+#endif
+#endif
 
 extern "C" std::size_t LLVMFuzzerMutate(std::uint8_t* data, std::size_t size, std::size_t max_size);
 
@@ -140,10 +149,65 @@ inline std::size_t mutate_h5(std::uint8_t* data, std::size_t size, std::size_t m
 
 }  // namespace bpm_fuzz
 
+namespace bpm_fuzz {
+
+// mutate_h5 in a forked child: the inputs it opens are damaged files too, and HDF5 1.10
+// crashes on some of them (in H5Aiterate2, H5Dwrite): a crash of the mutator is no
+// finding of the reader's. The child hands the new image back through a pipe.
+inline std::size_t mutate_h5_isolated(std::uint8_t* data, std::size_t size, std::size_t max_size, unsigned seed) {
+  int fd[2];
+  if (::pipe(fd) != 0) return 0;
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fd[0]);
+    ::close(fd[1]);
+    return 0;
+  }
+  if (pid == 0) {
+    ::close(fd[0]);
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    __sanitizer_set_report_path("/dev/null");
+#endif
+#endif
+    for (int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL, SIGALRM}) ::signal(sig, SIG_DFL);
+    ::alarm(10);
+    std::vector<std::uint8_t> image(data, data + size);
+    image.resize(max_size);
+    const std::size_t n = mutate_h5(image.data(), size, max_size, seed);
+    const std::uint64_t len = n;
+    bool ok = ::write(fd[1], &len, sizeof len) == sizeof len;
+    for (std::size_t done = 0; ok && done < n;) {
+      const ssize_t w = ::write(fd[1], image.data() + done, n - done);
+      ok = w > 0;
+      done += ok ? static_cast<std::size_t>(w) : 0;
+    }
+    ::_exit(ok ? 0 : 1);
+  }
+  ::close(fd[1]);
+  std::uint64_t len = 0;
+  std::vector<std::uint8_t> got;
+  bool ok = ::read(fd[0], &len, sizeof len) == sizeof len && len <= max_size;
+  if (ok) got.resize(len);
+  for (std::size_t done = 0; ok && done < len;) {
+    const ssize_t r = ::read(fd[0], got.data() + done, len - done);
+    ok = r > 0;
+    done += ok ? static_cast<std::size_t>(r) : 0;
+  }
+  ::close(fd[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  if (!ok || len == 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return 0;
+  std::memcpy(data, got.data(), len);
+  return len;
+}
+
+}  // namespace bpm_fuzz
+
 extern "C" std::size_t LLVMFuzzerCustomMutator(std::uint8_t* data, std::size_t size, std::size_t max_size,
                                                 unsigned int seed) {
   if (seed % 2 == 0) {
-    if (const std::size_t n = bpm_fuzz::mutate_h5(data, size, max_size, seed); n > 0) return n;
+    if (const std::size_t n = bpm_fuzz::mutate_h5_isolated(data, size, max_size, seed); n > 0) return n;
   }
   return LLVMFuzzerMutate(data, size, max_size);
 }
