@@ -56,6 +56,7 @@ void preflight(const std::string& field, const std::string& path, const std::fun
 #ifdef BPM_PREFLIGHT_ASAN
     // The library's crash is this child's expected end, not the fuzz target's finding.
     __sanitizer_set_report_path("/dev/null");
+    __sanitizer_set_death_callback(nullptr);  // a fuzzer's would report it as its own
 #endif
     // The default actions: a crash ends the child, whatever handlers the process set up
     // (a fuzzer's, which would report the child's crash as its own).

@@ -168,6 +168,7 @@ inline std::size_t mutate_h5_isolated(std::uint8_t* data, std::size_t size, std:
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
     __sanitizer_set_report_path("/dev/null");
+    __sanitizer_set_death_callback(nullptr);  // a fuzzer's would report it as its own
 #endif
 #endif
     for (int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL, SIGALRM}) ::signal(sig, SIG_DFL);
