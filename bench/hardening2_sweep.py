@@ -56,6 +56,9 @@ def classify(rc, msg, invalid, folder, must_name=None):
     if rc >= 128 or rc < 0 or rc in (134, 139):
         return "crash"
     if rc == 2:
+        # A missing input is the sweep's own fault, never counted as a refusal.
+        if "no such file" in msg or "does not exist" in msg:
+            return "unclear"
         return "refused" if must_name is None or must_name in msg else "unclear"
     if rc == 1:
         return "diagnosed"
@@ -82,6 +85,16 @@ def numeric_targets(path):
     return out
 
 
+def as_int(value, dtype):
+    """value clipped into the integer type (its ends exactly, as Python ints)."""
+    info = np.iinfo(dtype)
+    if value >= float(info.max):
+        return np.array(info.max, dtype=dtype)
+    if value <= float(info.min):
+        return np.array(info.min, dtype=dtype)
+    return np.array(int(value), dtype=dtype)
+
+
 def poke(src, dst, name, attr, value):
     shutil.copy(src, dst)
     with h5py.File(dst, "r+") as f:
@@ -90,7 +103,7 @@ def poke(src, dst, name, attr, value):
             if d.dtype.kind in "iu" and not math.isfinite(value):
                 return False  # an integer dataset cannot hold it
             d = d.astype(np.float64) if d.dtype.kind == "f" else d
-            d[0] = np.clip(value, np.iinfo(d.dtype).min, np.iinfo(d.dtype).max) if d.dtype.kind in "iu" else value
+            d[0] = as_int(value, d.dtype) if d.dtype.kind in "iu" else value
             f[name][...] = d
         else:
             a = f[name].attrs
@@ -98,7 +111,7 @@ def poke(src, dst, name, attr, value):
             if old.dtype.kind in "iu":
                 if not math.isfinite(value):
                     return False
-                a[attr] = np.array(np.clip(value, np.iinfo(old.dtype).min, np.iinfo(old.dtype).max), dtype=old.dtype)
+                a[attr] = as_int(value, old.dtype)
             else:
                 a[attr] = np.array(value, dtype=old.dtype)
     return True
