@@ -100,8 +100,8 @@ def poke(src, dst, name, attr, value):
     with h5py.File(dst, "r+") as f:
         if attr is None:
             d = f[name][()]
-            if d.dtype.kind in "iu" and not math.isfinite(value):
-                return False  # an integer dataset cannot hold it
+            if d.dtype.kind in "iu" and not (math.isfinite(value) and value == int(value)):
+                return False  # an integer dataset cannot hold it (HDF5 would truncate it)
             d = d.astype(np.float64) if d.dtype.kind == "f" else d
             d[0] = as_int(value, d.dtype) if d.dtype.kind in "iu" else value
             f[name][...] = d
@@ -109,7 +109,7 @@ def poke(src, dst, name, attr, value):
             a = f[name].attrs
             old = np.asarray(a[attr])
             if old.dtype.kind in "iu":
-                if not math.isfinite(value):
+                if not (math.isfinite(value) and value == int(value)):
                     return False
                 a[attr] = as_int(value, old.dtype)
             else:

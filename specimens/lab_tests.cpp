@@ -114,8 +114,9 @@ void check_restored(const Simulation& sim, const PlatenLoop& L) {
   const auto fail = [](const std::string& name, double v, const std::string& problem) {
     fail_test_state(name, v, problem);
   };
-  if (L.loading_mode < 0 || L.loading_mode > static_cast<Index>(Loading::kQuasiStatic))
-    fail("loading_mode", L.loading_mode, "must be 0 (auto), 1 (constant) or 2 (quasi-static)");
+  // A test saves its loading mode resolved: "auto" (0) never reaches a checkpoint.
+  if (L.loading_mode != static_cast<Index>(Loading::kConstant) && L.loading_mode != static_cast<Index>(Loading::kQuasiStatic))
+    fail("loading_mode", L.loading_mode, "must be 1 (constant) or 2 (quasi-static)");
   for (const auto& [name, w] : {std::pair{"top", L.top}, {"bottom", L.bottom}})
     if (w < 0 || w >= sim.n_walls() || w == (name[0] == 't' ? L.bottom : L.top))
       fail(name, w, "names no platen among the checkpoint's " + std::to_string(sim.n_walls()) + " walls");

@@ -158,8 +158,11 @@ void check_state(const World& w, const Checker& c) {
   c.at_least("state time", -1, w.time, 0, "must be finite and not negative");
   c.number("state time", w.time);
   // A checkpoint taken before the first step has dt = 0; any later one a positive step.
+  // A step of a second or more is past any stable step of a disc (kHugeReal is the
+  // engine's "no stiffness" marker, which a saved step never holds).
   if (w.step > 0 || w.dt != 0)
-    if (!(std::isfinite(w.dt) && w.dt > 0)) c.fail("state dt", -1, w.dt, "must be a positive finite step");
+    if (!(std::isfinite(w.dt) && w.dt > 0 && w.dt < 1))
+      c.fail("state dt", -1, w.dt, "must be a positive finite step below 1 s");
   for (const auto& [name, v] : {std::pair{"dt_prev", w.dt_prev}, {"dt_estimate", w.dt_estimate}, {"skin", w.skin},
                                 {"ref_rounding", w.ref_rounding}})
     if (!(std::isfinite(v) && v >= 0)) c.fail(std::string("state ") + name, -1, v, "must be finite and not negative");

@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstring>
-#include <map>
-#include <set>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 
 #include "engine/error.hpp"
 #include "engine/io/frame_geometry.hpp"
@@ -244,8 +244,8 @@ void RunFile::write_bonds_and_cracks(const Simulation& sim) {
       in_store.insert(std::minmax(ids[ci[k]], ids[cj[k]]));
     }
     // A bond broken in tension whose discs then drift apart leaves the contact list at
-    // the next neighbour rebuild (issue #38 item 10: the main job's /bonds lacked 121 of
-    // its bonds). Its break is in the crack table, so every bond is listed: those still
+    // the next neighbour rebuild (issue #38 item 10: such bonds were missing here). Its
+    // break is in the crack table, so every bond is listed: those still
     // in the store with their columns, then the separated ones in crack order with the
     // state of their last crack and zeros in the law's columns (a broken bond carries
     // nothing; its strengths are not kept).

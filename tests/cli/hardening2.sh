@@ -118,6 +118,8 @@ make("bond_state9", set_ds("contacts/bond_state", 0, 9))
 make("step0_nan", set_attr("extras", "run.step0", np.nan, "f8"))
 make("timestep_nan", set_attr("extras", "run.timestep", np.nan, "f8"))
 make("loading77", set_attr("extras", "test.loading_mode", 77.0, "f8"))
+make("loading0", set_attr("extras", "test.loading_mode", 0.0, "f8"))
+make("dt_huge", set_attr("state", "dt", 1e300))
 make("threads_neg", set_attr("settings", "threads", -5))
 make("index_1e9", set_ds("contacts/j", 0, 10**9))
 make("scene_kind", swap_scene)
@@ -137,6 +139,8 @@ bond_state9 contacts/bond_state[0] = 9
 step0_nan run state run.step0 = nan: is not finite
 timestep_nan run state run.timestep = nan: is not finite
 loading77 checkpoint test state loading_mode = 77
+loading0 checkpoint file = loading0.h5: checkpoint test state loading_mode = 0
+dt_huge must be a positive finite step below 1 s
 threads_neg settings threads = -5: must be in [0, 1024]
 index_1e9 contacts/j[0] = 1000000000: names no disc
 scene_kind checkpoint file = scene_kind.h5: its scene text does not read
