@@ -111,9 +111,7 @@ void PlatenLoop::restore(const TestState& st) {
 // What a checkpoint's platen-test state names must exist in its engine state (issue #38
 // item 6: a loading_mode of 77 or a wall index past the walls resumed).
 void check_restored(const Simulation& sim, const PlatenLoop& L) {
-  const auto fail = [](const std::string& name, double v, const std::string& problem) {
-    fail_test_state(name, v, problem);
-  };
+  const auto& fail = fail_test_state;
   // A test saves its loading mode resolved: "auto" (0) never reaches a checkpoint.
   if (L.loading_mode != static_cast<Index>(Loading::kConstant) && L.loading_mode != static_cast<Index>(Loading::kQuasiStatic))
     fail("loading_mode", L.loading_mode, "must be 1 (constant) or 2 (quasi-static)");

@@ -20,15 +20,6 @@ H5::DataType file_type(ColumnType t) {
   return H5::PredType::NATIVE_DOUBLE;
 }
 
-std::size_t element_size(ColumnType t) {
-  switch (t) {
-    case ColumnType::kFloat32: case ColumnType::kInt32: return 4;
-    case ColumnType::kFloat64: case ColumnType::kInt64: return 8;
-    case ColumnType::kUInt8: return 1;
-    case ColumnType::kString: return sizeof(std::string);
-  }
-  return 8;
-}
 
 // The strings of a column live in the file's global heap, uncompressed, so together they
 // cannot be longer than the file; a damaged heap reference claimed gigabytes, which HDF5
@@ -60,6 +51,16 @@ void check_string_lengths(const H5::DataSet& ds, const std::string& where, hsize
 }
 
 }  // namespace
+
+std::size_t element_size(ColumnType t) {
+  switch (t) {
+    case ColumnType::kFloat32: case ColumnType::kInt32: return 4;
+    case ColumnType::kFloat64: case ColumnType::kInt64: return 8;
+    case ColumnType::kUInt8: return 1;
+    case ColumnType::kString: return sizeof(std::string);
+  }
+  return 8;
+}
 
 void throw_length_mismatch(const std::string& what, const std::string& column, std::size_t n, std::size_t rows) {
   throw Error(what + ": column " + column + " has " + std::to_string(n) + " rows where the others have " +

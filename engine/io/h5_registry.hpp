@@ -15,6 +15,9 @@
 
 namespace bpm::h5 {
 
+// Bytes of one value of a column type in memory (a std::string's for strings).
+std::size_t element_size(ColumnType t);
+
 [[noreturn]] void throw_length_mismatch(const std::string& what, const std::string& column, std::size_t n,
                                         std::size_t rows);
 

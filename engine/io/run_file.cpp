@@ -279,9 +279,7 @@ void RunFile::write_bonds_and_cracks(const Simulation& sim) {
     for (const ColumnInfo& c : sim.columns(Store::kContacts)) {
       if (!bond_columns.find(c.name)) continue;
       const ColumnData data = sim.column_data(Store::kContacts, c.name);
-      const std::size_t size = c.type == ColumnType::kFloat32 || c.type == ColumnType::kInt32 ? 4
-                               : c.type == ColumnType::kUInt8                                 ? 1
-                                                                                              : 8;
+      const std::size_t size = h5::element_size(c.type);
       std::vector<unsigned char> bytes(n_rows * size, 0);
       for (std::size_t r = 0; r < n_store; ++r)
         std::memcpy(&bytes[r * size], static_cast<const unsigned char*>(data.data) + bonded[r] * size, size);

@@ -6,18 +6,8 @@ bin=$(realpath "$1") py=$2
 dir=$(mktemp -d)
 cleanup() { mountpoint -q "$dir/tmpfs" 2>/dev/null && umount "$dir/tmpfs"; rm -rf "$dir"; }
 trap cleanup EXIT
+source "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/expect_lib.sh"
 cd "$dir"
-pass=0 fails=0
-ok() { echo "ok   $1"; pass=$((pass + 1)); }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
-# expect NAME RC "message fragment" command...: the exit code and the fragment in stderr+stdout.
-expect() {
-  local name=$1 want=$2 pattern=$3 msg rc
-  shift 3
-  msg=$(timeout 120 "$@" 2>&1); rc=$?
-  if [[ $rc -eq $want ]] && grep -qF -- "$pattern" <<<"$msg"; then ok "$name (exit $rc): ${msg:0:160}"
-  else bad "$name: exit $rc (wanted $want), message: ${msg:0:400} (wanted: $pattern)"; fi
-}
 packing_scene() {  # packing_scene NAME CSV [test kind] [extra [bonds] lines]
   cat > "$1.toml" <<T
 [specimen]

@@ -10,18 +10,8 @@ cleanup() {
   rm -rf "$dir"
 }
 trap cleanup EXIT
+source "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/expect_lib.sh"
 cd "$dir"
-pass=0 fails=0
-ok() { echo "ok   $1"; pass=$((pass + 1)); }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
-# expect NAME RC "message fragment" command...: the exit code and the fragment in stderr+stdout.
-expect() {
-  local name=$1 want=$2 pattern=$3 msg rc
-  shift 3
-  msg=$(timeout 120 "$@" 2>&1); rc=$?
-  if [[ $rc -eq $want ]] && grep -qF -- "$pattern" <<<"$msg"; then ok "$name (exit $rc): ${msg:0:200}"
-  else bad "$name: exit $rc (wanted $want), message: ${msg:0:600} (wanted: $pattern)"; fi
-}
 packing_scene() {  # packing_scene NAME FILE [group]
   cat > "$1.toml" <<T
 [specimen]
@@ -258,9 +248,10 @@ expect "11 --checkpoint-every past int64" 2 "--checkpoint-every" "$bin" ucs $sma
 # 13. A --material file name holding a newline injects nothing into the scene.
 nl=$'m\n[bonds]\nmode = "none"\n.toml'
 printf '[material]\nname = "m"\n' > "$nl"
-timeout 120 "$bin" ucs $small --material "$nl" --out o13 >/dev/null 2>&1
-if "$py" -c "import json; s = json.load(open('o13/summary.json')); assert s.get('n_bonds_initial', 0) > 0, s" 2>/dev/null \
-  || ! [[ -e o13/summary.json ]]; then ok "13 no TOML injection through --material"; else bad "13 --material injected TOML"; fi
+timeout 120 "$bin" ucs $small --material "$nl" --out o13 >/dev/null 2>&1; rc=$?
+# The run must complete with its bonds: an injected `mode = "none"` would leave none.
+if [[ $rc -eq 0 ]] && "$py" -c "import json; s = json.load(open('o13/summary.json')); assert s['n_bonds_initial'] > 0, s"; then
+  ok "13 no TOML injection through --material"; else bad "13 --material: exit $rc or no bonds (injected TOML)"; fi
 
 # 14. Wrong diagnoses: a wall name with a slash, a zero-length wall, a long checkpoint name.
 cat > wall.toml <<'T'
