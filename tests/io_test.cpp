@@ -72,6 +72,9 @@ TEST_CASE("run.h5 written then read back equal, and the XDMF names only existing
     CHECK(!fs::exists(dir / "run.h5"));  // only the temporary exists until close
     f.close();
     write_xdmf((dir / "run.xmf").string(), "run.h5", f);
+    write_xdmf((dir / "run_walls.xmf").string(), "run.h5", f, XdmfBlocks::kWalls);
+    CHECK(xdmf_block_present(f, XdmfBlocks::kWalls));
+    CHECK(xdmf_block_present(f, XdmfBlocks::kCracks) == !sim.cracks().empty());
   }
   REQUIRE(fs::exists(dir / "run.h5"));
   H5::H5File f((dir / "run.h5").string(), H5F_ACC_RDONLY);
@@ -103,6 +106,17 @@ TEST_CASE("run.h5 written then read back equal, and the XDMF names only existing
   // Per frame: vertex, position, velocity, force, the 4 framed scalars (id, theta, omega,
   // radius), and the walls' segments, points and force; cracks only once some formed.
   CHECK(refs == 11 + (sim.cracks().empty() ? 0 : 3));
+  // The one-block file: a temporal collection of the walls' grid alone (no spatial
+  // collection, no discs), the same three datasets.
+  std::ifstream w((dir / "run_walls.xmf").string());
+  std::stringstream ws;
+  ws << w.rdbuf();
+  const std::string walls = ws.str();
+  CHECK(walls.find("CollectionType=\"Spatial\"") == std::string::npos);
+  CHECK(walls.find("Name=\"discs\"") == std::string::npos);
+  CHECK(walls.find("<Grid Name=\"walls\" GridType=\"Collection\" CollectionType=\"Temporal\">") != std::string::npos);
+  CHECK(walls.find("<Grid Name=\"walls\" GridType=\"Uniform\">") != std::string::npos);
+  CHECK(std::distance(std::sregex_iterator(walls.begin(), walls.end(), ref), std::sregex_iterator()) == 3);
 }
 
 TEST_CASE("2N steps equal N steps, a checkpoint restart, and N more, bit for bit", "[io][restart]") {

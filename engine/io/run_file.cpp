@@ -431,21 +431,44 @@ void xdmf_segments(XdmfText& x, const FrameRecord& f, const char* name, std::int
 
 }  // namespace
 
-void write_xdmf(const std::string& path, const std::string& h5, const RunFile& file) {
+const char* xdmf_block_name(XdmfBlocks b) {
+  switch (b) {
+    case XdmfBlocks::kDiscs: return "discs";
+    case XdmfBlocks::kWalls: return "walls";
+    case XdmfBlocks::kCracks: return "cracks";
+    case XdmfBlocks::kAll: break;
+  }
+  return "run";
+}
+
+bool xdmf_block_present(const RunFile& file, XdmfBlocks b) {
+  for (const FrameRecord& f : file.frames()) {
+    if (b == XdmfBlocks::kAll || b == XdmfBlocks::kDiscs) return true;
+    if (b == XdmfBlocks::kWalls && f.walls > 0) return true;
+    if (b == XdmfBlocks::kCracks && f.cracks > 0) return true;
+  }
+  return false;
+}
+
+void write_xdmf(const std::string& path, const std::string& h5, const RunFile& file, XdmfBlocks blocks) {
   AtomicTextFile text(path);
   {
     std::ostream& out = text.stream();
     out.precision(17);  // times as run.h5 holds them
     XdmfText x(out, h5);
+    const bool all = blocks == XdmfBlocks::kAll;
     out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-        << "  <Grid Name=\"run\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+        << "  <Grid Name=\"" << xdmf_block_name(blocks) << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (const FrameRecord& f : file.frames()) {
-      out << "   <Grid Name=\"frame\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
-          << "    <Time Value=\"" << f.time << "\"/>\n";
-      xdmf_discs(x, f);
-      if (f.walls > 0) xdmf_segments(x, f, "walls", f.walls, f.group + "/walls", "force", true);
-      if (f.cracks > 0) xdmf_segments(x, f, "cracks", f.cracks, f.group + "/cracks", "type", false);
-      out << "   </Grid>\n";
+      if (all)
+        out << "   <Grid Name=\"frame\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
+            << "    <Time Value=\"" << f.time << "\"/>\n";
+      if (all || blocks == XdmfBlocks::kDiscs) xdmf_discs(x, f);
+      if ((all || blocks == XdmfBlocks::kWalls) && f.walls > 0)
+        xdmf_segments(x, f, "walls", f.walls, f.group + "/walls", "force", true);
+      if ((all || blocks == XdmfBlocks::kCracks) && f.cracks > 0)
+        xdmf_segments(x, f, "cracks", f.cracks, f.group + "/cracks", "type", false);
+      if (all) out << "   </Grid>\n";
     }
     out << "  </Grid>\n </Domain>\n</Xdmf>\n";
   }

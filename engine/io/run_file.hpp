@@ -82,6 +82,16 @@ class RunFile {
 // (polyvertex on the N x 3 position, vectors as Vector attributes, the other framed
 // columns as scalars), the walls (2-node polylines) and the cracks formed so far
 // (2-node polylines), each from its frame's datasets.
-void write_xdmf(const std::string& path, const std::string& h5_name, const RunFile& file);
+//
+// Xdmf3ReaderS flattens every file into one unnamed multipiece (vtkXdmf3Reader's
+// Flatten, when FileSeriesAsTime is off), so no layout of run.xmf can name its blocks
+// there: a file of one block (a temporal collection of that block's grids alone) reads
+// as one dataset named by its file, run_discs.xmf, run_walls.xmf, run_cracks.xmf.
+enum class XdmfBlocks { kAll, kDiscs, kWalls, kCracks };
+const char* xdmf_block_name(XdmfBlocks b);  // "discs", "walls", "cracks"; kAll: "run"
+// Whether any frame holds the block (no walls before the platens, no cracks before the first).
+bool xdmf_block_present(const RunFile& file, XdmfBlocks b);
+void write_xdmf(const std::string& path, const std::string& h5_name, const RunFile& file,
+                XdmfBlocks blocks = XdmfBlocks::kAll);
 
 }  // namespace bpm

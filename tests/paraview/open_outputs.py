@@ -1,5 +1,6 @@
 """Opens a run's outputs with ParaView's own readers (issue #17): run.xmf through the
-Xdmf3 readers (Xdmf3ReaderS, Xdmf3ReaderT) and the legacy XDMF reader, and the binary
+Xdmf3 readers (Xdmf3ReaderS, Xdmf3ReaderT) and the legacy XDMF reader, the one-block files
+run_discs.xmf, run_walls.xmf and run_cracks.xmf through Xdmf3ReaderS, and the binary
 VTP series (series.pvd and one discs_*.vtp); checks point counts, the time steps, the
 velocity vector, the walls and the cracks against run.h5.
 
@@ -12,6 +13,7 @@ import numpy as np
 from paraview import servermanager
 from paraview.simple import PVDReader, UpdatePipeline, XMLPolyDataReader, Xdmf3ReaderS, Xdmf3ReaderT, XDMFReader
 from vtk.numpy_interface import dataset_adapter as dsa
+from vtkmodules.vtkCommonDataModel import vtkCompositeDataSet
 
 
 def blocks(data):
@@ -24,6 +26,17 @@ def blocks(data):
         out.append(it.GetCurrentDataObject())
         it.GoToNextItem()
     return out
+
+
+def block_names(data):
+    """The names a multiblock gives its leaves (None where it gives none)."""
+    if not data.IsA("vtkMultiBlockDataSet"):
+        return [None]
+    names = []
+    for i in range(data.GetNumberOfBlocks()):
+        meta = data.GetMetaData(i) if data.HasMetaData(i) else None
+        names.append(meta.Get(vtkCompositeDataSet.NAME()) if meta is not None and meta.Has(vtkCompositeDataSet.NAME()) else None)
+    return names
 
 
 def array(block, where, name):
@@ -54,7 +67,12 @@ def main():
         steps = list(r.TimestepValues)
         assert len(steps) == len(times) and np.allclose(steps, times, rtol=1e-12), (label, steps[:3], times[:3])
         UpdatePipeline(time=steps[-1], proxy=r)
-        discs, wall_grid, crack_grid = blocks(servermanager.Fetch(r))
+        data = servermanager.Fetch(r)
+        if label != "Xdmf3ReaderS":
+            # Named as in run.xmf; the Xdmf3 reader numbers a name repeated over time (discs[39]).
+            names = [n.split("[")[0] if n else n for n in block_names(data)]
+            assert names == ["discs", "walls", "cracks"], (label, block_names(data))
+        discs, wall_grid, crack_grid = blocks(data)
         points = dsa.WrapDataObject(discs).Points
         assert points.shape == (n, 3), (label, points.shape, n)
         assert np.array_equal(points[:, :2], x_last) and np.all(points[:, 2] == 0), label
@@ -66,6 +84,22 @@ def main():
         assert np.array_equal(array(crack_grid, "cell", "type"), crack_type), label
         print("%s: %d time steps; discs %d points, velocity (%d, 3) equal to run.h5; %d walls with their force; "
               "%d cracks with their type" % (label, len(steps), n, len(v), walls, cracks))
+
+    # Xdmf3ReaderS flattens any file into unnamed pieces: each block has a file of its own,
+    # read as one dataset over the frames that hold it.
+    expect = {"discs": (len(times), n, None), "walls": (len(times) - first_with(f_walls(out)), 2 * walls, walls),
+              "cracks": (len(times) - first_with(f_cracks(out)), 2 * cracks, cracks)}
+    for block, (n_steps, n_points, n_cells) in expect.items():
+        r = Xdmf3ReaderS(FileName=[os.path.join(out, "run_%s.xmf" % block)])
+        steps = list(r.TimestepValues)
+        assert len(steps) == n_steps and np.allclose(steps, times[len(times) - n_steps:], rtol=1e-12), (block, len(steps), n_steps)
+        UpdatePipeline(time=steps[-1], proxy=r)
+        data = servermanager.Fetch(r)
+        assert data.IsA("vtkUnstructuredGrid"), (block, data.GetClassName())
+        assert data.GetNumberOfPoints() == n_points, (block, data.GetNumberOfPoints(), n_points)
+        if n_cells is not None:
+            assert data.GetNumberOfCells() == n_cells, (block, data.GetNumberOfCells(), n_cells)
+        print("Xdmf3ReaderS run_%s.xmf: one dataset, %d time steps, %d points at the last" % (block, n_steps, n_points))
 
     pvd = PVDReader(FileName=os.path.join(out, "series.pvd"))
     steps = list(pvd.TimestepValues)
@@ -84,6 +118,21 @@ def main():
     assert data.GetNumberOfVerts() == n, "vtp vertices"
     print("series.pvd: %d time steps; %s (binary appended): %d points, velocity (%d, 3) equal to run.h5"
           % (len(steps), os.path.basename(vtps[-1]), n, len(v)))
+
+
+def f_walls(out):
+    with h5py.File(os.path.join(out, "run.h5"), "r") as f:
+        return [len(f["frames"][k]["walls"]["x0"]) if "walls" in f["frames"][k] else 0 for k in sorted(f["frames"].keys())]
+
+
+def f_cracks(out):
+    with h5py.File(os.path.join(out, "run.h5"), "r") as f:
+        return [int(f["frames"][k].attrs["n_cracks"]) for k in sorted(f["frames"].keys())]
+
+
+def first_with(counts):
+    """Index of the first frame with a non-zero count."""
+    return next(i for i, c in enumerate(counts) if c > 0)
 
 
 def fh_tail(path):

@@ -20,8 +20,9 @@ constexpr const char* kLockName = ".bpm2d.lock";
 
 // What run_scene writes (docs/outputs.md); the study's log.txt is the study's own.
 bool is_run_output(const std::string& name) {
-  static const char* const kNames[] = {"summary.json", "run.h5",  "run.xmf",           "series.pvd",
-                                       "run.vdb",      "stress_strain.png", "failure_pattern.png"};
+  static const char* const kNames[] = {"summary.json",   "run.h5",          "run.xmf",           "run_discs.xmf",
+                                       "run_walls.xmf",  "run_cracks.xmf",  "series.pvd",        "run.vdb",
+                                       "stress_strain.png", "failure_pattern.png"};
   std::string base = name;
   if (base.size() > 4 && base.compare(base.size() - 4, 4, ".tmp") == 0) base.resize(base.size() - 4);
   for (const char* n : kNames)

@@ -491,6 +491,9 @@ int run_test(Simulation& sim, const scene::Scene& s, const GenesisReport& g, con
   if (crack_table_finite) file.write_bonds_and_cracks(sim);
   file.close();
   write_xdmf(dir + "/run.xmf", "run.h5", file);
+  for (XdmfBlocks b : {XdmfBlocks::kDiscs, XdmfBlocks::kWalls, XdmfBlocks::kCracks})
+    if (xdmf_block_present(file, b))
+      write_xdmf(dir + "/run_" + xdmf_block_name(b) + ".xmf", "run.h5", file, b);
   if (s.output.vtp) vtp.finish();
   if (s.output.vdb) write_vdb(sim, dir + "/run.vdb", 2 * s.genesis.rmin * s.genesis.size_ratio);
   // The final state (a paused run has saved its resumable state there already).
