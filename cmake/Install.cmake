@@ -31,7 +31,7 @@ endif()
 if(BPM_BUILD_TOOLS)
   install(TARGETS bpm2d EXPORT bpm2dCommandTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(EXPORT bpm2dCommandTargets NAMESPACE bpm2d:: DESTINATION ${BPM_CMAKE_DIR})
-  install(FILES tools/plot_run.py tools/study_report.py tools/plot_calibration.py tools/make_movie.py DESTINATION ${CMAKE_INSTALL_DATADIR}/bpm2d)
+  install(FILES tools/plot_run.py tools/study_report.py tools/study_stats.py tools/plot_calibration.py tools/make_movie.py DESTINATION ${CMAKE_INSTALL_DATADIR}/bpm2d)
 endif()
 
 configure_package_config_file(cmake/bpm2dConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/bpm2dConfig.cmake

@@ -108,6 +108,12 @@ if(BPM_BUILD_PYTHON AND Python3_EXECUTABLE)
                        "PYTHONPATH=${CMAKE_BINARY_DIR}/python;BPM2D_CLI=$<TARGET_FILE:bpm2d>")
 endif()
 
+# The study's verdict rule (tools/study_stats.py) on synthetic studies of known truth:
+# every false-decision rate below 5% (issue #37). Math only: any python3.
+if(Python3_EXECUTABLE)
+  add_test(NAME study_verdict_rule COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/verdict_rule_test.py 2000)
+endif()
+
 # ParaView's own readers open run.xmf (Xdmf3 and legacy) and the binary VTP series
 # (python3-paraview, installed by `tools/setup.sh --tests`); without it the test is not
 # registered, and configuring says so.

@@ -20,7 +20,7 @@ target_compile_options(bpm_scene PRIVATE ${BPM_COLD_CODE_OPTIONS})  # CMakeLists
 target_compile_definitions(bpm_scene PRIVATE BPM_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/bpm2d")
 target_link_libraries(bpm_scene PRIVATE ${CMAKE_DL_LIBS})
 # The build tree's own share/bpm2d (found relative to bin/bpm2d and python/, as installed).
-set(_scripts plot_run.py study_report.py plot_calibration.py make_movie.py)
+set(_scripts plot_run.py study_report.py study_stats.py plot_calibration.py make_movie.py)
 set(_copied)
 foreach(s ${_scripts})
   add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/share/bpm2d/${s}

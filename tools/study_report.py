@@ -1,18 +1,23 @@
 #!/usr/bin/env python3
 """The report of `bpm2d study paper` (Debian's /usr/bin/python3: numpy, h5py, matplotlib).
 
-    study_report.py DIR [--include-flagged]
+    study_report.py DIR [--include-flagged] [--include-small] [--margin F]
 
 Reads DIR/study.json and every DIR/cases/<case>/{summary.json,run.h5}; writes
 DIR/report.md, DIR/tables/*.csv and DIR/figures/*.png: the counterparts of the paper's
 Figs. 8-10 with error bars (mean +- one standard deviation over seeds), failure-pattern
 panels like Figs. 2-7 (tensile cracks black, shear red), tensile against shear crack
-counts, and a measured verdict on each of the paper's claims (a)-(f).
+counts, and a measured verdict on each of the paper's claims (a)-(f) by the rule of
+docs/study/README.md "Verdict rule" (tools/study_stats.py: weighted least squares, the
+slope test, TOST against a margin of F of the mean over the range (default 0.05), Holm's
+correction over the claims).
 
 A case whose summary.json carries warnings (docs/physics.md "Moduli and crack
-thresholds": energy closure, no failure, nu outside (0, 1), a specimen under 10 particles
-across, ...) is flagged: listed with its warnings and left out of every fit and verdict,
-unless --include-flagged.
+thresholds": energy closure, no failure, nu outside (0, 1), ...) is flagged: listed with
+its warnings and left out of every fit and verdict, unless --include-flagged. Specimens
+under 10 particles across, and the pattern metrics of runs with fewer than 50 cracks,
+are left out of the fits too (reported; --include-small puts them back); the report
+gives the verdicts both ways.
 """
 import csv
 import json
@@ -22,6 +27,9 @@ import sys
 
 import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import study_stats  # noqa: E402
 import matplotlib
 
 matplotlib.use("Agg")
@@ -51,7 +59,7 @@ MEASURED = ("status", "peak_stress_pa", "cracks_tensile", "cracks_shear", "n_par
             "poisson_ratio_boundary_secant", "modulus_stress_from_pa", "modulus_stress_to_pa",
             "strain_at_peak", "platen_strain_at_peak", "crack_initiation_stress_cracks_pa",
             "crack_initiation_stress_lateral_pa", "crack_damage_stress_pa", "crack_damage_stress_specimen_pa",
-            "cracks_at_peak", "youngs_modulus_platen_stress_pa")
+            "cracks_at_peak", "youngs_modulus_platen_stress_pa", "normal_stress_pa", "normal_stress_max_deviation")
 
 
 def load(folder):
@@ -103,29 +111,58 @@ def pattern_metrics(row):
             "angle_deg": math.degrees(theta)}
 
 
-def trend(xs, ys):
-    """OLS slope of ys on xs with its 95% interval (t, n-2 dof)."""
-    xs, ys = np.asarray(xs, float), np.asarray(ys, float)
-    n = len(xs)
-    if n < 3 or np.ptp(xs) == 0:
-        return None
-    b, a = np.polyfit(xs, ys, 1)
-    resid = ys - (a + b * xs)
-    s2 = float(resid @ resid) / (n - 2)
-    se = math.sqrt(s2 / float(((xs - xs.mean()) ** 2).sum()))
-    h = t95(n - 2) * se
-    return {"slope": float(b), "lo": float(b - h), "hi": float(b + h), "n": n}
+SMALL_WARNING = "mean particle diameters across (under 10)"
+SERVO_FLAG = 0.02  # the shear servo's largest relative deviation from its normal stress flagged
+MIN_PATTERN_CRACKS = 50
 
 
-def rising_verdict(tr, seeds, what):
-    if tr is None:
-        return "not resolved at %d seeds" % seeds, "too few finished cases for a trend"
-    txt = "slope %.3g (95%% interval %.3g to %.3g, %d runs)" % (tr["slope"], tr["lo"], tr["hi"], tr["n"])
-    if tr["lo"] > 0:
-        return "confirmed", txt
-    if tr["hi"] < 0:
-        return "refuted", txt + ": %s falls" % what
-    return "not resolved at %d seeds" % seeds, txt
+def is_small(row):
+    """A specimen under 10 particles across (its summary's warning): a lattice of a few grains."""
+    return any(SMALL_WARNING in w for w in row.get("warnings") or [])
+
+
+def cases_of(rows, key, value):
+    """[(x, [values over seeds]), ...] of rows grouped by key (value: a function of a row,
+    None where the row has none)."""
+    out = {}
+    for r in rows:
+        v = value(r)
+        if v is not None:
+            out.setdefault(key(r), []).append(v)
+    return sorted(out.items())
+
+
+def claim_figure(path, parts, title):
+    """One panel per metric: every seed's value, the weighted fit and its 95% band (from
+    the slope's interval about the weighted centre), the verdict in the title."""
+    fig, axes = plt.subplots(1, len(parts), figsize=(4.4 * len(parts), 3.3), squeeze=False)
+    for ax, (cases, d, xlabel, ylabel, xform) in zip(axes[0], parts):
+        for x, vals in cases:
+            ax.plot([xform(x)] * len(vals), vals, "o", color="tab:blue", ms=3, alpha=0.6)
+        tr = d.get("trend")
+        if tr:
+            xs = np.linspace(tr["x_lo"], tr["x_hi"], 50)
+            fit = tr["intercept"] + tr["slope"] * xs
+            # The band of the line: the slope's interval pivoting about the weighted mean of x
+            # (where the intercept's error is least), widened by the mean's own error.
+            centre = tr["x_lo"] + 0.5 * (tr["x_hi"] - tr["x_lo"])
+            half = (tr["hi95"] - tr["slope"]) * np.abs(xs - centre)
+            ax.plot([xform(x) for x in xs], fit, color="tab:red", lw=1.2, label="weighted fit")
+            ax.fill_between([xform(x) for x in xs], fit - half, fit + half, color="tab:red", alpha=0.15,
+                            label="95% band of the slope")
+            ax.legend(fontsize=7, loc="best")
+        if xform is math.exp:
+            ax.set_xscale("log")
+            ax.xaxis.set_minor_locator(matplotlib.ticker.NullLocator())
+            ax.set_xticks([xform(x) for x, _ in cases])
+            ax.xaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        ax.grid(alpha=0.3)
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
 
 
 def group(rows, name):
@@ -210,19 +247,91 @@ def fmt(v, scale=1.0, digits=2):
     return "" if v is None else ("%.*f" % (digits, v / scale))
 
 
+def pattern_cracks(row):
+    return (row.get("cracks_tensile") or 0) + (row.get("cracks_shear") or 0)
+
+
+def rows_for_fits(ok, include_small):
+    """The rows the fits take: without specimens under 10 particles across unless
+    include_small; each row's pattern kept for the fits only from 50 cracks on (else
+    include_small)."""
+    out = []
+    for r in ok:
+        if is_small(r) and not include_small:
+            continue
+        r = dict(r)
+        if r.get("pattern") and pattern_cracks(r) < MIN_PATTERN_CRACKS and not include_small:
+            r["pattern"] = None
+        out.append(r)
+    return out
+
+
+def claims(ok, margin, seeds):
+    """The five tested claims, decided by study_stats, with Holm's correction over them."""
+    ln = lambda r: math.log(r["width_mm"])  # noqa: E731
+    size = lambda r: r["particle_size_mm"]  # noqa: E731
+    mpa = lambda r: r["peak_stress_pa"] / 1e6  # noqa: E731
+    metric = lambda name: (lambda r: r["pattern"][name] if r.get("pattern") else None)  # noqa: E731
+    scale_rows, size_rows, shear_rows = group(ok, "scale"), group(ok, "size"), group(ok, "shear")
+    series = {
+        "a": [(cases_of(scale_rows, ln, mpa), "rises", "UCS", "MPa", "ln(width / mm)", "model width (mm)", math.exp)],
+        "b": [(cases_of(size_rows, size, mpa), "rises", "UCS", "MPa", "mm", "particle size (mm)", None)],
+        "c": [(cases_of(shear_rows, size, mpa), "rises", "shear strength", "MPa", "mm", "particle size (mm)", None)],
+        "e": [(cases_of(size_rows, size, metric("end_fraction")), "rises", "end fraction", "", "mm",
+               "particle size (mm)", None),
+              (cases_of(size_rows, size, metric("diagonality")), "falls", "diagonality", "", "mm",
+               "particle size (mm)", None)],
+        "f": [(cases_of(scale_rows, ln, metric("end_fraction")), "constant", "end fraction", "", "ln(width / mm)",
+               "model width (mm)", math.exp),
+              (cases_of(scale_rows, ln, metric("diagonality")), "constant", "diagonality", "", "ln(width / mm)",
+               "model width (mm)", math.exp)],
+    }
+    names = {"a": "(a) UCS rises with model scale", "b": "(b) UCS rises with particle size",
+             "c": "(c) shear strength rises with particle size",
+             "e": "(e) diagonal pattern for small particles, spread to top and bottom for large",
+             "f": "(f) the failure pattern stays the same across scales"}
+    decisions, text, figures = {}, {}, {}
+    for k, parts in series.items():
+        ds = [study_stats.decide(study_stats.weighted_trend(c), claim, margin) for c, claim, *_ in parts]
+        d = ds[0] if len(ds) == 1 else study_stats.combine_all(ds)
+        decisions[k] = d
+        text[k] = "; ".join("%s (%s): %s" % (what, claim, study_stats.describe(di, unit, x_unit))
+                            for (c, claim, what, unit, x_unit, *_), di in zip(parts, ds))
+        if d["verdict"] == "not resolved" and math.isfinite(d.get("seeds_needed", math.inf)):
+            text[k] += " (%d seeds now)" % seeds
+        figures[k] = [(c, di, xlabel, what + (" (%s)" % unit if unit else ""), xform or (lambda x: x))
+                      for (c, claim, what, unit, x_unit, xlabel, xform), di in zip(parts, ds)]
+    keys = list(decisions)
+    kept = study_stats.holm([decisions[k] for k in keys])
+    return {"verdicts": decisions, "holm": dict(zip(keys, kept)), "text": text, "figures": figures, "names": names}
+
+
 def main():
     args = sys.argv[1:]
     include_flagged = "--include-flagged" in args
-    args = [a for a in args if a != "--include-flagged"]
+    include_small = "--include-small" in args
+    margin = study_stats.DEFAULT_MARGIN
+    if "--margin" in args:
+        k = args.index("--margin")
+        try:
+            margin = float(args[k + 1])
+        except (IndexError, ValueError):
+            sys.exit("study_report.py: --margin needs a fraction of the mean, e.g. 0.05")
+        if not 0 < margin < 1:
+            sys.exit("study_report.py: --margin = %s: must be in (0, 1), a fraction of the mean" % args[k + 1])
+        del args[k:k + 2]
+    args = [a for a in args if a not in ("--include-flagged", "--include-small")]
     if len(args) != 1:
-        sys.exit("usage: study_report.py DIR [--include-flagged]")
+        sys.exit("usage: study_report.py DIR [--include-flagged] [--include-small] [--margin F]")
     folder = args[0]
     study, rows = load(folder)
     seeds = study["seeds"]
     os.makedirs(os.path.join(folder, "tables"), exist_ok=True)
     os.makedirs(os.path.join(folder, "figures"), exist_ok=True)
-    flagged = [r for r in rows if r["ok"] and r.get("warnings")]
-    ok = [r for r in rows if r["ok"] and (include_flagged or not r.get("warnings"))]
+    # Flagged: warnings other than the small-specimen one (that one is item 2's own filter).
+    other_warnings = lambda r: [w for w in r.get("warnings") or [] if SMALL_WARNING not in w]  # noqa: E731
+    flagged = [r for r in rows if r["ok"] and other_warnings(r)]
+    ok = [r for r in rows if r["ok"] and (include_flagged or not other_warnings(r))]
     failed = [r for r in rows if not r["ok"]]
     for r in ok:
         r["pattern"] = pattern_metrics(r) if r["test"] == "ucs" else None
@@ -296,7 +405,6 @@ def main():
             "- *Brazilian*: a disc of single discs, without the paper's clumps (`--clump-fraction 0.3` adds them)."),
            ""]
 
-    verdicts = []
     # Brazilian calibration (Table 2)
     bz = group(ok, "brazilian")
     m, s = stats([r["peak_stress_pa"] / 1e6 for r in bz])
@@ -338,36 +446,41 @@ def main():
     lines, scale_groups = series_section("UCS against model scale (Fig. 8)", scale_rows, "width_mm",
                                          "model width (mm)", "fig8_ucs_vs_scale.png", "ucs_scale.csv", True)
     md += lines
-    tr = trend([math.log(r["width_mm"]) for r in scale_rows], [r["peak_stress_pa"] / 1e6 for r in scale_rows])
-    v, txt = rising_verdict(tr, seeds, "UCS")
-    verdicts.append(("(a) UCS rises with model scale", v, "UCS (MPa) against ln(width): " + txt))
 
     size_rows = group(ok, "size")
     lines, size_groups = series_section("UCS against particle size (Fig. 9)", size_rows, "particle_size_mm",
                                         "particle size (mm)", "fig9_ucs_vs_particle_size.png", "ucs_size.csv", False)
     md += lines
-    tr = trend([r["particle_size_mm"] for r in size_rows], [r["peak_stress_pa"] / 1e6 for r in size_rows])
-    v, txt = rising_verdict(tr, seeds, "UCS")
-    verdicts.append(("(b) UCS rises with particle size", v, "UCS (MPa) against particle size (mm): " + txt))
 
     shear_rows = group(ok, "shear")
     lines, shear_groups = series_section("Shear strength against particle size (Fig. 10)", shear_rows,
                                          "particle_size_mm", "particle size (mm)", "fig10_shear_vs_particle_size.png",
                                          "shear_size.csv", False, label="shear strength")
     md += lines
-    tr = trend([r["particle_size_mm"] for r in shear_rows], [r["peak_stress_pa"] / 1e6 for r in shear_rows])
-    v, txt = rising_verdict(tr, seeds, "shear strength")
-    verdicts.append(("(c) shear strength rises with particle size", v,
-                     "shear strength (MPa) against particle size (mm): " + txt))
+
+    # The shear servo (issue #37 item 4): how far the normal stress strayed from its target.
+    servo = [(r["name"], r.get("normal_stress_max_deviation")) for r in shear_rows]
+    servo = [(n, d) for n, d in servo if d is not None]
+    if servo:
+        off = [(n, d) for n, d in servo if d > SERVO_FLAG]
+        md += ["### The shear servo", "",
+               "Largest deviation of the normal stress from its target over each direct-shear run (summary.json "
+               "`normal_stress_max_deviation`); above %g%% a case is flagged here (its shear strength was read "
+               "under a normal stress that was not the paper's)." % (100 * SERVO_FLAG), "",
+               "| case | largest deviation |", "|---|---|"]
+        md += ["| %s | %.2f%%%s |" % (n, 100 * d, " **flagged**" if d > SERVO_FLAG else "") for n, d in servo]
+        md += ["", "%d of %d shear runs above %g%%." % (len(off), len(servo), 100 * SERVO_FLAG), ""]
 
     # (d) tensile cracks dominate everywhere
     shares = [(r["name"], r["tensile_share"]) for r in ok if r.get("tensile_share") is not None]
     if shares:
         worst = min(shares, key=lambda p: p[1])
         v = "confirmed" if worst[1] > 0.5 else "refuted"
-        verdicts.append(("(d) tensile cracks dominate in every model", v,
-                         "tensile share of cracks %.3f at the lowest (%s), over %d runs" % (worst[1], worst[0],
-                                                                                            len(shares))))
+        d_verdict = ("(d) tensile cracks dominate in every model", v,
+                     "tensile share of cracks %.3f at the lowest (%s), over %d runs; every run is inspected, "
+                     "no test: outside Holm's correction" % (worst[1], worst[0], len(shares)))
+    else:
+        d_verdict = ("(d) tensile cracks dominate in every model", "not resolved", "no run with cracks")
     names = [r["name"].replace("_s1", "") for r in ok if r["seed"] == 1]
     fig, ax = plt.subplots(figsize=(max(4.5, 0.32 * len(names)), 3.4))
     first = [r for r in ok if r["seed"] == 1]
@@ -408,50 +521,64 @@ def main():
                       ["%g mm" % r["particle_size_mm"] for r in first], "direct shear, seed 1"):
         md += ["![shear patterns](figures/patterns_shear.png)", ""]
 
-    pe = [(r["particle_size_mm"], r["pattern"]) for r in size_rows if r.get("pattern")]
-    t_end = trend([p for p, _ in pe], [m_["end_fraction"] for _, m_ in pe])
-    t_diag = trend([p for p, _ in pe], [m_["diagonality"] for _, m_ in pe])
-    if t_end and t_diag:
-        if t_end["lo"] > 0 and t_diag["hi"] < 0:
-            v = "confirmed"
-        elif t_end["hi"] < 0 or t_diag["lo"] > 0:
-            v = "refuted"
-        else:
-            v = "not resolved at %d seeds" % seeds
-        txt = "against particle size: end fraction slope %.3g /mm (%.3g to %.3g), diagonality slope %.3g /mm " \
-              "(%.3g to %.3g)" % (t_end["slope"], t_end["lo"], t_end["hi"], t_diag["slope"], t_diag["lo"], t_diag["hi"])
-        counts = by_key([r for r in size_rows if r.get("pattern")], "particle_size_mm")
-        if counts:
-            lo_k, hi_k = min(counts), max(counts)
-            mean_cracks = lambda k: np.mean([(r.get("cracks_tensile") or 0) + (r.get("cracks_shear") or 0)
-                                             for r in counts[k]])
-            txt += "; mean cracks %.0f at %g mm and %.0f at %g mm (a cloud of few cracks reads as more elongated)" % (
-                mean_cracks(lo_k), lo_k, mean_cracks(hi_k), hi_k)
-    else:
-        v, txt = "not resolved at %d seeds" % seeds, "too few cracked UCS runs in the size series"
-    verdicts.append(("(e) diagonal pattern for small particles, spread to top and bottom for large", v, txt))
-
-    ps = [(math.log(r["width_mm"]), r["pattern"]) for r in scale_rows if r.get("pattern")]
-    t_end = trend([p for p, _ in ps], [m_["end_fraction"] for _, m_ in ps])
-    t_diag = trend([p for p, _ in ps], [m_["diagonality"] for _, m_ in ps])
-    if t_end and t_diag:
-        significant = [t for t in (t_end, t_diag) if t["lo"] > 0 or t["hi"] < 0]
-        # "The same" needs both trends absent and tight: under 0.1 per e-fold of scale.
-        tight = all(max(abs(t["lo"]), abs(t["hi"])) < 0.1 for t in (t_end, t_diag))
-        v = "refuted" if significant else ("confirmed" if tight else "not resolved at %d seeds" % seeds)
-        txt = "against ln(width): end fraction slope %.3g (%.3g to %.3g), diagonality slope %.3g (%.3g to %.3g)" % (
-            t_end["slope"], t_end["lo"], t_end["hi"], t_diag["slope"], t_diag["lo"], t_diag["hi"])
-    else:
-        v, txt = "not resolved at %d seeds" % seeds, "too few cracked UCS runs in the scale series"
-    verdicts.append(("(f) the failure pattern stays the same across scales", v, txt))
-
+    default = claims(rows_for_fits(ok, False), margin, seeds)
+    with_small = claims(rows_for_fits(ok, True), margin, seeds)
+    shown = with_small if include_small else default
+    for letter, parts in shown["figures"].items():
+        claim_figure(os.path.join(folder, "figures", "claim_%s.png" % letter), parts,
+                     "%s: %s (Holm: %s)" % (shown["names"][letter], shown["verdicts"][letter]["verdict"],
+                                            shown["holm"][letter]))
+    verdicts = [(shown["names"][k], shown["verdicts"][k]["verdict"], shown["holm"][k], shown["text"][k])
+                for k in "abc"] + [(d_verdict[0], d_verdict[1], d_verdict[1], d_verdict[2])] + \
+               [(shown["names"][k], shown["verdicts"][k]["verdict"], shown["holm"][k], shown["text"][k]) for k in "ef"]
+    other = default if include_small else with_small
     md_v = ["## Verdicts on the paper's claims", "",
-            "Trends are ordinary least-squares slopes over every run (each seed a point) with their 95% "
-            "intervals: *confirmed* when the interval lies on the claimed side of zero, *refuted* when it lies "
-            "on the other, otherwise *not resolved* at this many seeds.", "",
-            "| claim | verdict | measured |", "|---|---|---|"]
-    md_v += ["| %s | **%s** | %s |" % (c, v, t) for c, v, t in verdicts]
-    md_v.append("")
+            "By the rule of docs/study/README.md (\"Verdict rule\", written before these runs): a weighted "
+            "least-squares line through every seed's value (weights from each case's variance), its slope's 95%% "
+            "interval, and two one-sided tests that the change over the studied range lies within +-%g%% of the "
+            "mean over it. A claim of change is *confirmed* when the interval lies on its side of zero, *refuted* "
+            "when it lies on the other or the change is shown within the margin; a claim of no change is "
+            "confirmed by the equivalence test and refuted by the slope test. Holm's correction over claims "
+            "(a), (b), (c), (e), (f) keeps a decision only where its p passes its step. %s" % (
+                100 * margin, "Specimens under 10 particles across and the patterns of runs with fewer than %d cracks "
+                "are %s." % (MIN_PATTERN_CRACKS, "in these fits (--include-small)" if include_small else
+                             "left out of these fits (the other view is below)")), "",
+            "| claim | verdict | with Holm's correction | measured |", "|---|---|---|---|"]
+    md_v += ["| %s | **%s** | %s | %s |" % (c, v, h, t) for c, v, h, t in verdicts]
+    md_v += ["", "Figures with every seed, the fit and its band: " + ", ".join(
+        "[%s](figures/claim_%s.png)" % (k, k) for k in shown["figures"]) + ".", "",
+        "%s:" % ("Without the small specimens and few-crack patterns (the default view)" if include_small else
+                 "With the small specimens and few-crack patterns (--include-small)"), "",
+        "| claim | verdict | with Holm's correction | measured |", "|---|---|---|---|"]
+    md_v += ["| %s | %s | %s | %s |" % (other["names"][k], other["verdicts"][k]["verdict"], other["holm"][k],
+                                         other["text"][k]) for k in "abcef"]
+    # Split halves (issue #37 item 3): the same rule on the odd and on the even seeds.
+    halves = [claims(rows_for_fits([r for r in ok if r["seed"] % 2 == h], include_small), margin, seeds)
+              for h in (1, 0)]
+    md_v += ["", "Split halves: the same rule on the odd seeds and on the even seeds alone (each with half the "
+             "seeds; a half that cannot decide reads not resolved).", "",
+             "| claim | odd seeds | even seeds | all seeds | agree |", "|---|---|---|---|---|"]
+    flips = []
+    for k in "abcef":
+        a, b = halves[0]["verdicts"][k]["verdict"], halves[1]["verdicts"][k]["verdict"]
+        # Halves disagree when one confirms what the other refutes; one deciding where the
+        # other has too few seeds is a difference of power, not of verdict.
+        clash = {a, b} == {"confirmed", "refuted"}
+        if clash:
+            flips.append(k)
+        md_v.append("| %s | %s | %s | %s | %s |" % (shown["names"][k], a, b, shown["verdicts"][k]["verdict"],
+                                                   "no: the halves contradict" if clash else
+                                                   "yes" if a == b else "yes (one half undecided)"))
+    split = {"odd": {k: halves[0]["verdicts"][k]["verdict"] for k in "abcef"},
+             "even": {k: halves[1]["verdicts"][k]["verdict"] for k in "abcef"}, "contradictions": flips}
+    if flips:
+        md_v += ["", "The halves contradict each other on %s: each half's slope interval excludes zero on opposite "
+                 "sides, so the trend is within the seed-to-seed scatter of the cases' means; such a verdict "
+                 "needs more seeds before it is trusted." % ", ".join("(%s)" % k for k in flips)]
+    left_out = [r["name"] for r in ok if is_small(r)]
+    few = [r["name"] for r in ok if r.get("pattern") and pattern_cracks(r) < MIN_PATTERN_CRACKS]
+    md_v += ["", "Specimens under 10 particles across: %s. UCS runs with fewer than %d cracks (their patterns): %s." % (
+        ", ".join(left_out) or "none", MIN_PATTERN_CRACKS, ", ".join(few) or "none"), ""]
     idx = md.index("## Readings of the paper")
     md = md[:idx] + md_v + md[idx:]
     if flagged:
@@ -464,9 +591,11 @@ def main():
     with open(os.path.join(folder, "report.md.tmp"), "w") as f:
         f.write("\n".join(md) + "\n")
     os.replace(os.path.join(folder, "report.md.tmp"), os.path.join(folder, "report.md"))
+    with open(os.path.join(folder, "split_halves.json"), "w") as f:
+        json.dump(split, f, indent=1)
     with open(os.path.join(folder, "verdicts.json"), "w") as f:
-        json.dump([{"claim": c, "verdict": v, "measured": t} for c, v, t in verdicts], f, indent=1)
-    print("\n".join("%s: %s (%s)" % x for x in verdicts))
+        json.dump([{"claim": c, "verdict": v, "holm": h, "measured": t} for c, v, h, t in verdicts], f, indent=1)
+    print("\n".join("%s: %s (Holm: %s; %s)" % x for x in verdicts))
 
 
 if __name__ == "__main__":

@@ -41,6 +41,7 @@ struct StudyOptions {
   double timestep_factor = 0.8;
   bool no_report = false;
   bool include_flagged = false;  // keep cases with summary.json warnings in the fits
+  bool include_small = false;    // keep specimens under 10 particles across and few-crack patterns
   bool constant_rate = false;  // every case without quasi-static loading control
   std::string executor = "local";  // local | mpi (tools/bpm2d/executor.hpp)
   std::string material_file;       // "": Table 1 as printed (the engine's default)
@@ -226,6 +227,7 @@ int run_study(StudyOptions o) {
     const std::string script = find_tool_script("study_report.py");
     std::vector<std::string> args = {tool_python(), script, o.out};
     if (o.include_flagged) args.push_back("--include-flagged");
+    if (o.include_small) args.push_back("--include-small");
     if (script.empty() || run_program(args, false) != 0) {
       std::fprintf(stderr, "bpm2d study: the report was not made (study_report.py %s)\n",
                    script.empty() ? "not found; set BPM2D_DATA_DIR" : "failed");
@@ -254,6 +256,9 @@ void add_study_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--no-report", o->no_report, "run the cases only");
   cmd->add_flag("--include-flagged", o->include_flagged,
                 "keep cases with summary.json warnings in the fits and verdicts (default: listed and left out)");
+  cmd->add_flag("--include-small", o->include_small,
+                "keep specimens under 10 particles across, and the patterns of runs with fewer than 50 cracks, in "
+                "the fits (default: reported, left out; the report shows both views)");
   cmd->add_option("--material", o->material_file, "TOML file with a [material] table for every case (Table 1)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--clump-fraction", o->clump_fraction,
