@@ -87,6 +87,18 @@ def main():
     if kept != expect:
         print("FAIL: holm gave %s, expected %s" % (kept, expect))
         failures += 1
+    # An exact line through case means with equal spreads: the slope and intercept are the
+    # line's (1.5 and 2), whatever the seeds' symmetric scatter about each mean.
+    exact = st.weighted_trend([(x, [2 + 1.5 * x - 0.3, 2 + 1.5 * x + 0.3]) for x in (1.0, 2.0, 4.0, 8.0)])
+    if abs(exact["slope"] - 1.5) > 1e-12 or abs(exact["intercept"] - 2) > 1e-12 or exact["lack_of_fit"] > 1e-20:
+        print("FAIL: exact line read as slope %r, intercept %r" % (exact["slope"], exact["intercept"]))
+        failures += 1
+    # Equal spreads: the weighted slope is the ordinary least-squares slope of the case means,
+    # by hand for x = 0, 1, 2 and means 1, 3, 4 (mean 8/3): (5/3 + 0 + 4/3) / (1 + 0 + 1) = 1.5.
+    ols = st.weighted_trend([(0, [0.5, 1.5]), (1, [2.5, 3.5]), (2, [3.5, 4.5])])
+    if abs(ols["slope"] - 1.5) > 1e-12:
+        print("FAIL: equal-spread slope %r, by hand 1.5" % ols["slope"])
+        failures += 1
     # The t distribution against tabulated values (two-sided 95%: 12.706 at 1, 2.571 at 5, 2.042 at 30).
     for df, t in ((1, 12.706), (5, 2.571), (30, 2.042)):
         if abs(st.t_ppf(0.975, df) - t) > 2e-3:
