@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdint>
 
 #include "tools/scene/frame_schedule.hpp"
 
@@ -74,4 +75,13 @@ TEST_CASE("new cracks make a candidate due before its step interval", "[frames]"
   CHECK_FALSE(s.due(10, 4));
   CHECK(s.due(10, 5));
   CHECK(s.due(1000, 0));
+}
+
+TEST_CASE("an interval of 2^63 - 1 steps or cracks saturates: the next candidate never falls due", "[frames]") {
+  constexpr std::int64_t kMax = INT64_MAX;
+  FrameSchedule s(10, kMax, kMax);
+  s.add({10, 10, 7});
+  CHECK(s.next_step() == kMax);  // 10 + (2^63 - 1) held at the largest step, not wrapped below it
+  CHECK_FALSE(s.due(kMax - 1, kMax - 1));
+  CHECK(s.due(kMax, 0));
 }

@@ -186,6 +186,11 @@ expect "4 ulimit -f" 1 "write failed" bash -c "ulimit -f 100; exec '$bin' ucs $s
 # A memory limit (ulimit -v, KiB): exit 0 or a diagnosed exit 1 at every size, never an
 # abort (OpenVDB's log4cplus started a thread before main) or a crash inside HDF5.
 crashes=""
+# AddressSanitizer reserves terabytes of address space for its shadow memory at start, so a
+# sanitized build cannot run under any of these limits: the case is for real builds.
+if ldd "$bin" 2>/dev/null | grep -q libasan; then
+  echo "skip 4 ulimit -v: $bin is built with AddressSanitizer (its shadow memory needs the address space)"
+else
 for v in 60000 80000 100000 120000 140000 160000 200000; do
   bash -c "ulimit -v $v; exec '$bin' ucs $small --out o_vmem_$v" > vmem.log 2>&1; rc=$?
   if [[ $rc -ne 0 && $rc -ne 1 ]] || grep -q "terminate called" vmem.log; then crashes+=" $v:$rc"; fi
@@ -193,6 +198,7 @@ done
 bash -c "ulimit -v 60000; exec '$bin' check named.toml" > vmem.log 2>&1; rc=$?
 [[ $rc -eq 0 ]] || crashes+=" check:$rc"
 [[ -z $crashes ]] && ok "4 ulimit -v 60000-200000: no abort, no crash" || bad "4 ulimit -v:$crashes"
+fi
 
 # 5. Signals in long phases: a hold of 5e7 steps stops on SIGTERM within seconds.
 cat > hold.toml <<'T'

@@ -2,9 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 
 namespace bpm::cli {
+namespace {
+std::int64_t plus_saturated(std::int64_t a, std::int64_t b) {
+  std::int64_t out;
+  return __builtin_add_overflow(a, b, &out) ? (b > 0 ? INT64_MAX : INT64_MIN) : out;
+}
+}  // namespace
 
 FrameSchedule::FrameSchedule(std::int64_t target, std::int64_t every_steps, std::int64_t every_cracks)
     : target_(std::max<std::int64_t>(target, 2)),
@@ -25,8 +32,10 @@ std::vector<std::size_t> FrameSchedule::add(const FrameCandidate& c) {
     every_steps_ = std::min<std::int64_t>(every_steps_ * 2, std::int64_t(1) << 50);
     every_cracks_ = std::min<std::int64_t>(every_cracks_ * 2, std::int64_t(1) << 50);
   }
-  next_step_ = c.step + every_steps_;
-  next_cracks_ = static_cast<std::int64_t>(c.cracks) + every_cracks_;
+  // Saturated: a scene's frames_every may be any positive integer up to 2^63 - 1 ("one
+  // frame only"), and a signed overflow here is undefined (UBSan found it).
+  next_step_ = plus_saturated(c.step, every_steps_);
+  next_cracks_ = plus_saturated(static_cast<std::int64_t>(c.cracks), every_cracks_);
   return dropped;
 }
 
