@@ -85,3 +85,13 @@ TEST_CASE("an interval of 2^63 - 1 steps or cracks saturates: the next candidate
   CHECK_FALSE(s.due(kMax - 1, kMax - 1));
   CHECK(s.due(kMax, 0));
 }
+
+TEST_CASE("the interval doubles up to 2^50 and keeps a larger one, without overflow", "[frames]") {
+  // Thinning doubles the interval each time the candidates reach twice the target.
+  FrameSchedule small(2, std::int64_t(1) << 49, 1);
+  for (int i = 0; i < 4; ++i) small.add({i, double(i), 0});
+  CHECK(small.every_steps() == (std::int64_t(1) << 50));
+  FrameSchedule huge(2, INT64_MAX, 1);
+  for (int i = 0; i < 4; ++i) huge.add({i, double(i), 0});
+  CHECK(huge.every_steps() == INT64_MAX);
+}

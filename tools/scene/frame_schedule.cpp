@@ -11,6 +11,12 @@ std::int64_t plus_saturated(std::int64_t a, std::int64_t b) {
   std::int64_t out;
   return __builtin_add_overflow(a, b, &out) ? (b > 0 ? INT64_MAX : INT64_MIN) : out;
 }
+// Twice the interval, capped at 2^50 (far beyond any test); one already above the cap
+// is kept, and the doubling cannot overflow.
+std::int64_t doubled_capped(std::int64_t every) {
+  constexpr std::int64_t kCap = std::int64_t(1) << 50;
+  return every > kCap / 2 ? std::max(every, kCap) : 2 * every;
+}
 }  // namespace
 
 FrameSchedule::FrameSchedule(std::int64_t target, std::int64_t every_steps, std::int64_t every_cracks)
@@ -29,11 +35,11 @@ std::vector<std::size_t> FrameSchedule::add(const FrameCandidate& c) {
     dropped = thin_to(static_cast<std::size_t>(target_));
     // Half as many candidates per unit of the test from here on; the step interval
     // cannot overflow (it is capped far beyond any test's length).
-    every_steps_ = std::min<std::int64_t>(every_steps_ * 2, std::int64_t(1) << 50);
-    every_cracks_ = std::min<std::int64_t>(every_cracks_ * 2, std::int64_t(1) << 50);
+    every_steps_ = doubled_capped(every_steps_);
+    every_cracks_ = doubled_capped(every_cracks_);
   }
   // Saturated: a scene's frames_every may be any positive integer up to 2^63 - 1 ("one
-  // frame only"), and a signed overflow here is undefined (UBSan found it).
+  // frame only"), and a signed overflow here would be undefined.
   next_step_ = plus_saturated(c.step, every_steps_);
   next_cracks_ = plus_saturated(static_cast<std::int64_t>(c.cracks), every_cracks_);
   return dropped;
