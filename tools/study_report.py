@@ -143,8 +143,8 @@ def claim_figure(path, parts, title):
         if tr:
             xs = np.linspace(tr["x_lo"], tr["x_hi"], 50)
             fit = tr["intercept"] + tr["slope"] * xs
-            # The band of the line: the slope's interval pivoting about the weighted mean of x
-            # (where the intercept's error is least), widened by the mean's own error.
+            # The band of the slope: the line turned to either end of the slope's 95% interval
+            # about the middle of the range (the intercept's own error is not drawn).
             centre = tr["x_lo"] + 0.5 * (tr["x_hi"] - tr["x_lo"])
             half = (tr["hi95"] - tr["slope"]) * np.abs(xs - centre)
             ax.plot([xform(x) for x in xs], fit, color="tab:red", lw=1.2, label="weighted fit")

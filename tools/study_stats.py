@@ -206,6 +206,14 @@ def decide(tr, claim, margin_fraction=DEFAULT_MARGIN):
     p_eq, margin, change = tost(tr, margin_fraction)
     side = 1 if tr["slope"] > 0 else -1
     out = {"p_slope": p_slope, "p_tost": p_eq, "margin": margin, "change": change, "trend": tr}
+
+    def undecided():
+        # The seeds that would decide: the slope test against the slope seen, or the
+        # equivalence test against the margin, whichever needs fewer.
+        span = tr["x_hi"] - tr["x_lo"]
+        need = min(seeds_needed(tr, tr["slope"]), seeds_needed(tr, margin / span / 2))
+        return dict(verdict="not resolved", p=min(p_slope, p_eq), test=None, seeds_needed=need)
+
     if claim in ("rises", "falls"):
         want = 1 if claim == "rises" else -1
         if p_slope < ALPHA and side == want:
@@ -215,20 +223,14 @@ def decide(tr, claim, margin_fraction=DEFAULT_MARGIN):
         elif p_eq < ALPHA:
             out.update(verdict="refuted", p=p_eq, test="TOST")
         else:
-            span = tr["x_hi"] - tr["x_lo"]
-            # The seeds that would decide: the slope test against the slope seen, or the
-            # equivalence test against the margin, whichever needs fewer.
-            need = min(seeds_needed(tr, tr["slope"]), seeds_needed(tr, margin / span / 2))
-            out.update(verdict="not resolved", p=min(p_slope, p_eq), test=None, seeds_needed=need)
+            out.update(undecided())
     elif claim == "constant":
         if p_eq < ALPHA:
             out.update(verdict="confirmed", p=p_eq, test="TOST")
         elif p_slope < ALPHA:
             out.update(verdict="refuted", p=p_slope, test="slope")
         else:
-            span = tr["x_hi"] - tr["x_lo"]
-            need = min(seeds_needed(tr, tr["slope"]), seeds_needed(tr, margin / span / 2))
-            out.update(verdict="not resolved", p=min(p_slope, p_eq), test=None, seeds_needed=need)
+            out.update(undecided())
     else:
         raise ValueError("claim must be rises, falls or constant, not %r" % claim)
     return out
