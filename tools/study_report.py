@@ -39,19 +39,6 @@ from matplotlib.collections import LineCollection  # noqa: E402
 
 PAPER_BTS_NUMERICAL, PAPER_BTS_LAB = 3.6, 3.2  # MPa, the paper's Table 2
 
-# Two-sided 95% Student t critical values by degrees of freedom (beyond 30: 1.96).
-T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262,
-       10: 2.228, 11: 2.201, 12: 2.179, 13: 2.160, 14: 2.145, 15: 2.131, 16: 2.120, 17: 2.110,
-       18: 2.101, 19: 2.093, 20: 2.086, 22: 2.074, 24: 2.064, 26: 2.056, 28: 2.048, 30: 2.042}
-
-
-def t95(df):
-    if df <= 0:
-        return math.inf
-    keys = [k for k in sorted(T95) if k <= df]
-    return T95[keys[-1]] if df <= 30 else 1.96
-
-
 # The summary fields a case row carries (those before 0.3 lack the gauge's: left empty).
 MEASURED = ("status", "peak_stress_pa", "cracks_tensile", "cracks_shear", "n_particles", "youngs_modulus_pa",
             "poisson_ratio", "wall_time_s", "steps", "energy_closure_max", "stop_reason",
